@@ -1,0 +1,112 @@
+// The extern "C" layer: argument checks, status codes, and a catch-all so
+// that no C++ exception crosses the ABI. All numerical work is in libsrc/.
+#include "rcpack.h"
+
+#include <new>
+
+#include "distribution.hpp"
+#include "packer.hpp"
+#include "rod_generator.hpp"
+#include "rod_packing.hpp"
+#include "status.hpp"
+
+struct rcp_dist {
+    rcpack::Distribution dist;
+};
+
+namespace {
+
+using rcpack::Status;
+
+constexpr int code(Status s) { return static_cast<int>(s); }
+static_assert(code(Status::ok) == RCP_SUCCESS, "status map");
+static_assert(code(Status::null_pointer) == RCP_ENULL, "status map");
+static_assert(code(Status::invalid_value) == RCP_EINVAL, "status map");
+static_assert(code(Status::n_out_of_range) == RCP_EN_RANGE, "status map");
+static_assert(code(Status::out_of_memory) == RCP_ENOMEM, "status map");
+static_assert(code(Status::empty_distribution) == RCP_EEMPTY, "status map");
+static_assert(code(Status::unsorted_rods) == RCP_EUNSORTED, "status map");
+static_assert(code(Status::bad_rod) == RCP_EBADROD, "status map");
+static_assert(code(Status::zero_rods) == RCP_EZERORODS, "status map");
+static_assert(code(Status::out_of_range) == RCP_ERANGE, "status map");
+static_assert(code(Status::internal_error) == RCP_EINTERNAL, "status map");
+static_assert(rcpack::kMaxRods == RCPACK_MAX_RODS, "max rods");
+static_assert(rcpack::kSigmaMax == RCPACK_SIGMA_MAX, "sigma max");
+static_assert(rcpack::kDiameterRatioMax == RCPACK_DIAMETER_RATIO_MAX, "ratio max");
+
+// Runs f, turning any escaping exception into a status.
+template <class F>
+int guarded(F&& f) noexcept {
+    try {
+        return code(f());
+    } catch (const std::bad_alloc&) {
+        return RCP_ENOMEM;
+    } catch (...) {
+        return RCP_EINTERNAL;
+    }
+}
+
+}  // namespace
+
+extern "C" {
+
+int rcp_dist_create(rcp_dist** out) {
+    if (!out) return RCP_ENULL;
+    rcp_dist* d = new (std::nothrow) rcp_dist;
+    if (!d) return RCP_ENOMEM;
+    *out = d;
+    return RCP_SUCCESS;
+}
+
+void rcp_dist_destroy(rcp_dist* d) { delete d; }
+
+int rcp_dist_add_lognormal(rcp_dist* d, double d43, double sigma, double volume) {
+    if (!d) return RCP_ENULL;
+    return guarded([&] { return d->dist.add(rcpack::Component{d43, sigma, volume}); });
+}
+
+int rcp_dist_add_mono(rcp_dist* d, double diameter, double volume) {
+    return rcp_dist_add_lognormal(d, diameter, 0.0, volume);
+}
+
+int rcp_rods(const rcp_dist* d, int64_t n, double* rods) {
+    if (!d || !rods) return RCP_ENULL;
+    return guarded([&] { return rcpack::rods_of(d->dist, n, rods); });
+}
+
+int rcp_pack(int64_t n, const double* rods, double f, double* phi) {
+    if (!rods || !phi) return RCP_ENULL;
+    if (n < 1 || n > RCPACK_MAX_RODS) return RCP_EN_RANGE;
+    return guarded([&] { return rcpack::pack_rods(n, rods, f, *phi); });
+}
+
+int rcp_phi(const rcp_dist* d, int64_t n, double* phi) {
+    if (!d || !phi) return RCP_ENULL;
+    return guarded([&] { return rcpack::phi_of(d->dist, n, RCPACK_GAP_FRACTION, *phi); });
+}
+
+const char* rcp_strerror(int status) {
+    switch (status) {
+        case RCP_SUCCESS: return "success";
+        case RCP_ENULL: return "a required pointer argument is NULL";
+        case RCP_EINVAL: return "invalid value (NaN, infinite, negative or out of domain)";
+        case RCP_EN_RANGE: return "number of rods n out of range (1 <= n <= RCPACK_MAX_RODS)";
+        case RCP_ENOMEM: return "out of memory";
+        case RCP_EEMPTY: return "distribution has no component with positive volume";
+        case RCP_EUNSORTED: return "rods are not in non-increasing order";
+        case RCP_EBADROD: return "a rod length is NaN, infinite or negative";
+        case RCP_EZERORODS: return "every rod has length zero";
+        case RCP_ERANGE: return "outside the supported range";
+        case RCP_EINTERNAL: return "internal error (please report)";
+        default: return "unknown status code";
+    }
+}
+
+int rcp_version(int* major, int* minor, int* patch) {
+    if (major) *major = RCPACK_VERSION_MAJOR;
+    if (minor) *minor = RCPACK_VERSION_MINOR;
+    if (patch) *patch = RCPACK_VERSION_PATCH;
+    return RCP_SUCCESS;
+}
+
+}  // extern "C"

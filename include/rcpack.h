@@ -1,0 +1,105 @@
+/*
+ * rcpack.h - random close packing of polydisperse hard spheres by 1D rod packing.
+ *
+ * The one public header of librcpack. Valid C99 and C++. It implements the
+ * rod-packing (RP) estimate of Farr & Groot (2009), as applied to lognormal
+ * distributions and their mixtures by Farr (2013), exactly as defined in
+ * shared/reference/ALGORITHM.md of the project.
+ *
+ * Conventions (GSL / LAPACK habits):
+ *   - every int function returns RCP_SUCCESS (0) or a negative status below;
+ *   - outputs are written only on success; on any error status the caller's
+ *     output variables and arrays are left as they were;
+ *   - all memory for results is owned by the caller; no global mutable state:
+ *     calls on different objects, and const calls on one object, may run
+ *     concurrently from any number of threads;
+ *   - no C++ exception ever crosses this interface.
+ */
+#ifndef RCPACK_H
+#define RCPACK_H
+
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define RCPACK_VERSION_MAJOR 0
+#define RCPACK_VERSION_MINOR 1
+#define RCPACK_VERSION_PATCH 0
+
+/* The gap fraction f of the RP algorithm (Farr & Groot 2009). */
+#define RCPACK_GAP_FRACTION 0.7654
+
+/* Largest number of rods accepted by any call (2^40, about 1.1e12). Above it,
+ * RCP_EN_RANGE. Far below it memory may run out: then RCP_ENOMEM. */
+#define RCPACK_MAX_RODS ((int64_t)1 << 40)
+
+/* Supported range. A lognormal width above RCPACK_SIGMA_MAX, or components
+ * whose d43 differ by more than RCPACK_DIAMETER_RATIO_MAX, are outside what
+ * the kernels are verified for: the adding call returns RCP_ERANGE. */
+#define RCPACK_SIGMA_MAX 6.0
+#define RCPACK_DIAMETER_RATIO_MAX 1e12
+
+/* Status codes: one per cause. */
+enum {
+    RCP_SUCCESS     = 0,
+    RCP_ENULL       = -1,  /* a required pointer argument is NULL */
+    RCP_EINVAL      = -2,  /* a value is NaN, infinite, negative or otherwise invalid */
+    RCP_EN_RANGE    = -3,  /* n < 1 or n > RCPACK_MAX_RODS */
+    RCP_ENOMEM      = -4,  /* memory could not be allocated */
+    RCP_EEMPTY      = -5,  /* distribution has no component with positive volume */
+    RCP_EUNSORTED   = -6,  /* rods are not in non-increasing order */
+    RCP_EBADROD     = -7,  /* a rod is NaN, infinite or negative */
+    RCP_EZERORODS   = -8,  /* every rod has length zero: phi is undefined */
+    RCP_ERANGE      = -9,  /* input valid but outside the supported range, or a
+                              result (a rod length) not representable as a
+                              normal double */
+    RCP_EINTERNAL   = -10  /* an internal invariant failed, e.g. the bracketed
+                              root finder did not converge; unreachable by
+                              construction: please report it if seen */
+};
+
+/* Opaque size distribution: a mixture of components. */
+typedef struct rcp_dist rcp_dist;
+
+/* Create an empty distribution in *out. RCP_ENULL if out is NULL. */
+int rcp_dist_create(rcp_dist **out);
+
+/* Free a distribution. NULL is a no-op. */
+void rcp_dist_destroy(rcp_dist *d);
+
+/* Add a lognormal component: volume-weighted mean diameter d43 (> 0, finite),
+ * log-width sigma (>= 0, finite; sigma = sqrt(ln(d43/d32))) and occluded
+ * volume (>= 0, finite; only ratios between components matter).
+ * sigma == 0 is exactly a monodisperse component of diameter d43.
+ * A rejected call leaves the distribution unchanged. */
+int rcp_dist_add_lognormal(rcp_dist *d, double d43, double sigma, double volume);
+
+/* Add a monodisperse component; identical to rcp_dist_add_lognormal(d, D, 0, v). */
+int rcp_dist_add_mono(rcp_dist *d, double diameter, double volume);
+
+/* The n rods of Eq. 24, L_i = F^-1((2n - 2i + 1) / (2n)), i = 1..n, written
+ * to rods[0..n-1] in non-increasing order. rods must hold n doubles. */
+int rcp_rods(const rcp_dist *d, int64_t n, double *rods);
+
+/* Pack n caller-supplied rods (finite, >= 0, non-increasing, not all zero)
+ * with gap fraction f (>= 0, finite) and return the packing fraction. */
+int rcp_pack(int64_t n, const double *rods, double f, double *phi);
+
+/* phi_RP of the distribution with n rods and f = RCPACK_GAP_FRACTION.
+ * Equal to rcp_pack(n, rcp_rods(d, n), RCPACK_GAP_FRACTION); stores no rods. */
+int rcp_phi(const rcp_dist *d, int64_t n, double *phi);
+
+/* A short static message for a status; non-NULL for any int. */
+const char *rcp_strerror(int status);
+
+/* Library version (may differ from the RCPACK_VERSION_* of the header used to
+ * compile the caller). Any pointer may be NULL. Always RCP_SUCCESS. */
+int rcp_version(int *major, int *minor, int *patch);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* RCPACK_H */

@@ -1,0 +1,21 @@
+// Status codes of the kernels. The C API maps them 1:1 onto RCP_* (checked
+// there at compile time); the kernels never include the public header.
+#pragma once
+
+namespace rcpack {
+
+enum class Status : int {
+    ok = 0,
+    null_pointer = -1,
+    invalid_value = -2,
+    n_out_of_range = -3,
+    out_of_memory = -4,
+    empty_distribution = -5,
+    unsorted_rods = -6,
+    bad_rod = -7,
+    zero_rods = -8,
+    out_of_range = -9,
+    internal_error = -10,
+};
+
+}  // namespace rcpack
