@@ -18,6 +18,9 @@ add_library(rcpack_core STATIC
   libsrc/component.cpp
   libsrc/distribution.cpp
   libsrc/rod_cdf.cpp
+  libsrc/quantile.cpp
+  libsrc/mono_quantile.cpp
+  libsrc/quantile_table.cpp
   libsrc/rod_generator.cpp
   libsrc/packer.cpp
   libsrc/rod_packing.cpp)

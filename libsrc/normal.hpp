@@ -1,5 +1,7 @@
 // The standard normal distribution from Boost.Math, with a policy that never
-// throws (underflow returns 0) so that no exception can reach the C ABI.
+// throws (underflow returns 0) so that no exception can reach the C ABI, and
+// that evaluates double in double (Boost's double erfc is accurate to about
+// 2 ulp without promotion to long double, and six times faster).
 #pragma once
 
 #include <boost/math/special_functions/erf.hpp>
@@ -11,7 +13,7 @@ namespace detail {
 using namespace boost::math::policies;
 using NoThrow = policy<domain_error<errno_on_error>, pole_error<errno_on_error>,
                        overflow_error<errno_on_error>, underflow_error<ignore_error>,
-                       evaluation_error<errno_on_error>>;
+                       evaluation_error<errno_on_error>, promote_double<false>>;
 constexpr double kInvSqrt2 = 0.70710678118654752440;
 constexpr double kSqrt2 = 1.41421356237309504880;
 }  // namespace detail

@@ -2,11 +2,21 @@
 // longest first, each into the largest gap of a periodic line, with a gap of
 // f times the shorter neighbour. Knows rods and f, nothing of distributions;
 // stores gap sizes only (phi does not depend on positions).
+//
+// Gap structure (linear time in practice, one array of about 1.25 n doubles):
+//   - every rod L makes one or two "side" gaps f L; rods arrive in
+//     non-increasing order, so side gaps form a sorted FIFO. A pair of equal
+//     side gaps (a widening) is one entry, marked by its sign bit.
+//   - a rod that fits leaves a remainder g - L - f L, kept in a binary
+//     max-heap (remainders are not monotone).
+//   - the largest gap is the larger of the FIFO front and the heap top, and
+//     never grows, so the whole structure is a monotone priority queue.
+// Heap at the bottom of the array growing up, FIFO at the top growing down;
+// when they meet, the FIFO's live part is moved back to the top.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
-#include <queue>
-#include <vector>
 
 #include "status.hpp"
 #include "summation.hpp"
@@ -15,28 +25,38 @@ namespace rcpack {
 
 class Packer {
 public:
-    explicit Packer(double f) : f_(f) {}
+    // Doubles of workspace needed for n rods.
+    static std::int64_t workspace_doubles(std::int64_t n);
 
-    // Reserves room for the gaps of n rods (out_of_memory on failure).
-    Status reserve(std::int64_t n) noexcept;
+    // Uses caller memory (at least workspace_doubles(n) doubles, suitably
+    // aligned), or allocates it if work is null (out_of_memory on failure).
+    Status init(double f, std::int64_t n, double* work = nullptr) noexcept;
+    ~Packer();
+    Packer() = default;
+    Packer(const Packer&) = delete;
+    Packer& operator=(const Packer&) = delete;
 
-    // Places the next rod. Rods must be finite, >= 0, non-increasing, and the
-    // first > 0 (callers check; pack_rods below does).
-    void add(double L);
+    // Places the next rods. Rods must be finite, >= 0, non-increasing, the
+    // first > 0, and no more than n in all (callers check; pack_rods does).
+    void add(const double* rods, std::int64_t count);
 
     // Sum of rod lengths over final line length.
     double phi() const { return rods_.value() / line_.value(); }
 
 private:
-    double f_;
+    void compact();
+
+    double f_ = 0.0;
     double scale_ = 0.0;  // power of two: rods are packed as L * scale_ (exact)
     NeumaierSum rods_;    // sum of scaled rod lengths
     NeumaierSum line_;    // scaled line length
-    std::priority_queue<double> gaps_;  // max-heap of gap sizes
+    double* a_ = nullptr;  // the array: heap [0, heap_), FIFO [tail_, head_)
+    bool owned_ = false;
+    std::size_t cap_ = 0, heap_ = 0, tail_ = 0, head_ = 0;
 };
 
 // Validates caller rods (bad_rod, unsorted_rods, zero_rods, invalid f) and
-// packs them.
-Status pack_rods(std::int64_t n, const double* rods, double f, double& phi) noexcept;
+// packs them; work as in Packer::init.
+Status pack_rods(std::int64_t n, const double* rods, double f, double& phi, double* work = nullptr) noexcept;
 
 }  // namespace rcpack

@@ -61,51 +61,44 @@ inline double lognormal_b(double x, double t, double two_sigma2) {
 }
 }  // namespace
 
-double RodCdf::cdf(double L) const {
-    double F = 0.0;
+double RodCdf::cdf(double L) const { return eval(L, false).value; }
+double RodCdf::tail(double L) const { return eval(L, true).value; }
+double RodCdf::density(double L) const { return eval(L, false).density; }
+
+RodCdf::Eval RodCdf::eval(double L, bool upper_tail) const {
+    double v = 0.0, p = 0.0;
     for (const Term& c : terms_) {
-        double Fi;
         if (c.mono) {
             const double r = L / c.d;
-            Fi = r < 1.0 ? r * r : 1.0;
+            if (r < 1.0) {
+                v += c.weight * (upper_tail ? (1.0 - r) * (1.0 + r) : r * r);
+                p += c.weight * 2.0 * r / c.d;
+            } else if (!upper_tail) {
+                v += c.weight;
+            }
         } else {
             const double x = std::log(L / c.d);
             const double t = x / c.sigma;
-            Fi = normal_p(t - 2.0 * c.sigma) + lognormal_b(x, t, c.two_sigma2);
+            const double B = lognormal_b(x, t, c.two_sigma2);
+            const double z = t - 2.0 * c.sigma;
+            v += c.weight * (upper_tail ? std::max(0.0, normal_q(z) - B) : normal_p(z) + B);
+            p += c.weight * 2.0 * B / L;
         }
-        F += c.weight * Fi;
     }
-    return F;
+    return {v, p};
 }
 
-double RodCdf::tail(double L) const {
-    double Q = 0.0;
-    for (const Term& c : terms_) {
-        double Qi;
-        if (c.mono) {
-            const double r = L / c.d;
-            Qi = r < 1.0 ? (1.0 - r) * (1.0 + r) : 0.0;
-        } else {
-            const double x = std::log(L / c.d);
-            const double t = x / c.sigma;
-            Qi = std::max(0.0, normal_q(t - 2.0 * c.sigma) - lognormal_b(x, t, c.two_sigma2));
-        }
-        Q += c.weight * Qi;
-    }
-    return Q;
+bool RodCdf::all_mono() const {
+    for (const Term& c : terms_)
+        if (!c.mono) return false;
+    return true;
 }
 
-double RodCdf::density(double L) const {
-    double p = 0.0;
-    for (const Term& c : terms_) {
-        if (c.mono) {
-            if (L < c.d) p += c.weight * 2.0 * L / (c.d * c.d);
-        } else {
-            const double x = std::log(L / c.d);
-            p += c.weight * 2.0 * lognormal_b(x, x / c.sigma, c.two_sigma2) / L;
-        }
-    }
-    return p;
+std::vector<std::pair<double, double>> RodCdf::mono_parts() const {
+    std::vector<std::pair<double, double>> out;
+    for (const Term& c : terms_)
+        if (c.mono) out.emplace_back(c.d, c.weight);
+    return out;
 }
 
 // F_i(L) <= L^2 / mu2_i for every component (Eq. 25: D^2 <= L^2 below L), so

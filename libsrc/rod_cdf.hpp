@@ -4,6 +4,7 @@
 // nothing overflows whatever the caller's units (ALGORITHM.md section 1).
 #pragma once
 
+#include <utility>
 #include <vector>
 
 #include "distribution.hpp"
@@ -23,6 +24,16 @@ public:
     double cdf(double L) const;      // F(L)
     double tail(double L) const;     // Q(L) = 1 - F(L), without cancellation against 1
     double density(double L) const;  // dF/dL
+
+    // F (or Q) and dF/dL in one pass (they share the erfc evaluations).
+    struct Eval {
+        double value, density;
+    };
+    Eval eval(double L, bool upper_tail) const;
+
+    // Monodisperse parts: (diameter, surface weight) per mono component.
+    bool all_mono() const;
+    std::vector<std::pair<double, double>> mono_parts() const;
 
     // Bounds on the rods: F(lower_bound(p)) <= p and Q(upper_bound(q)) <= q.
     double lower_bound(double p) const;

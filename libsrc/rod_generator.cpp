@@ -1,61 +1,102 @@
 #include "rod_generator.hpp"
 
-#include <boost/math/tools/toms748_solve.hpp>
 #include <algorithm>
 #include <cmath>
 
-#include "normal.hpp"
+#include "quantile.hpp"
 
 namespace rcpack {
 
-RodGenerator::RodGenerator(const RodCdf& cdf, std::int64_t n) : cdf_(cdf), n_(n) {
-    const double qmin = 0.5 / static_cast<double>(n);
-    prev_ = cdf.upper_bound(qmin);
-    floor_ = cdf.lower_bound(qmin);
-}
-
-Status RodGenerator::next(double& L) {
-    const std::int64_t i = ++i_;  // 1-based rod index
-    const double two_n = 2.0 * static_cast<double>(n_);
-    // Both targets are exact integers over 2n, rounded once.
-    const bool upper = 2 * i - 1 <= n_;
-    const double target = upper ? static_cast<double>(2 * i - 1) / two_n
-                                : static_cast<double>(2 * (n_ - i) + 1) / two_n;
-    const Status s = quantile(cdf_, upper, target, prev_, floor_, L);
-    if (s == Status::ok) prev_ = L;
-    return s;
-}
-
-Status RodGenerator::quantile(const RodCdf& cdf, bool upper, double target, double hi, double floor,
-                              double& L) {
-    // g is increasing in L and vanishes at the quantile.
-    auto g = [&](double x) { return upper ? target - cdf.tail(x) : cdf.cdf(x) - target; };
-    double ghi = g(hi);
-    if (!(ghi > 0.0)) {  // the root is at hi to within rounding (ties)
-        L = hi;
-        return Status::ok;
+Status RodGenerator::create(const RodCdf& cdf, std::int64_t n, RodGenerator& out, bool use_table) noexcept {
+    RodGenerator g;
+    g.cdf_ = &cdf;
+    g.n_ = n;
+    g.n_upper_ = (n + 1) / 2;  // 2i - 1 <= n
+    const double s_min = 0.5 / static_cast<double>(n);
+    g.floor_ = cdf.lower_bound(s_min);
+    g.ceil_ = cdf.upper_bound(s_min);
+    g.prev_ = g.prev2_ = g.ceil_;
+    if (cdf.all_mono()) {
+        g.mode_ = Mode::mono;
+        if (const Status s = MonoQuantile::build(cdf, g.mono_); s != Status::ok) return s;
+    } else if (use_table && n >= kTableMinRods) {
+        g.mode_ = Mode::table;
+        for (int half = 0; half < 2; ++half)
+            if (const Status s = QuantileTable::build(cdf, half == 1, n, g.table_[half]); s != Status::ok)
+                return s;
     }
-    // Bracket downwards by halving; hi follows.
-    double lo = hi, glo = ghi;
-    while (glo > 0.0) {
-        if (lo == floor) return Status::internal_error;  // F(floor) < target: unreachable
-        hi = lo;
-        ghi = glo;
-        lo = std::max(0.5 * lo, floor);
-        glo = g(lo);
-    }
-    if (glo == 0.0) {
-        L = lo;
-        return Status::ok;
-    }
-    // Stop when the bracket is at most 2 ulps wide; return the end with the
-    // smaller residual.
-    auto narrow = [](double a, double b) { return std::fabs(b - a) <= 0x1p-52 * std::fmin(a, b); };
-    std::uintmax_t iters = 200;
-    const auto r = boost::math::tools::toms748_solve(g, lo, hi, glo, ghi, narrow, iters, detail::NoThrow());
-    if (iters >= 200) return Status::internal_error;
-    L = std::fabs(g(r.first)) <= std::fabs(g(r.second)) ? r.first : r.second;
+    out = std::move(g);
     return Status::ok;
+}
+
+Status RodGenerator::exact_rod(bool upper, double s, double& L) {
+    // Linear extrapolation of the last two rods (uniform steps in s), kept
+    // inside the bracket (floor_, prev_]: the new rod is at most the last.
+    const double guess = std::min(prev_, 2.0 * prev_ - prev2_);
+    return solve_quantile(*cdf_, upper, s, floor_, prev_, guess, L);
+}
+
+Status RodGenerator::next(double* out, std::int64_t count) noexcept {
+    const double two_n = 2.0 * static_cast<double>(n_);
+    double s_buf[kChunk];
+    std::int64_t k = 0;
+    while (k < count) {
+        const std::int64_t i = i_ + 1;  // next rod, 1-based
+        const bool upper = i <= n_upper_;
+        if (i == n_upper_ + 1) piece_ = table_[0].pieces().size();  // lower half walks down
+        // j: s_j = (2j + 1) / (2n), ascending in the upper half, descending in the lower.
+        const std::int64_t j = upper ? i - 1 : n_ - i;
+        // Rods of this half still to make, capped by the caller's count.
+        std::int64_t m = std::min(count - k, upper ? n_upper_ - i + 1 : n_ - i + 1);
+        const double s = static_cast<double>(2 * j + 1) / two_n;
+        if (mode_ == Mode::table) {
+            const auto& pieces = table_[upper].pieces();
+            if (upper) {
+                while (piece_ + 1 < pieces.size() && s > pieces[piece_].b) ++piece_;
+            } else {
+                while (piece_ > 0 && (piece_ == pieces.size() || s < pieces[piece_].a)) --piece_;
+            }
+            const QuantileTable::Piece& p = pieces[piece_];
+            // Rods of this piece: s_j <= b (upper) or s_j >= a (lower); a rod
+            // just past the end is still well served by the polynomial.
+            const double edge = (upper ? p.b : p.a) * two_n;
+            const std::int64_t j_end = upper ? static_cast<std::int64_t>(std::floor((edge - 1.0) / 2.0))
+                                             : static_cast<std::int64_t>(std::ceil((edge - 1.0) / 2.0));
+            m = std::min(m, std::max<std::int64_t>(1, upper ? j_end - j + 1 : j - j_end + 1));
+            if (p.coef >= 0) {
+                m = std::min<std::int64_t>(m, kChunk);
+                for (std::int64_t r = 0; r < m; ++r)
+                    s_buf[r] = static_cast<double>(2 * (upper ? j + r : j - r) + 1) / two_n;
+                table_[upper].eval_many(p, s_buf, out + k, static_cast<int>(m));
+                finish(out + k, m);
+                k += m;
+                continue;
+            }
+            m = 1;  // exact piece: one rod at a time
+        } else {
+            m = 1;
+        }
+        double L;
+        if (mode_ == Mode::mono) {
+            L = mono_.quantile(upper, static_cast<double>(2 * j + 1), two_n);
+        } else if (const Status st = exact_rod(upper, s, L); st != Status::ok) {
+            return st;
+        }
+        out[k] = L;
+        finish(out + k, 1);
+        ++k;
+    }
+    return Status::ok;
+}
+
+void RodGenerator::finish(double* rods, std::int64_t m) {
+    for (std::int64_t r = 0; r < m; ++r) {
+        const double L = std::min(rods[r], prev_);  // rods never increase (rounding at ties)
+        rods[r] = L;
+        prev2_ = prev_;
+        prev_ = L;
+    }
+    i_ += m;
 }
 
 }  // namespace rcpack

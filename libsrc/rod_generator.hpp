@@ -1,42 +1,57 @@
 // Rod generation by quantile inversion (Eq. 24): L_i = F^-1((2n-2i+1)/(2n)),
-// produced one at a time, longest first, so that a consumer (the packer)
-// needs no array of all rods. Targets in the upper half are solved in
-// upper-tail form Q(L) = (2i-1)/(2n) (ALGORITHM.md section 1).
+// produced in order, longest first, in batches, so that a consumer (the
+// packer) needs no array of all rods. Rod i has tail probability
+// s = (2j+1)/(2n): j = i-1 in the upper half (solved as Q(L) = s), j = n-i in
+// the lower half (F(L) = s) (ALGORITHM.md section 1).
+//
+// Three ways to a quantile, chosen per distribution:
+//   - monodisperse mixtures: closed form (MonoQuantile), no erfc;
+//   - otherwise, for n >= kTableMinRods: a piecewise Chebyshev table of each
+//     half (QuantileTable), exact solves only where the table is not worth it;
+//   - otherwise: an exact solve per rod (solve_quantile), started from the
+//     linear extrapolation of the two previous rods.
 #pragma once
 
 #include <cstdint>
 
+#include "mono_quantile.hpp"
+#include "quantile_table.hpp"
 #include "rod_cdf.hpp"
 #include "status.hpp"
 
 namespace rcpack {
 
+constexpr std::int64_t kMaxRods = std::int64_t(1) << 40;
+
 class RodGenerator {
 public:
-    // cdf must outlive the generator. 1 <= n <= kMaxRods.
-    RodGenerator(const RodCdf& cdf, std::int64_t n);
+    static constexpr std::int64_t kTableMinRods = 1024;
 
-    // Writes the next rod (in units of cdf.scale()) to L. Rods come out
-    // non-increasing. Status::internal_error if the bracketed solver fails.
-    Status next(double& L);
+    // cdf must outlive the generator; 1 <= n <= kMaxRods. use_table = false
+    // forces exact solves (for tests and cross-checks).
+    static Status create(const RodCdf& cdf, std::int64_t n, RodGenerator& out, bool use_table = true) noexcept;
+
+    // Writes the next count rods (in units of cdf.scale()), non-increasing.
+    Status next(double* out, std::int64_t count) noexcept;
 
     std::int64_t produced() const { return i_; }
 
-    // One quantile: the L in (0, hi] with Q(L) = target (upper) or F(L) =
-    // target (!upper), solved by halving down from hi to a bracket, then
-    // TOMS 748 until the bracket is one or two ulps wide. floor bounds the
-    // search below (F(floor) <= target).
-    static Status quantile(const RodCdf& cdf, bool upper, double target, double hi, double floor,
-                           double& L);
-
 private:
-    const RodCdf& cdf_;
-    std::int64_t n_;
-    std::int64_t i_ = 0;   // rods produced so far
-    double prev_;          // last rod (upper bracket for the next)
-    double floor_;         // L with F(L) <= 1/(2n): lower bracket limit
-};
+    enum class Mode { mono, table, exact };
+    Status exact_rod(bool upper, double s, double& L);
+    void finish(double* rods, std::int64_t m);  // clamp to non-increasing, advance
+    static constexpr std::int64_t kChunk = 256;
 
-constexpr std::int64_t kMaxRods = std::int64_t(1) << 40;
+    const RodCdf* cdf_ = nullptr;
+    std::int64_t n_ = 0;
+    std::int64_t n_upper_ = 0;  // rods i <= n_upper_ are in the upper half
+    std::int64_t i_ = 0;        // rods produced so far
+    Mode mode_ = Mode::exact;
+    MonoQuantile mono_;
+    QuantileTable table_[2];    // [0] lower, [1] upper
+    std::size_t piece_ = 0;     // cursor into the current half's pieces
+    double prev_ = 0.0, prev2_ = 0.0;  // last two rods
+    double floor_ = 0.0, ceil_ = 0.0;  // F(floor_) < 1/(2n), Q(ceil_) < 1/(2n)
+};
 
 }  // namespace rcpack

@@ -1,0 +1,22 @@
+// The exact quantile of the rod CDF: the L with Q(L) = s (upper half) or
+// F(L) = s (lower half), by safeguarded Newton (Numerical Recipes' rtsafe)
+// inside a bracket, with geometric bisection while the bracket spans more
+// than a factor 4. Converges for any bracket [lo, hi] that contains the root;
+// accurate to about one ulp of L beyond the conditioning of F.
+//
+// Why not boost::math::tools::newton_raphson_iterate: in Boost 1.74 its
+// bisection fallback is arithmetic (slow over brackets of many decades) and
+// it throws when rounding noise makes both bracket ends look alike.
+#pragma once
+
+#include "rod_cdf.hpp"
+#include "status.hpp"
+
+namespace rcpack {
+
+// lo < hi, lo > 0, with g(lo) <= 0 <= g(hi) for g = s - Q or F - s. guess is
+// clamped into the bracket. internal_error if 200 iterations do not converge.
+Status solve_quantile(const RodCdf& cdf, bool upper, double s, double lo, double hi, double guess,
+                      double& L);
+
+}  // namespace rcpack

@@ -1,0 +1,49 @@
+// A piecewise Chebyshev interpolant of one half of the quantile function
+// L(s), s in [s_min, 1/2] (upper: Q(L) = s; lower: F(L) = s), so that rods
+// cost a polynomial evaluation instead of a root solve.
+//
+// Pieces start as octaves of s (the quantile is singular only at s = 0, so on
+// [a, 2a] a degree-24 interpolant converges like 5.8^-k), split at the kinks
+// of monodisperse components, and are halved until the last three Chebyshev
+// coefficients fall below kTol of the first. A piece that holds few rods, or
+// that will not converge (a kink, a very narrow component), is marked exact:
+// its rods are solved one by one. Nodes are exact quantiles (solve_quantile).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "rod_cdf.hpp"
+#include "status.hpp"
+
+namespace rcpack {
+
+class QuantileTable {
+public:
+    static constexpr int kDegree = 24;
+    // Relative size of the last three coefficients: node values carry a few
+    // ulps of noise, which puts a floor near 1.5e-15 under them.
+    static constexpr double kTol = 5e-15;
+
+    // n rods in all (decides s_min = 1/(2n) and which pieces are worth a fit).
+    static Status build(const RodCdf& cdf, bool upper, std::int64_t n, QuantileTable& out) noexcept;
+
+    struct Piece {
+        double a, b;          // s range
+        double k1, k0;        // x = k1 s + k0 maps [a, b] to [-1, 1]
+        std::int32_t coef;    // offset into coefs_, or -1: solve rods exactly
+    };
+    const std::vector<Piece>& pieces() const { return pieces_; }  // ascending s
+
+    // Interpolated L(s) on piece p (coef >= 0).
+    double eval(const Piece& p, double s) const;
+    // out[r] = L(s[r]) for r < m, on piece p: independent Clenshaw chains,
+    // evaluated side by side so that the compiler can vectorise them.
+    void eval_many(const Piece& p, const double* s, double* out, int m) const;
+
+private:
+    std::vector<Piece> pieces_;
+    std::vector<double> coefs_;
+};
+
+}  // namespace rcpack
