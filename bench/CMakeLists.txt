@@ -1,2 +1,14 @@
+# The paper's method (Eq. 26 as printed, bisection, binary heap): a baseline
+# for side-by-side timing, clearly not part of the library.
+add_library(paper_method STATIC paper_method.cpp)
+target_link_libraries(paper_method PUBLIC Boost::headers)
+
 add_executable(table1 table1.cpp)
-target_link_libraries(table1 PRIVATE rcpack)
+target_link_libraries(table1 PRIVATE rcpack paper_method)
+
+# Micro-benchmarks of the rod generator and the packer (Google Benchmark).
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(micro micro.cpp)
+  target_link_libraries(micro PRIVATE rcpack benchmark::benchmark)
+endif()

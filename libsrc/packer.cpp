@@ -6,6 +6,10 @@
 #include <cstring>
 #include <functional>
 
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
+
 namespace rcpack {
 
 std::int64_t Packer::workspace_doubles(std::int64_t n) { return n + n / 4 + 16; }
@@ -13,21 +17,37 @@ std::int64_t Packer::workspace_doubles(std::int64_t n) { return n + n / 4 + 16; 
 Status Packer::init(double f, std::int64_t n, double* work) noexcept {
     f_ = f;
     cap_ = static_cast<std::size_t>(workspace_doubles(n));
-    if (work) {
-        a_ = work;
-    } else {
-        // Untouched pages are not resident: memory grows with use.
-        a_ = static_cast<double*>(std::malloc(cap_ * sizeof(double)));
-        if (!a_) return Status::out_of_memory;
-        owned_ = true;
-    }
     heap_ = 0;
     tail_ = head_ = cap_;
+    if (work) {
+        a_ = work;
+        return Status::ok;
+    }
+    // Untouched pages are not resident: memory grows with use. Large arrays
+    // are mapped directly and asked for transparent huge pages: a page fault
+    // per 4 KiB costs more than the packing itself in virtual machines.
+    bytes_ = cap_ * sizeof(double);
+#ifdef __linux__
+    if (bytes_ >= kHugeBytes) {
+        void* p = mmap(nullptr, bytes_, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+        if (p == MAP_FAILED) return Status::out_of_memory;
+        madvise(p, bytes_, MADV_HUGEPAGE);
+        a_ = static_cast<double*>(p);
+        owned_ = Owner::mapped;
+        return Status::ok;
+    }
+#endif
+    a_ = static_cast<double*>(std::malloc(bytes_));
+    if (!a_) return Status::out_of_memory;
+    owned_ = Owner::malloced;
     return Status::ok;
 }
 
 Packer::~Packer() {
-    if (owned_) std::free(a_);
+    if (owned_ == Owner::malloced) std::free(a_);
+#ifdef __linux__
+    if (owned_ == Owner::mapped) munmap(a_, bytes_);
+#endif
 }
 
 // Moves the FIFO's live entries [tail_, head_) to the top of the array.
@@ -38,7 +58,31 @@ void Packer::compact() {
     head_ = cap_;
 }
 
+namespace {
+// Pairwise sum: error grows like log2(n) ulps, not n.
+double pairwise_sum(const double* x, std::int64_t n) {
+    if (n <= 8) {
+        double s = 0.0;
+        for (std::int64_t i = 0; i < n; ++i) s += x[i];
+        return s;
+    }
+    const std::int64_t h = n / 2;
+    return pairwise_sum(x, h) + pairwise_sum(x + h, n - h);
+}
+}  // namespace
+
 void Packer::add(const double* rods, std::int64_t count) {
+    // Rod lengths are summed per block of 256 (pairwise), blocks with
+    // Neumaier compensation: accurate to a few ulps at any n.
+    constexpr std::int64_t kBlock = 256;
+    for (std::int64_t b = 0; b < count; b += kBlock) {
+        const std::int64_t m = count - b < kBlock ? count - b : kBlock;
+        place(rods + b, m);
+        rods_.add(pairwise_sum(buf_, m));
+    }
+}
+
+void Packer::place(const double* rods, std::int64_t count) {
     const double f = f_, f2 = 1.0 + 2.0 * f;
     std::int64_t k = 0;
     if (scale_ == 0.0 && count > 0) {
@@ -46,7 +90,7 @@ void Packer::add(const double* rods, std::int64_t count) {
         // Rescale by a power of two so that sums cannot overflow.
         scale_ = std::ldexp(1.0, -std::ilogb(rods[0]));
         const double L = rods[0] * scale_;
-        rods_.add(L);
+        buf_[0] = L;
         line_.add(L * (1.0 + f));
         a_[--tail_] = f * L;
         k = 1;
@@ -54,7 +98,7 @@ void Packer::add(const double* rods, std::int64_t count) {
     double* const a = a_;
     for (; k < count; ++k) {
         const double L = rods[k] * scale_;
-        rods_.add(L);
+        buf_[k] = L;
         // The largest gap: FIFO front (an entry of -g means two gaps g) or heap top.
         double g;
         const double front = head_ > tail_ ? std::fabs(a[head_ - 1]) : -1.0;

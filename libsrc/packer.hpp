@@ -45,13 +45,17 @@ public:
 
 private:
     void compact();
+    void place(const double* rods, std::int64_t count);  // count <= 256; scaled rods to buf_
+    double buf_[256];
 
     double f_ = 0.0;
     double scale_ = 0.0;  // power of two: rods are packed as L * scale_ (exact)
     NeumaierSum rods_;    // sum of scaled rod lengths
     NeumaierSum line_;    // scaled line length
     double* a_ = nullptr;  // the array: heap [0, heap_), FIFO [tail_, head_)
-    bool owned_ = false;
+    enum class Owner { caller, malloced, mapped } owned_ = Owner::caller;
+    static constexpr std::size_t kHugeBytes = std::size_t(8) << 20;
+    std::size_t bytes_ = 0;
     std::size_t cap_ = 0, heap_ = 0, tail_ = 0, head_ = 0;
 };
 

@@ -94,30 +94,21 @@ Status QuantileTable::build(const RodCdf& cdf, bool upper, std::int64_t n, Quant
     return Status::ok;
 }
 
-double QuantileTable::eval(const Piece& p, double s) const {
-    const double x = p.k1 * s + p.k0;
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+void QuantileTable::eval_many(const Piece& p, double a0, double step, double two_n, double* out,
+                              std::int64_t m) const {
     const double* c = coefs_.data() + p.coef;
-    // Clenshaw: sum_k c_k T_k(x). Plain multiply-adds: std::fma is a library
-    // call on CPUs built for without FMA, and results stay bit-identical
-    // across machines.
-    double b1 = 0.0, b2 = 0.0;
-    const double x2 = 2.0 * x;
-    for (int k = D; k >= 1; --k) {
-        const double b0 = x2 * b1 - b2 + c[k];
-        b2 = b1;
-        b1 = b0;
-    }
-    return x * b1 - b2 + c[0];
-}
-
-void QuantileTable::eval_many(const Piece& p, const double* s, double* out, int m) const {
-    const double* c = coefs_.data() + p.coef;
+    // x = k1 s + k0 with s = a / two_n: one multiply by k1 / two_n.
+    const double alpha = p.k1 / two_n, k0 = p.k0;
     constexpr int W = 8;
-    for (int r0 = 0; r0 < m; r0 += W) {
-        const int w = m - r0 < W ? m - r0 : W;
+    for (std::int64_t r0 = 0; r0 < m; r0 += W) {
+        const std::int64_t w = m - r0 < W ? m - r0 : W;
         double x[W], b1[W], b2[W];
         for (int r = 0; r < W; ++r) {
-            x[r] = p.k1 * s[r0 + (r < w ? r : 0)] + p.k0;
+            const double a = a0 + 2.0 * step * static_cast<double>(r0 + (r < w ? r : 0));
+            x[r] = alpha * a + k0;
             b1[r] = b2[r] = 0.0;
         }
         for (int k = D; k >= 1; --k) {
@@ -128,7 +119,7 @@ void QuantileTable::eval_many(const Piece& p, const double* s, double* out, int 
                 b1[r] = b0;
             }
         }
-        for (int r = 0; r < w; ++r) out[r0 + r] = x[r] * b1[r] - b2[r] + c[0];
+        for (std::int64_t r = 0; r < w; ++r) out[r0 + r] = x[r] * b1[r] - b2[r] + c[0];
     }
 }
 

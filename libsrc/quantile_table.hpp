@@ -35,11 +35,11 @@ public:
     };
     const std::vector<Piece>& pieces() const { return pieces_; }  // ascending s
 
-    // Interpolated L(s) on piece p (coef >= 0).
-    double eval(const Piece& p, double s) const;
-    // out[r] = L(s[r]) for r < m, on piece p: independent Clenshaw chains,
-    // evaluated side by side so that the compiler can vectorise them.
-    void eval_many(const Piece& p, const double* s, double* out, int m) const;
+    // out[r] = L(s_r), s_r = (a0 + 2 r step) / two_n for r < m, on piece p
+    // (a0 odd, step = +1 or -1): independent Clenshaw chains, evaluated side
+    // by side so that the compiler can vectorise them (AVX2 where the CPU
+    // has it; no FMA contraction, so results are the same on every CPU).
+    void eval_many(const Piece& p, double a0, double step, double two_n, double* out, std::int64_t m) const;
 
 private:
     std::vector<Piece> pieces_;

@@ -38,7 +38,6 @@ Status RodGenerator::exact_rod(bool upper, double s, double& L) {
 
 Status RodGenerator::next(double* out, std::int64_t count) noexcept {
     const double two_n = 2.0 * static_cast<double>(n_);
-    double s_buf[kChunk];
     std::int64_t k = 0;
     while (k < count) {
         const std::int64_t i = i_ + 1;  // next rod, 1-based
@@ -64,10 +63,7 @@ Status RodGenerator::next(double* out, std::int64_t count) noexcept {
                                              : static_cast<std::int64_t>(std::ceil((edge - 1.0) / 2.0));
             m = std::min(m, std::max<std::int64_t>(1, upper ? j_end - j + 1 : j - j_end + 1));
             if (p.coef >= 0) {
-                m = std::min<std::int64_t>(m, kChunk);
-                for (std::int64_t r = 0; r < m; ++r)
-                    s_buf[r] = static_cast<double>(2 * (upper ? j + r : j - r) + 1) / two_n;
-                table_[upper].eval_many(p, s_buf, out + k, static_cast<int>(m));
+                table_[upper].eval_many(p, static_cast<double>(2 * j + 1), upper ? 1.0 : -1.0, two_n, out + k, m);
                 finish(out + k, m);
                 k += m;
                 continue;

@@ -40,7 +40,6 @@ private:
     enum class Mode { mono, table, exact };
     Status exact_rod(bool upper, double s, double& L);
     void finish(double* rods, std::int64_t m);  // clamp to non-increasing, advance
-    static constexpr std::int64_t kChunk = 256;
 
     const RodCdf* cdf_ = nullptr;
     std::int64_t n_ = 0;

@@ -17,3 +17,8 @@ set_target_properties(test_c99 PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
 target_compile_options(test_c99 PRIVATE -Wall -Wextra -pedantic -Werror)
 target_link_libraries(test_c99 PRIVATE rcpack m)
 add_test(NAME c99_program COMMAND test_c99)
+
+# White-box tests of the fast paths (link the kernels directly).
+add_executable(rcpack_kernel_tests test_fast_paths.cpp)
+target_link_libraries(rcpack_kernel_tests PRIVATE rcpack_core GTest::gtest_main)
+gtest_discover_tests(rcpack_kernel_tests DISCOVERY_TIMEOUT 60)
