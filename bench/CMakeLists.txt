@@ -12,3 +12,6 @@ if(benchmark_FOUND)
   add_executable(micro micro.cpp)
   target_link_libraries(micro PRIVATE rcpack benchmark::benchmark)
 endif()
+
+add_executable(scaling scaling.cpp)
+target_link_libraries(scaling PRIVATE rcpack)

@@ -12,10 +12,14 @@
 
 namespace rcpack {
 
-std::int64_t Packer::workspace_doubles(std::int64_t n) { return n + n / 4 + 16; }
+// At most n/2 + 2 gaps are held (see place), in as many entries; n/8 more
+// keeps the FIFO's compactions rare.
+std::int64_t Packer::workspace_doubles(std::int64_t n) { return n / 2 + n / 8 + 18; }
 
 Status Packer::init(double f, std::int64_t n, double* work) noexcept {
     f_ = f;
+    n_ = n;
+    placed_ = live_ = 0;
     cap_ = static_cast<std::size_t>(workspace_doubles(n));
     heap_ = 0;
     tail_ = head_ = cap_;
@@ -93,6 +97,8 @@ void Packer::place(const double* rods, std::int64_t count) {
         buf_[0] = L;
         line_.add(L * (1.0 + f));
         a_[--tail_] = f * L;
+        live_ = 1;
+        placed_ = 1;
         k = 1;
     }
     double* const a = a_;
@@ -108,22 +114,35 @@ void Packer::place(const double* rods, std::int64_t count) {
             --heap_;
         } else {
             g = front;
-            double& e = a[head_ - 1];
-            if (std::signbit(e)) e = g; else --head_;
+            double& e = a[head_ - 1];  // a pair leaves one gap g; a single goes
+            head_ -= !std::signbit(e);
+            e = g;
         }
+        --live_;
+        // Side gaps f L are the smallest gaps there are. Once the gaps held
+        // outnumber the rods still to come, such a gap can never be the
+        // largest (or ties one that is held), so it is not stored: this
+        // keeps at most n/2 + 2 gaps and phi unchanged to the last bit.
+        const std::int64_t to_come = n_ - ++placed_;
         const double side = f * L;
         const double need = L * f2;
+        int sides;
         if (g >= need) {
-            if (tail_ == heap_) compact();
-            a[--tail_] = side;
             if (tail_ == heap_) compact();
             a[heap_++] = g - L - side;
             std::push_heap(a, a + heap_);
+            ++live_;
+            sides = 1;
         } else {
             line_.add(need - g);
-            if (tail_ == heap_) compact();
-            a[--tail_] = -side;  // two gaps f L
+            sides = 2;
         }
+        const std::int64_t room = to_come - live_;
+        if (room <= 0) continue;
+        if (sides > room) sides = 1;
+        if (tail_ == heap_) compact();
+        a[--tail_] = sides == 2 ? -side : side;  // -g: two gaps g
+        live_ += sides;
     }
 }
 

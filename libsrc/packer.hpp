@@ -3,7 +3,7 @@
 // f times the shorter neighbour. Knows rods and f, nothing of distributions;
 // stores gap sizes only (phi does not depend on positions).
 //
-// Gap structure (linear time in practice, one array of about 1.25 n doubles):
+// Gap structure (linear time in practice, one array of about 0.63 n doubles):
 //   - every rod L makes one or two "side" gaps f L; rods arrive in
 //     non-increasing order, so side gaps form a sorted FIFO. A pair of equal
 //     side gaps (a widening) is one entry, marked by its sign bit.
@@ -11,6 +11,7 @@
 //     max-heap (remainders are not monotone).
 //   - the largest gap is the larger of the FIFO front and the heap top, and
 //     never grows, so the whole structure is a monotone priority queue.
+//   - only gaps that can still be the largest are kept: at most n/2 + 2.
 // Heap at the bottom of the array growing up, FIFO at the top growing down;
 // when they meet, the FIFO's live part is moved back to the top.
 #pragma once
@@ -54,9 +55,10 @@ private:
     NeumaierSum line_;    // scaled line length
     double* a_ = nullptr;  // the array: heap [0, heap_), FIFO [tail_, head_)
     enum class Owner { caller, malloced, mapped } owned_ = Owner::caller;
-    static constexpr std::size_t kHugeBytes = std::size_t(8) << 20;
+    static constexpr std::size_t kHugeBytes = std::size_t(2) << 20;
     std::size_t bytes_ = 0;
     std::size_t cap_ = 0, heap_ = 0, tail_ = 0, head_ = 0;
+    std::int64_t n_ = 0, placed_ = 0, live_ = 0;  // rods in all, rods placed, gaps held
 };
 
 // Validates caller rods (bad_rod, unsorted_rods, zero_rods, invalid f) and

@@ -11,6 +11,7 @@ namespace rcpack {
 namespace {
 
 constexpr int D = QuantileTable::kDegree;
+constexpr double kRatio = QuantileTable::kPieceRatio;
 constexpr double kPi = 3.14159265358979323846;
 
 struct Builder {
@@ -76,7 +77,7 @@ Status QuantileTable::build(const RodCdf& cdf, bool upper, std::int64_t n, Quant
             for (int j = 0; j <= D; ++j) bld.cosines[k][j] = std::cos(kPi * k * j / D);
         // Breakpoints: octaves of s and the s of each monodisperse kink.
         std::vector<double> cuts;
-        for (double s = 0.5; s > s_min; s *= 0.5) cuts.push_back(s);
+        for (double s = 0.5; s > s_min; s *= kRatio) cuts.push_back(s);
         cuts.push_back(s_min);
         for (const auto& part : cdf.mono_parts()) {
             const double s = upper ? cdf.tail(part.first) : cdf.cdf(part.first);
@@ -105,16 +106,17 @@ void QuantileTable::eval_many(const Piece& p, double a0, double step, double two
     constexpr int W = 8;
     for (std::int64_t r0 = 0; r0 < m; r0 += W) {
         const std::int64_t w = m - r0 < W ? m - r0 : W;
-        double x[W], b1[W], b2[W];
+        double x[W], x2[W], b1[W], b2[W];
         for (int r = 0; r < W; ++r) {
             const double a = a0 + 2.0 * step * static_cast<double>(r0 + (r < w ? r : 0));
             x[r] = alpha * a + k0;
+            x2[r] = 2.0 * x[r];
             b1[r] = b2[r] = 0.0;
         }
         for (int k = D; k >= 1; --k) {
             const double ck = c[k];
             for (int r = 0; r < W; ++r) {
-                const double b0 = 2.0 * x[r] * b1[r] - b2[r] + ck;
+                const double b0 = x2[r] * b1[r] - b2[r] + ck;
                 b2[r] = b1[r];
                 b1[r] = b0;
             }

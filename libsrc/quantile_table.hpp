@@ -2,8 +2,9 @@
 // L(s), s in [s_min, 1/2] (upper: Q(L) = s; lower: F(L) = s), so that rods
 // cost a polynomial evaluation instead of a root solve.
 //
-// Pieces start as octaves of s (the quantile is singular only at s = 0, so on
-// [a, 2a] a degree-24 interpolant converges like 5.8^-k), split at the kinks
+// Pieces start as half octaves of s (the quantile is singular only at s = 0,
+// so on [a, a sqrt 2] an interpolant converges like 11.7^-k and degree 16
+// reaches the noise floor of its nodes), split at the kinks
 // of monodisperse components, and are halved until the last three Chebyshev
 // coefficients fall below kTol of the first. A piece that holds few rods, or
 // that will not converge (a kink, a very narrow component), is marked exact:
@@ -20,7 +21,8 @@ namespace rcpack {
 
 class QuantileTable {
 public:
-    static constexpr int kDegree = 24;
+    static constexpr int kDegree = 16;
+    static constexpr double kPieceRatio = 0.70710678118654752;  // initial pieces: half octaves
     // Relative size of the last three coefficients: node values carry a few
     // ulps of noise, which puts a floor near 1.5e-15 under them.
     static constexpr double kTol = 5e-15;
