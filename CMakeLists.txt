@@ -17,6 +17,7 @@ find_package(Boost 1.74 REQUIRED)  # header-only: Boost.Math
 add_library(rcpack_core STATIC
   libsrc/component.cpp
   libsrc/distribution.cpp
+  libsrc/lognormal_rod_cdf.cpp
   libsrc/rod_cdf.cpp
   libsrc/quantile.cpp
   libsrc/mono_quantile.cpp

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <new>
 
+#include "lognormal_rod_cdf.hpp"
 #include "normal.hpp"
 
 namespace rcpack {
@@ -49,18 +50,6 @@ Status RodCdf::build(const Distribution& d, RodCdf& out) noexcept {
     return Status::ok;
 }
 
-// Per lognormal component, with x = ln(L/D0), t = x/sigma (ALGORITHM.md 1):
-//   F = Phi(t - 2 sigma) + B,  Q = Phic(t - 2 sigma) - B,  dF/dL = 2 B / L,
-//   B = (L^2/mu2) Phic(t) = exp(2x - 2 sigma^2) Phic(t).
-// B is set to 0 when Phic(t) underflows: exp(2x) may then overflow, and B is
-// below 1e-300 for every distribution inside the supported range.
-namespace {
-inline double lognormal_b(double x, double t, double two_sigma2) {
-    const double pc = normal_q(t);
-    return pc > 0.0 ? std::exp(2.0 * x - two_sigma2) * pc : 0.0;
-}
-}  // namespace
-
 double RodCdf::cdf(double L) const { return eval(L, false).value; }
 double RodCdf::tail(double L) const { return eval(L, true).value; }
 double RodCdf::density(double L) const { return eval(L, false).density; }
@@ -68,21 +57,18 @@ double RodCdf::density(double L) const { return eval(L, false).density; }
 RodCdf::Eval RodCdf::eval(double L, bool upper_tail) const {
     double v = 0.0, p = 0.0;
     for (const Term& c : terms_) {
-        if (c.mono) {
-            const double r = L / c.d;
-            if (r < 1.0) {
-                v += c.weight * (upper_tail ? (1.0 - r) * (1.0 + r) : r * r);
+        if (c.mono) {  // Eq. 30: F = (L/D)^2 below D; Q = (D - L)(D + L)/D^2, D - L exact near D
+            if (L < c.d) {
+                const double r = L / c.d;
+                v += c.weight * (upper_tail ? ((c.d - L) / c.d) * ((c.d + L) / c.d) : r * r);
                 p += c.weight * 2.0 * r / c.d;
             } else if (!upper_tail) {
                 v += c.weight;
             }
         } else {
-            const double x = std::log(L / c.d);
-            const double t = x / c.sigma;
-            const double B = lognormal_b(x, t, c.two_sigma2);
-            const double z = t - 2.0 * c.sigma;
-            v += c.weight * (upper_tail ? std::max(0.0, normal_q(z) - B) : normal_p(z) + B);
-            p += c.weight * 2.0 * B / L;
+            const LognormalCdf e = lognormal_rod_cdf(L, c.d, c.sigma, c.two_sigma2, upper_tail);
+            v += c.weight * e.value;
+            p += c.weight * e.density;
         }
     }
     return {v, p};

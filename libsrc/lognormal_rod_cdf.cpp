@@ -1,0 +1,53 @@
+#include "lognormal_rod_cdf.hpp"
+
+#include <boost/math/quadrature/gauss.hpp>
+#include <cmath>
+
+#include "normal.hpp"
+
+namespace rcpack {
+
+namespace {
+
+constexpr double kInvSqrt2Pi = 0.39894228040143267794;
+
+// P(z < Z <= t) for z < t, z < 0 (all callers have z <= -sigma).
+double interval_probability(double z, double t) {
+    const double w = t - z;
+    if (w * (1.0 + std::fmax(std::fabs(z), std::fabs(t))) < 1.0) {
+        // Narrow: Phi(t) - Phi(z) would cancel. phi is entire and varies by
+        // less than a factor e over the interval: 10-point Gauss-Legendre is
+        // exact to rounding.
+        auto phi = [](double u) { return kInvSqrt2Pi * std::exp(-0.5 * u * u); };
+        return boost::math::quadrature::gauss<double, 10>::integrate(phi, z, t);
+    }
+    if (t <= 0.0) return normal_p(t) - normal_p(z);  // Phi(z) <= Phi(t)/e: no cancellation
+    return (0.5 - normal_p(z)) + (0.5 - normal_q(t));  // the interval holds 0
+}
+
+}  // namespace
+
+LognormalCdf lognormal_rod_cdf(double L, double d0, double sigma, double two_sigma2, bool upper) {
+    // ln(L/D0), accurate near D0 where L - D0 is exact.
+    const double diff = L - d0;
+    const double x = std::fabs(diff) <= 0.5 * d0 ? std::log1p(diff / d0) : std::log(L / d0);
+    const double t = x / sigma;
+    const double z = t - 2.0 * sigma;
+    const double e = 2.0 * x - two_sigma2;  // ln(L^2 / mu2)
+    const double pct = normal_q(t);
+    const double B = pct > 0.0 ? std::exp(e) * pct : 0.0;
+    const double density = 2.0 * B / L;
+    if (!upper) return {normal_p(z) + B, density};
+    if (e <= 0.0) return {interval_probability(z, t) + pct * -std::expm1(e), density};
+    const double a = normal_q(z);
+    if (B <= 0.875 * a) return {a - B, density};  // loses at most 3 bits
+    // Phic(z) and B within 1/8 of each other: 11 more bits from long double.
+    using boost::math::erfc;
+    const long double tl = t, zl = z;
+    const long double al = 0.5L * erfc(zl * 0.70710678118654752440L, detail::NoThrow());
+    const long double bl = std::exp(static_cast<long double>(e)) * 0.5L * erfc(tl * 0.70710678118654752440L, detail::NoThrow());
+    const long double q = al - bl;
+    return {q > 0.0L ? static_cast<double>(q) : 0.0, density};
+}
+
+}  // namespace rcpack

@@ -1,0 +1,27 @@
+// The rod CDF of one lognormal component (Eq. 25-26, ALGORITHM.md section 1),
+// evaluated without cancellation. With D0 the number median, x = ln(L/D0),
+// t = x / sigma, z = t - 2 sigma and B = (L^2/mu2) Phic(t) = e^(2x - 2 sigma^2) Phic(t):
+//
+//   F  = Phi(z) + B                                  (two non-negative terms)
+//   Q  = 1 - F:
+//     x <= sigma^2:  P(z < Z <= t) + Phic(t) (1 - e^(2x - 2 sigma^2))   (non-negative terms;
+//                    the interval probability by Gauss-Legendre when narrow)
+//     x >  sigma^2:  Phic(z) - B, in long double where B > 7/8 Phic(z)
+//                    (narrow components' far upper tails)
+//   dF/dL = 2 B / L
+//
+// B is set to 0 where Phic(t) underflows (there e^(2x) may overflow; B is
+// below 1e-300 for every distribution in the supported range).
+#pragma once
+
+namespace rcpack {
+
+struct LognormalCdf {
+    double value;    // F (lower) or Q (upper)
+    double density;  // dF/dL
+};
+
+// L > 0, d0 > 0, sigma > 0, two_sigma2 = 2 sigma^2.
+LognormalCdf lognormal_rod_cdf(double L, double d0, double sigma, double two_sigma2, bool upper);
+
+}  // namespace rcpack
