@@ -38,6 +38,21 @@ target_compile_options(rcpack PRIVATE -Wall -Wextra)
 set_target_properties(rcpack PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
+# ---- Issue 6: rod positions, symbol hygiene, CLI, install -------------------
+# Rod positions: an independent kernel and its extern "C" wrapper.
+target_sources(rcpack_core PRIVATE libsrc/packer_positions.cpp)
+target_sources(rcpack PRIVATE capi/rcpack_positions.cpp)
+# Export only the rcp_* functions of include/rcpack.h: hidden visibility by
+# default (capi/capi_util.hpp re-enables it for the header) and a version
+# script. -g: DWARF of the C layer, which abidiff needs to compare types.
+set_target_properties(rcpack_core rcpack PROPERTIES
+  C_VISIBILITY_PRESET hidden CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_compile_options(rcpack PRIVATE -g)
+target_link_options(rcpack PRIVATE
+  "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/capi/rcpack.map" "LINKER:--no-undefined")
+set_property(TARGET rcpack APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/capi/rcpack.map)
+# ---- end of issue 6 section --------------------------------------------------
+
 add_subdirectory(bench)
 
 include(CTest)

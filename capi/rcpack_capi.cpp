@@ -1,6 +1,6 @@
 // The extern "C" layer: argument checks, status codes, and a catch-all so
 // that no C++ exception crosses the ABI. All numerical work is in libsrc/.
-#include "rcpack.h"
+#include "capi_util.hpp"  // rcpack.h (exported), code(), guarded()
 
 #include <new>
 
@@ -18,7 +18,9 @@ namespace {
 
 using rcpack::Status;
 
-constexpr int code(Status s) { return static_cast<int>(s); }
+using rcpack_capi::code;
+using rcpack_capi::guarded;
+
 static_assert(code(Status::ok) == RCP_SUCCESS, "status map");
 static_assert(code(Status::null_pointer) == RCP_ENULL, "status map");
 static_assert(code(Status::invalid_value) == RCP_EINVAL, "status map");
@@ -33,18 +35,6 @@ static_assert(code(Status::internal_error) == RCP_EINTERNAL, "status map");
 static_assert(rcpack::kMaxRods == RCPACK_MAX_RODS, "max rods");
 static_assert(rcpack::kSigmaMax == RCPACK_SIGMA_MAX, "sigma max");
 static_assert(rcpack::kDiameterRatioMax == RCPACK_DIAMETER_RATIO_MAX, "ratio max");
-
-// Runs f, turning any escaping exception into a status.
-template <class F>
-int guarded(F&& f) noexcept {
-    try {
-        return code(f());
-    } catch (const std::bad_alloc&) {
-        return RCP_ENOMEM;
-    } catch (...) {
-        return RCP_EINTERNAL;
-    }
-}
 
 }  // namespace
 

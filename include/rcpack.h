@@ -98,6 +98,20 @@ const char *rcp_strerror(int status);
  * compile the caller). Any pointer may be NULL. Always RCP_SUCCESS. */
 int rcp_version(int *major, int *minor, int *patch);
 
+/* ---- Rod positions ---------------------------------------------------- */
+
+/* Pack like rcp_pack (same rods, f, validation and statuses, and the same phi
+ * up to rounding) and report where each rod sits on the final periodic line
+ * of length *line_length: rods[i] occupies [left_ends[i], left_ends[i] +
+ * rods[i]], with rods[0] at 0 and every left end in [0, *line_length]. Where
+ * the largest gap is not unique, the rod goes into the left-most one
+ * (ALGORITHM.md section 2). left_ends must hold n doubles and may be rods
+ * itself. O(n log n) time, about 40 bytes per rod of scratch memory.
+ * RCP_ERANGE if the line length is not a finite double in the rods' units
+ * (rcp_pack, which returns a ratio only, may still succeed). */
+int rcp_pack_positions(int64_t n, const double *rods, double f, double *left_ends,
+                       double *line_length, double *phi);
+
 #ifdef __cplusplus
 }
 #endif

@@ -62,19 +62,6 @@ void Packer::compact() {
     head_ = cap_;
 }
 
-namespace {
-// Pairwise sum: error grows like log2(n) ulps, not n.
-double pairwise_sum(const double* x, std::int64_t n) {
-    if (n <= 8) {
-        double s = 0.0;
-        for (std::int64_t i = 0; i < n; ++i) s += x[i];
-        return s;
-    }
-    const std::int64_t h = n / 2;
-    return pairwise_sum(x, h) + pairwise_sum(x + h, n - h);
-}
-}  // namespace
-
 void Packer::add(const double* rods, std::int64_t count) {
     // Rod lengths are summed per block of 256 (pairwise), blocks with
     // Neumaier compensation: accurate to a few ulps at any n.
@@ -82,7 +69,7 @@ void Packer::add(const double* rods, std::int64_t count) {
     for (std::int64_t b = 0; b < count; b += kBlock) {
         const std::int64_t m = count - b < kBlock ? count - b : kBlock;
         place(rods + b, m);
-        rods_.add(pairwise_sum(buf_, m));
+        rods_.add_block(buf_, m);
     }
 }
 

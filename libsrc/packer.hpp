@@ -51,7 +51,7 @@ private:
 
     double f_ = 0.0;
     double scale_ = 0.0;  // power of two: rods are packed as L * scale_ (exact)
-    NeumaierSum rods_;    // sum of scaled rod lengths
+    BlockSum rods_;       // sum of scaled rod lengths
     NeumaierSum line_;    // scaled line length
     double* a_ = nullptr;  // the array: heap [0, heap_), FIFO [tail_, head_)
     enum class Owner { caller, malloced, mapped } owned_ = Owner::caller;

@@ -22,3 +22,9 @@ add_test(NAME c99_program COMMAND test_c99)
 add_executable(rcpack_kernel_tests test_fast_paths.cpp)
 target_link_libraries(rcpack_kernel_tests PRIVATE rcpack_core GTest::gtest_main)
 gtest_discover_tests(rcpack_kernel_tests DISCOVERY_TIMEOUT 60)
+
+# Numerics at the extremes (issue 3).
+add_executable(rcpack_numerics_tests test_numerics.cpp)
+target_include_directories(rcpack_numerics_tests PRIVATE ${PROJECT_SOURCE_DIR}/libsrc)
+target_link_libraries(rcpack_numerics_tests PRIVATE rcpack GTest::gtest_main)
+gtest_discover_tests(rcpack_numerics_tests DISCOVERY_TIMEOUT 60)

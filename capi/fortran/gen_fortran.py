@@ -1,0 +1,733 @@
+#!/usr/bin/env python3
+"""Generate the Fortran module `rcpack` (capi/fortran/rcpack.f90) from the C
+header include/rcpack.h, so that the two cannot drift.
+
+    python3 capi/fortran/gen_fortran.py                 # rewrite rcpack.f90
+    python3 capi/fortran/gen_fortran.py --check         # exit 1 if it differs
+    python3 capi/fortran/gen_fortran.py --header H --output F90 [--check]
+
+Python 3 standard library only. What it understands is the header's style:
+
+  * `#define NAME value` with an integer, floating or simple integer
+    expression value (casts to int/int64_t/double, << >> + - * / | & ~ and
+    parentheses, earlier macros): a Fortran `parameter` of kind c_int,
+    c_int64_t (a cast to int64_t or a value beyond 32 bits) or c_double;
+  * `enum { NAME = value, ... };`: c_int parameters;
+  * `typedef struct X X;`: an opaque handle, passed as type(c_ptr);
+  * function declarations returning int, int64_t, double, void or
+    const char * (or a handle pointer), with parameters of type double,
+    int64_t, int (by value), pointers to those, const double * (and other
+    const T *), const char *, void *, X * / const X * and X ** for a handle X.
+
+Interfaces (bind(C), the C names):
+  * scalars by value; X * and void * as type(c_ptr), value; X ** as
+    type(c_ptr), intent(out);
+  * const T * is an input array, assumed size: `rods(*)`, intent(in);
+  * a non-const T * is an output ARRAY if its name is in ARRAY_PARAMS below
+    or the function's comment says "<name> must hold" (as the header does for
+    rcp_rods's rods and rcp_pack_positions's left_ends); otherwise it is ONE
+    output value. Both intent(inout): the library leaves outputs unchanged on
+    an error status;
+  * const char * results are type(c_ptr); for each such function a helper
+    `<name>_f` with the same arguments returns a Fortran string.
+Anything else stops the generator with an error naming the declaration, so a
+header change it cannot translate fails the drift test instead of producing
+a wrong interface.
+"""
+
+import argparse
+import difflib
+import os
+import re
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
+DEFAULT_HEADER = os.path.join(ROOT, "include", "rcpack.h")
+DEFAULT_OUTPUT = os.path.join(HERE, "rcpack.f90")
+
+# Non-const pointer parameters known to be arrays (in addition to the
+# "<name> must hold" rule) or known to be single values.
+ARRAY_PARAMS = set()
+SCALAR_PARAMS = set()
+
+SCALAR_TYPES = {"int": "c_int", "int64_t": "c_int64_t", "double": "c_double"}
+FORTRAN_TYPE = {"c_int": "integer(c_int)", "c_int64_t": "integer(c_int64_t)",
+                "c_double": "real(c_double)"}
+
+
+class HeaderError(Exception):
+    pass
+
+
+# --------------------------------------------------------------------------
+# Parsing the header
+
+
+class CType:
+    """A C type as written: base name, const-ness of the base, pointer depth."""
+
+    def __init__(self, text):
+        self.text = " ".join(text.replace("*", " * ").split())
+        words = self.text.split()
+        self.pointers = words.count("*")
+        if self.pointers and words[-1] != "*" and "*" in words:
+            # "const double * const" and similar are not in the header's style
+            raise HeaderError("unsupported type '%s'" % self.text)
+        base = [w for w in words if w not in ("*", "const")]
+        self.const = "const" in words[: words.index("*")] if self.pointers else "const" in words
+        if len(base) != 1:
+            raise HeaderError("unsupported type '%s'" % self.text)
+        self.base = base[0]
+
+    def __repr__(self):
+        return self.text
+
+
+class Param:
+    def __init__(self, ctype, name):
+        self.ctype = ctype
+        self.name = name
+
+
+class Function:
+    def __init__(self, ret, name, params, doc):
+        self.ret = ret
+        self.name = name
+        self.params = params
+        self.doc = doc
+
+
+class Constant:
+    def __init__(self, name, kind, value, doc=""):
+        self.name = name
+        self.kind = kind  # c_int, c_int64_t or c_double
+        self.value = value
+        self.doc = doc
+        self.note = ""  # an enum entry's trailing comment
+
+
+class Header:
+    def __init__(self):
+        self.constants = []   # in order: #defines and enum entries
+        self.handles = []     # opaque struct typedef names
+        self.functions = []
+
+
+_TOKEN = re.compile(r"\s*(?:(\d+\.\d*(?:[eE][-+]?\d+)?|\.\d+(?:[eE][-+]?\d+)?|\d+[eE][-+]?\d+)"
+                    r"|(0[xX][0-9a-fA-F]+|\d+)[uUlL]*|([A-Za-z_]\w*)|(<<|>>|[-+*/|&~()]))")
+
+
+def eval_expr(text, known):
+    """Evaluates a C constant expression; returns (value, kind)."""
+    tokens = []
+    pos = 0
+    text = text.strip()
+    while pos < len(text):
+        m = _TOKEN.match(text, pos)
+        if not m or m.end() == pos:
+            raise HeaderError("cannot evaluate '%s'" % text)
+        pos = m.end()
+        if m.group(1):
+            tokens.append(("num", float(m.group(1)), "c_double"))
+        elif m.group(2):
+            lit = m.group(2)
+            base = 16 if lit[:2].lower() == "0x" else 8 if len(lit) > 1 and lit[0] == "0" else 10
+            tokens.append(("num", int(lit, base), "c_int"))
+        elif m.group(3):
+            tokens.append(("id", m.group(3)))
+        else:
+            tokens.append(("op", m.group(4)))
+        if pos < len(text) and text[pos:].strip() == "":
+            break
+    state = {"i": 0, "int64": False}
+
+    def peek():
+        return tokens[state["i"]] if state["i"] < len(tokens) else ("end",)
+
+    def take():
+        t = peek()
+        state["i"] += 1
+        return t
+
+    def primary():
+        t = take()
+        if t[0] == "num":
+            return t[1], t[2]
+        if t[0] == "id":
+            if t[1] not in known:
+                raise HeaderError("unknown name '%s' in '%s'" % (t[1], text))
+            c = known[t[1]]
+            return c.value, c.kind
+        if t == ("op", "("):
+            nxt = peek()
+            if nxt[0] == "id" and nxt[1] in ("int64_t", "int", "double") and \
+                    state["i"] + 1 < len(tokens) and tokens[state["i"] + 1] == ("op", ")"):
+                cast = take()[1]
+                take()
+                v, _ = unary()
+                if cast == "double":
+                    return float(v), "c_double"
+                if cast == "int64_t":
+                    state["int64"] = True
+                    return int(v), "c_int64_t"
+                return int(v), "c_int"
+            v = expr()
+            if take() != ("op", ")"):
+                raise HeaderError("unbalanced parentheses in '%s'" % text)
+            return v
+        if t == ("op", "-"):
+            v, k = unary()
+            return -v, k
+        raise HeaderError("cannot evaluate '%s'" % text)
+
+    def unary():
+        t = peek()
+        if t == ("op", "-"):
+            take()
+            v, k = unary()
+            return -v, k
+        if t == ("op", "+"):
+            take()
+            return unary()
+        if t == ("op", "~"):
+            take()
+            v, k = unary()
+            return ~int(v), k
+        return primary()
+
+    def join(a, b):
+        if "c_double" in (a, b):
+            return "c_double"
+        if "c_int64_t" in (a, b):
+            return "c_int64_t"
+        return "c_int"
+
+    def binary(level):
+        ops = [("|",), ("&",), ("<<", ">>"), ("+", "-"), ("*", "/")]
+        if level == len(ops):
+            return unary()
+        v, k = binary(level + 1)
+        while peek()[0] == "op" and peek()[1] in ops[level]:
+            op = take()[1]
+            w, k2 = binary(level + 1)
+            kind = join(k, k2)
+            if op in ("|", "&", "<<", ">>") and kind == "c_double":
+                raise HeaderError("bit operation on a floating value in '%s'" % text)
+            if op == "|":
+                v = v | w
+            elif op == "&":
+                v = v & w
+            elif op == "<<":
+                v = v << w
+            elif op == ">>":
+                v = v >> w
+            elif op == "+":
+                v = v + w
+            elif op == "-":
+                v = v - w
+            elif op == "*":
+                v = v * w
+            elif kind == "c_double":
+                v = v / w
+            else:
+                v = int(v / w)
+            k = kind
+        return v, k
+
+    def expr():
+        return binary(0)
+
+    value, kind = expr()
+    if peek()[0] != "end":
+        raise HeaderError("cannot evaluate '%s'" % text)
+    if kind == "c_int" and not -2**31 <= value < 2**31:
+        kind = "c_int64_t"
+    return value, kind
+
+
+def _clean_comment(body):
+    lines = []
+    for line in body.split("\n"):
+        line = line.strip()
+        if line.startswith("*"):
+            line = line[1:]
+            if line.startswith(" "):
+                line = line[1:]
+        lines.append(line.rstrip())
+    while lines and not lines[0]:
+        lines.pop(0)
+    while lines and not lines[-1]:
+        lines.pop()
+    return "\n".join(lines)
+
+
+def _strip_comments(text):
+    return re.sub(r"/\*.*?\*/|//[^\n]*", " ", text, flags=re.S)
+
+
+def parse_header(text):
+    """Parses rcpack.h (C view: __cplusplus undefined) into a Header."""
+    h = Header()
+    known = {}
+    pos = 0
+    doc = ""
+    active = []  # stack of booleans for #if blocks
+    n = len(text)
+
+    def is_active():
+        return all(active)
+
+    def add_constant(c):
+        if c.name in known:
+            raise HeaderError("'%s' defined twice" % c.name)
+        known[c.name] = c
+        h.constants.append(c)
+
+    while pos < n:
+        m = re.compile(r"\s+").match(text, pos)
+        if m:
+            pos = m.end()
+            if pos >= n:
+                break
+        if not is_active() and not text.startswith("#", pos):
+            end = text.find("\n", pos)  # inside #ifdef __cplusplus: skip lines
+            pos = n if end < 0 else end
+            continue
+        if text.startswith("/*", pos):
+            end = text.find("*/", pos + 2)
+            if end < 0:
+                raise HeaderError("unterminated comment")
+            if is_active():
+                doc = _clean_comment(text[pos + 2:end])
+            pos = end + 2
+            continue
+        if text.startswith("//", pos):
+            end = text.find("\n", pos)
+            end = n if end < 0 else end
+            if is_active():
+                doc = text[pos + 2:end].strip()
+            pos = end
+            continue
+        if text.startswith("#", pos):
+            end = pos
+            while True:
+                nl = text.find("\n", end)
+                nl = n if nl < 0 else nl
+                if text[end:nl].rstrip().endswith("\\") and nl < n:
+                    end = nl + 1
+                    continue
+                break
+            line = _strip_comments(text[pos + 1:nl].replace("\\\n", " ")).strip()
+            pos = nl
+            words = line.split(None, 1)
+            directive = words[0] if words else ""
+            rest = words[1].strip() if len(words) > 1 else ""
+            if directive == "ifdef":
+                active.append(rest != "__cplusplus")
+            elif directive == "ifndef":
+                active.append(True)  # include guard, or "#ifndef __cplusplus"
+            elif directive == "if":
+                if "__cplusplus" in rest:
+                    raise HeaderError("'#if %s' is not supported (use #ifdef __cplusplus)" % rest)
+                active.append(True)
+            elif directive == "else":
+                if not active:
+                    raise HeaderError("#else without #if")
+                active[-1] = not active[-1]
+            elif directive == "endif":
+                if not active:
+                    raise HeaderError("#endif without #if")
+                active.pop()
+            elif directive == "define" and is_active():
+                dm = re.match(r"([A-Za-z_]\w*)(\()?\s*(.*)$", rest)
+                if not dm:
+                    raise HeaderError("cannot read '#%s'" % line)
+                name, fn_like, value = dm.group(1), dm.group(2), dm.group(3).strip()
+                if fn_like:
+                    raise HeaderError("function-like macro '%s' is not supported" % name)
+                if value:  # a macro without a value is an include guard
+                    v, kind = eval_expr(value, known)
+                    add_constant(Constant(name, kind, v, doc))
+            elif directive in ("include", "pragma", "undef", "error", "warning", "elif", ""):
+                if directive == "elif":
+                    raise HeaderError("#elif is not supported")
+            else:
+                raise HeaderError("unsupported directive '#%s'" % directive)
+            doc = ""
+            continue
+        # A declaration, up to ';' at brace depth 0, comments removed.
+        depth = 0
+        start = pos
+        chunk = []
+        while pos < n:
+            if text.startswith("/*", pos):
+                end = text.find("*/", pos + 2)
+                chunk.append(" ")
+                pos = end + 2
+                continue
+            if text.startswith("//", pos):
+                end = text.find("\n", pos)
+                pos = n if end < 0 else end
+                continue
+            c = text[pos]
+            if c == "{":
+                depth += 1
+            elif c == "}":
+                depth -= 1
+                if depth < 0:
+                    break
+            elif c == ";" and depth == 0:
+                pos += 1
+                break
+            chunk.append(c)
+            pos += 1
+        else:
+            if "".join(chunk).strip():
+                raise HeaderError("declaration without ';': %s" % text[start:start + 60])
+        if depth < 0:  # the closing brace of extern "C" (inactive in C anyway)
+            pos += 1
+            continue
+        decl = " ".join("".join(chunk).split())
+        this_doc, doc = doc, ""
+        if not is_active() or not decl:
+            continue
+        parse_declaration(decl, this_doc, h, known, add_constant, text[start:pos])
+    if active:
+        raise HeaderError("unterminated #if")
+    return h
+
+
+def enum_comments(raw):
+    """Comments written after each entry of an enum body: {name: text}."""
+    body = raw[raw.find("{") + 1:raw.rfind("}")]
+    found = {}
+    last = None
+    for m in re.finditer(r"/\*(.*?)\*/|//([^\n]*)|([A-Za-z_]\w*)\s*(?:=[^,/]*)?,?", body, re.S):
+        if m.group(3):
+            last = m.group(3)
+        elif last is not None:
+            text = " ".join(_clean_comment(m.group(1) if m.group(1) is not None else m.group(2)).split())
+            found[last] = (found[last] + " " + text) if last in found else text
+    return found
+
+
+def parse_declaration(decl, doc, h, known, add_constant, raw=""):
+    em = re.match(r"^(?:typedef\s+)?enum\s*(\w+)?\s*\{(.*)\}\s*(\w+)?$", decl)
+    if em:
+        value = -1
+        notes = enum_comments(raw)
+        first = True
+        for entry in em.group(2).split(","):
+            entry = entry.strip()
+            if not entry:
+                continue
+            e = re.match(r"^([A-Za-z_]\w*)\s*(?:=\s*(.+))?$", entry)
+            if not e:
+                raise HeaderError("cannot read enum entry '%s'" % entry)
+            if e.group(2) is not None:
+                value, kind = eval_expr(e.group(2), known)
+                if kind != "c_int":
+                    raise HeaderError("enum entry '%s' is not an int" % entry)
+            else:
+                value += 1
+            add_constant(Constant(e.group(1), "c_int", value, doc if first else ""))
+            known[e.group(1)].note = notes.get(e.group(1), "")
+            first = False
+        return
+    tm = re.match(r"^typedef\s+struct\s+(\w+)\s+(\w+)$", decl)
+    if tm:
+        if tm.group(1) != tm.group(2):
+            raise HeaderError("typedef '%s': struct and type names differ" % decl)
+        h.handles.append(tm.group(2))
+        return
+    if decl.startswith("typedef"):
+        raise HeaderError("unsupported typedef '%s'" % decl)
+    fm = re.match(r"^(.*?[\s*])([A-Za-z_]\w*)\s*\((.*)\)$", decl)
+    if not fm:
+        raise HeaderError("cannot read declaration '%s'" % decl)
+    ret = CType(fm.group(1))
+    name = fm.group(2)
+    params = []
+    plist = fm.group(3).strip()
+    if plist and plist != "void":
+        for p in plist.split(","):
+            pm = re.match(r"^(.*?[\s*])([A-Za-z_]\w*)$", p.strip())
+            if not pm:
+                raise HeaderError("%s: parameter '%s' needs a type and a name" % (name, p.strip()))
+            params.append(Param(CType(pm.group(1)), pm.group(2)))
+    h.functions.append(Function(ret, name, params, doc))
+
+
+# --------------------------------------------------------------------------
+# Writing Fortran
+
+
+def is_array_out(fn, p):
+    if p.name in SCALAR_PARAMS:
+        return False
+    if p.name in ARRAY_PARAMS:
+        return True
+    return re.search(r"\b%s\s+must\s+hold\b" % re.escape(p.name), fn.doc) is not None
+
+
+def fortran_param(fn, p, handles):
+    """(declaration, kinds used) of one dummy argument."""
+    t = p.ctype
+    name = p.name
+    if t.pointers == 0:
+        if t.base in SCALAR_TYPES:
+            k = SCALAR_TYPES[t.base]
+            return "%s, value :: %s" % (FORTRAN_TYPE[k], name), {k}
+        raise HeaderError("%s: parameter '%s' of type '%s' is not supported" % (fn.name, name, t))
+    if t.pointers == 1:
+        if t.base in handles or t.base == "void":
+            return "type(c_ptr), value :: %s" % name, {"c_ptr"}
+        if t.base == "char" and t.const:
+            return "character(kind=c_char), intent(in) :: %s(*)" % name, {"c_char"}
+        if t.base in SCALAR_TYPES:
+            k = SCALAR_TYPES[t.base]
+            if t.const:
+                return "%s, intent(in) :: %s(*)" % (FORTRAN_TYPE[k], name), {k}
+            if is_array_out(fn, p):
+                return "%s, intent(inout) :: %s(*)" % (FORTRAN_TYPE[k], name), {k}
+            return "%s, intent(inout) :: %s" % (FORTRAN_TYPE[k], name), {k}
+    if t.pointers == 2 and t.base in handles and not t.const:
+        return "type(c_ptr), intent(out) :: %s" % name, {"c_ptr"}
+    raise HeaderError("%s: parameter '%s' of type '%s' is not supported" % (fn.name, name, t))
+
+
+def fortran_result(fn, handles):
+    """(declaration of the result or None for a subroutine, kinds used)."""
+    t = fn.ret
+    if t.pointers == 0:
+        if t.base == "void":
+            return None, set()
+        if t.base in SCALAR_TYPES:
+            k = SCALAR_TYPES[t.base]
+            return FORTRAN_TYPE[k], {k}
+    if t.pointers == 1 and ((t.base == "char" and t.const) or t.base in handles or t.base == "void"):
+        return "type(c_ptr)", {"c_ptr"}
+    raise HeaderError("%s: return type '%s' is not supported" % (fn.name, t))
+
+
+def wrap(line, indent):
+    """Free-form lines stay below 100 columns: break after ', ' with '&'."""
+    limit = 100
+    out = []
+    while len(line) > limit:
+        cut = line.rfind(", ", 0, limit - 2)
+        if cut <= len(indent):
+            break
+        out.append(line[:cut + 1] + " &")
+        line = indent + "    " + line[cut + 2:]
+    out.append(line)
+    return out
+
+
+def wrap_comment(line, limit=100):
+    """A declaration with a trailing '! note' longer than limit: the note's
+    overflow continues on comment lines aligned with it."""
+    if len(line) <= limit or " ! " not in line:
+        return [line]
+    code, note = line.split(" ! ", 1)
+    col = len(code) + 3
+    words = note.split()
+    out, cur = [], code + " !"
+    for word in words:
+        if len(cur) + 1 + len(word) > limit and len(cur) > col:
+            out.append(cur)
+            cur = " " * (col - 2) + "!"
+        cur += " " + word
+    out.append(cur)
+    return out
+
+
+def comment_lines(text, indent):
+    return [(indent + "! " + line).rstrip() for line in text.split("\n")] if text else []
+
+
+def fortran_literal(c):
+    if c.kind == "c_double":
+        v = float(c.value)
+        r = repr(v)
+        if "e" not in r and abs(v) >= 1e7:  # 1e12, not 1000000000000.0
+            r = next(t for t in ("%.*e" % (p, v) for p in range(17)) if float(t) == v)
+            m, e = r.split("e")
+            r = m + "e" + str(int(e))
+        if "e" not in r and "." not in r:
+            r += ".0"
+        return r + "_c_double"
+    if c.kind == "c_int64_t":
+        return "%d_c_int64_t" % c.value
+    return "%d" % c.value
+
+
+def check_names(h):
+    """Fortran names: case-insensitive, <= 63 characters, start with a letter."""
+    seen = {}
+    names = [c.name for c in h.constants] + [f.name for f in h.functions] + \
+        [f.name + "_f" for f in h.functions if f.ret.base == "char"] + ["c_strlen"]
+    for name in names:
+        if len(name) > 63 or not re.match(r"^[A-Za-z]\w*$", name):
+            raise HeaderError("'%s' is not a valid Fortran name" % name)
+        if name.lower() in seen:
+            raise HeaderError("'%s' and '%s' are the same Fortran name" % (seen[name.lower()], name))
+        seen[name.lower()] = name
+    for f in h.functions:
+        low = [p.name.lower() for p in f.params]
+        if len(set(low)) != len(low):
+            raise HeaderError("%s: parameter names differ only in case" % f.name)
+
+
+def result_name(fn):
+    names = {p.name.lower() for p in fn.params}
+    r = "res"
+    while r in names:
+        r += "_"
+    return r
+
+
+def interface_body(fn, handles, bind, indent):
+    """Lines of one interface body (bind=True) or the head of a helper."""
+    res, kinds = fortran_result(fn, handles)
+    decls = []
+    for p in fn.params:
+        d, k = fortran_param(fn, p, handles)
+        decls.append(d)
+        kinds |= k
+    args = ", ".join(p.name for p in fn.params)
+    lines = []
+    if bind:
+        kw = "function" if res else "subroutine"
+        head = "%s%s %s(%s) bind(C, name=\"%s\")" % (indent, kw, fn.name, args, fn.name)
+        if res:
+            head += " result(%s)" % result_name(fn)
+        lines += wrap(head, indent)
+        lines.append(indent + "  import :: " + ", ".join(sorted(kinds)))
+        lines.append(indent + "  implicit none")
+        lines += [indent + "  " + d for d in decls]
+        if res:
+            lines.append(indent + "  %s :: %s" % (res, result_name(fn)))
+        lines.append(indent + "end %s %s" % (kw, fn.name))
+    return lines, decls
+
+
+def generate(h, header_name, module="rcpack"):
+    check_names(h)
+    out = []
+    w = out.append
+    w("! %s.f90 - Fortran 2008 interfaces to lib%s (module %s)." % (module, module, module))
+    w("!")
+    w("! GENERATED from %s by capi/fortran/gen_fortran.py: do not edit." % header_name)
+    w("! Regenerate with `python3 capi/fortran/gen_fortran.py`; the CTest test")
+    w("! fortran_module_up_to_date fails when this file and the header differ.")
+    w("!")
+    w("! Every C function of the header, under the same name (bind(C)). Handles")
+    w("! are type(c_ptr); int64_t arguments are integer(c_int64_t), so pass e.g.")
+    w("! 16000_c_int64_t; const double * arguments are arrays rods(*); output")
+    w("! arguments keep their value when a call returns an error status.")
+    w("! Each function returning const char * has a helper <name>_f returning")
+    w("! a Fortran string, e.g. rcp_strerror_f(status).")
+    w("!")
+    w("! Compile: gfortran -c %s.f90; link your program with -l%s." % (module, module))
+    w("module %s" % module)
+    w("  use, intrinsic :: iso_c_binding, only: c_int, c_int64_t, c_double, c_ptr, c_char, &")
+    w("      c_size_t, c_associated, c_f_pointer")
+    w("  implicit none")
+    w("  private :: c_strlen")
+    w("")
+    w("  ! ---- Constants (#define and enum of the header)")
+    for c in h.constants:
+        out.extend(comment_lines(c.doc, "  "))
+        decl = "  %s, parameter :: %s = %s" % (FORTRAN_TYPE[c.kind], c.name, fortran_literal(c))
+        if c.note:
+            decl = "%-52s ! %s" % (decl, c.note)
+        out.extend(wrap_comment(decl))
+    w("")
+    w("  ! ---- Functions")
+    w("  interface")
+    for fn in h.functions:
+        out.extend(comment_lines(fn.doc, "    "))
+        lines, _ = interface_body(fn, h.handles, True, "    ")
+        out.extend(lines)
+        w("")
+    w("    ! strlen(3), for the string helpers.")
+    w("    function c_strlen(s) bind(C, name=\"strlen\") result(n)")
+    w("      import :: c_ptr, c_size_t")
+    w("      implicit none")
+    w("      type(c_ptr), value :: s")
+    w("      integer(c_size_t) :: n")
+    w("    end function c_strlen")
+    w("  end interface")
+    w("")
+    w("contains")
+    for fn in h.functions:
+        if not (fn.ret.pointers == 1 and fn.ret.base == "char"):
+            continue
+        _, decls = interface_body(fn, h.handles, False, "  ")
+        args = ", ".join(p.name for p in fn.params)
+        w("")
+        w("  ! %s as a Fortran string ('' for a NULL result)." % fn.name)
+        out.extend(wrap("  function %s_f(%s) result(str)" % (fn.name, args), "  "))
+        w("    " + "implicit none")
+        for d in decls:
+            w("    " + d)
+        w("    character(len=:), allocatable :: str")
+        w("    type(c_ptr) :: p")
+        w("    character(kind=c_char), pointer :: chars(:)")
+        w("    integer(c_size_t) :: length, i")
+        w("    p = %s(%s)" % (fn.name, args))
+        w("    if (.not. c_associated(p)) then")
+        w("      str = ''")
+        w("      return")
+        w("    end if")
+        w("    length = c_strlen(p)")
+        w("    call c_f_pointer(p, chars, [length])")
+        w("    allocate(character(len=length) :: str)")
+        w("    do i = 1, length")
+        w("      str(i:i) = chars(i)")
+        w("    end do")
+        w("  end function %s_f" % fn.name)
+    w("")
+    w("end module %s" % module)
+    return "\n".join(out) + "\n"
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--header", default=DEFAULT_HEADER)
+    ap.add_argument("--output", default=DEFAULT_OUTPUT)
+    ap.add_argument("--module", default="rcpack", help="Fortran module name")
+    ap.add_argument("--check", action="store_true",
+                    help="do not write; exit 1 if the output file differs")
+    args = ap.parse_args(argv)
+    try:
+        with open(args.header, encoding="utf-8") as fh:
+            h = parse_header(fh.read())
+        text = generate(h, "include/" + os.path.basename(args.header), args.module)
+    except HeaderError as e:
+        print("gen_fortran.py: %s: %s" % (args.header, e), file=sys.stderr)
+        return 1
+    if args.check:
+        try:
+            with open(args.output, encoding="utf-8") as fh:
+                old = fh.read()
+        except OSError as e:
+            print("gen_fortran.py: %s" % e, file=sys.stderr)
+            return 1
+        if old != text:
+            sys.stdout.writelines(difflib.unified_diff(
+                old.splitlines(True), text.splitlines(True), args.output, "generated"))
+            print("gen_fortran.py: %s is out of date with %s; run python3 "
+                  "capi/fortran/gen_fortran.py and commit the result" % (args.output, args.header),
+                  file=sys.stderr)
+            return 1
+        return 0
+    with open(args.output, "w", encoding="utf-8") as fh:
+        fh.write(text)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

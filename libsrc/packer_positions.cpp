@@ -1,0 +1,184 @@
+#include "packer_positions.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <new>
+#include <stdexcept>
+#include <vector>
+
+namespace rcpack {
+
+namespace {
+
+using Index = OrderList::Index;
+constexpr Index kNone = OrderList::kNone;
+
+// Compensated (Neumaier) running sum, so that positions along a line of
+// millions of rods stay accurate to a few ulps.
+class CompensatedSum {
+public:
+    void add(double x) {
+        const double t = sum_ + x;
+        if (std::fabs(sum_) >= std::fabs(x))
+            comp_ += (sum_ - t) + x;
+        else
+            comp_ += (x - t) + sum_;
+        sum_ = t;
+    }
+    double value() const { return sum_ + comp_; }
+
+private:
+    double sum_ = 0.0;
+    double comp_ = 0.0;
+};
+
+Status validate(std::int64_t n, const double* rods, double f) {
+    if (n < 1) return Status::n_out_of_range;
+    if (!std::isfinite(f) || !(f >= 0.0)) return Status::invalid_value;
+    for (std::int64_t i = 0; i < n; ++i)
+        if (!std::isfinite(rods[i]) || !(rods[i] >= 0.0)) return Status::bad_rod;
+    for (std::int64_t i = 1; i < n; ++i)
+        if (rods[i] > rods[i - 1]) return Status::unsorted_rods;
+    if (!(rods[0] > 0.0)) return Status::zero_rods;
+    return Status::ok;
+}
+
+Status pack_positions_impl(std::int64_t n, const double* rods, double f, double* left_ends,
+                           double& line_length, double& phi) {
+    // Lengths are packed as L * scale (a power of two, so exact), which
+    // keeps the line's sums far from overflow whatever the caller's units.
+    const int exponent = std::ilogb(rods[0]);
+    const double scale = std::ldexp(1.0, -exponent);
+    const auto rod = [&](Index i) { return rods[i] * scale; };
+
+    OrderList order(n);
+    std::vector<double> gap(static_cast<std::size_t>(n));  // gap right of rod i
+    std::vector<Index> heap;
+    heap.reserve(static_cast<std::size_t>(n));
+    // "a before b" in the heap's sense: a has lower priority than b.
+    const auto lower = [&](Index a, Index b) {
+        const double ga = gap[static_cast<std::size_t>(a)], gb = gap[static_cast<std::size_t>(b)];
+        if (ga != gb) return ga < gb;
+        return order.label(a) > order.label(b);  // further right: lower priority
+    };
+
+    // First rod: line L (1 + f), one gap f L to its own periodic image.
+    gap[0] = f * rod(0);
+    heap.push_back(0);
+    for (Index i = 1; i < n; ++i) {
+        const double L = rod(i);
+        std::pop_heap(heap.begin(), heap.end(), lower);
+        const Index r = heap.back();  // the largest gap, left-most among equals
+        heap.pop_back();
+        const double g = gap[static_cast<std::size_t>(r)];
+        const double need = L * (1.0 + 2.0 * f);
+        const double side = f * L;
+        // The rod goes f L right of rod r, in both cases; if the gap is too
+        // small it is widened to exactly `need` (the line grows by need - g,
+        // everything right of the gap shifts, implicitly).
+        order.insert_after(r, i);
+        gap[static_cast<std::size_t>(r)] = side;
+        gap[static_cast<std::size_t>(i)] = g >= need ? g - L - side : side;
+        heap.push_back(r);
+        std::push_heap(heap.begin(), heap.end(), lower);
+        heap.push_back(i);
+        std::push_heap(heap.begin(), heap.end(), lower);
+    }
+
+    // Walk the line from rod 0: line length first (checked before anything
+    // is written), then the positions.
+    CompensatedSum total_rods, line;
+    for (Index p = 0; p != kNone; p = order.next(p)) {
+        total_rods.add(rod(p));
+        line.add(rod(p));
+        line.add(gap[static_cast<std::size_t>(p)]);
+    }
+    const double line_scaled = line.value();
+    const double line_out = std::ldexp(line_scaled, exponent);
+    if (!std::isfinite(line_out)) return Status::out_of_range;
+    const double p_out = total_rods.value() / line_scaled;
+    if (!(p_out > 0.0 && p_out <= 1.0)) return Status::internal_error;
+
+    // rods[p] is read before left_ends[p] is written: left_ends may be rods.
+    CompensatedSum x;
+    for (Index p = 0; p != kNone; p = order.next(p)) {
+        const double L = rod(p);
+        left_ends[p] = std::ldexp(x.value(), exponent);
+        x.add(L);
+        x.add(gap[static_cast<std::size_t>(p)]);
+    }
+    line_length = line_out;
+    phi = p_out;
+    return Status::ok;
+}
+
+}  // namespace
+
+void OrderList::insert_after(Index a, Index b) {
+    const Index c = next(a);
+    set_next(b, c);
+    set_prev(b, a);
+    set_next(a, b);
+    if (c != kNone) set_prev(c, b);
+    const std::uint64_t lo = label(a);
+    const std::uint64_t hi = c == kNone ? kUniverse : label(c);
+    if (hi - lo >= 2) {
+        label_[static_cast<std::size_t>(b)] = lo + (hi - lo) / 2;
+        return;
+    }
+    relabel_around(a, b);
+}
+
+// b has just been linked after a but has no label. Finds the smallest aligned
+// label range around label(a) that is sparse enough and spreads its rods (b
+// included) evenly over it. Labels outside the range are untouched, and the
+// rods in it are contiguous in the list, so the order of all labels is kept.
+void OrderList::relabel_around(Index a, Index b) {
+    const std::uint64_t la = label(a);
+    Index first = a, last = b;  // the rods in the current range, b included
+    std::uint64_t count = 2;
+    double capacity = 1.0;  // (2/T)^i
+    for (int i = 1; i <= kBits; ++i) {
+        capacity *= 2.0 / kT;
+        const std::uint64_t size = std::uint64_t(1) << i;
+        const std::uint64_t lo = la & ~(size - 1);
+        const std::uint64_t hi = lo + size;  // <= kUniverse
+        for (Index p = prev(first); p != kNone && label(p) >= lo; p = prev(first)) {
+            first = p;
+            ++count;
+        }
+        for (Index q = next(last); q != kNone && label(q) < hi; q = next(last)) {
+            last = q;
+            ++count;
+        }
+        // The whole universe is always accepted: n <= 2^40 rods leave a
+        // spacing >= 2^22 there.
+        if (static_cast<double>(count) <= capacity || i == kBits) {
+            const std::uint64_t step = size / count;
+            std::uint64_t l = lo;
+            for (Index p = first;; p = next(p)) {
+                label_[static_cast<std::size_t>(p)] = l;
+                l += step;
+                if (p == last) break;
+            }
+            return;
+        }
+    }
+}
+
+Status pack_positions(std::int64_t n, const double* rods, double f, double* left_ends,
+                      double& line_length, double& phi) noexcept {
+    if (const Status s = validate(n, rods, f); s != Status::ok) return s;
+    try {
+        return pack_positions_impl(n, rods, f, left_ends, line_length, phi);
+    } catch (const std::bad_alloc&) {
+        return Status::out_of_memory;
+    } catch (const std::length_error&) {
+        return Status::out_of_memory;
+    } catch (...) {
+        return Status::internal_error;
+    }
+}
+
+}  // namespace rcpack
