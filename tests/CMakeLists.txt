@@ -28,3 +28,45 @@ add_executable(rcpack_numerics_tests test_numerics.cpp)
 target_include_directories(rcpack_numerics_tests PRIVATE ${PROJECT_SOURCE_DIR}/libsrc)
 target_link_libraries(rcpack_numerics_tests PRIVATE rcpack GTest::gtest_main)
 gtest_discover_tests(rcpack_numerics_tests DISCOVERY_TIMEOUT 60)
+
+# ---- Issue 6: positions, bindings, CLI, install, symbols, ABI ---------------
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+add_executable(rcpack_positions_tests test_positions.cpp)
+target_link_libraries(rcpack_positions_tests PRIVATE rcpack GTest::gtest_main Threads::Threads)
+gtest_discover_tests(rcpack_positions_tests DISCOVERY_TIMEOUT 60)
+# White-box: the order-maintenance list of the positions kernel.
+add_executable(rcpack_order_list_tests test_order_list.cpp)
+target_link_libraries(rcpack_order_list_tests PRIVATE rcpack_core GTest::gtest_main Threads::Threads)
+gtest_discover_tests(rcpack_order_list_tests DISCOVERY_TIMEOUT 60)
+
+# Symbol hygiene: the shared library exports exactly the header's functions.
+find_program(NM_EXECUTABLE NAMES nm REQUIRED)
+add_test(NAME exported_symbols
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_exports.py ${NM_EXECUTABLE}
+    $<TARGET_FILE:rcpack> ${PROJECT_SOURCE_DIR}/include/rcpack.h)
+
+# Fortran: the committed module is what the generator makes of the header
+# (no drift); the generator handles every declaration kind of the header's
+# style; a gfortran program runs against the library.
+find_program(GFORTRAN_EXECUTABLE gfortran)
+if(NOT GFORTRAN_EXECUTABLE)
+  set(GFORTRAN_EXECUTABLE gfortran)  # the tests then fail, naming it
+endif()
+add_test(NAME fortran_module_up_to_date
+  COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/capi/fortran/gen_fortran.py
+    --header ${PROJECT_SOURCE_DIR}/include/rcpack.h
+    --output ${PROJECT_SOURCE_DIR}/capi/fortran/rcpack.f90 --check)
+add_test(NAME fortran_generator
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/test_gen_fortran.py
+    ${CMAKE_CURRENT_BINARY_DIR}/gen_fortran_work)
+add_test(NAME fortran_program
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/fortran/run_fortran_program.sh ${GFORTRAN_EXECUTABLE}
+    ${PROJECT_SOURCE_DIR}/capi/fortran/rcpack.f90 ${CMAKE_CURRENT_SOURCE_DIR}/fortran/test_rcpack.f90
+    $<TARGET_FILE_DIR:rcpack> ${CMAKE_CURRENT_BINARY_DIR}/fortran_program)
+
+# Against the extended-precision reference (issue 3).
+add_executable(rcpack_extended_tests test_extended_reference.cpp)
+target_include_directories(rcpack_extended_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rcpack_extended_tests PRIVATE rcpack GTest::gtest_main Threads::Threads)
+gtest_discover_tests(rcpack_extended_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

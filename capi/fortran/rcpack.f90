@@ -1,0 +1,205 @@
+! rcpack.f90 - Fortran 2008 interfaces to librcpack (module rcpack).
+!
+! GENERATED from include/rcpack.h by capi/fortran/gen_fortran.py: do not edit.
+! Regenerate with `python3 capi/fortran/gen_fortran.py`; the CTest test
+! fortran_module_up_to_date fails when this file and the header differ.
+!
+! Every C function of the header, under the same name (bind(C)). Handles
+! are type(c_ptr); int64_t arguments are integer(c_int64_t), so pass e.g.
+! 16000_c_int64_t; const double * arguments are arrays rods(*); output
+! arguments keep their value when a call returns an error status.
+! Each function returning const char * has a helper <name>_f returning
+! a Fortran string, e.g. rcp_strerror_f(status).
+!
+! Compile: gfortran -c rcpack.f90; link your program with -lrcpack.
+module rcpack
+  use, intrinsic :: iso_c_binding, only: c_int, c_int64_t, c_double, c_ptr, c_char, &
+      c_size_t, c_associated, c_f_pointer
+  implicit none
+  private :: c_strlen
+
+  ! ---- Constants (#define and enum of the header)
+  integer(c_int), parameter :: RCPACK_VERSION_MAJOR = 0
+  integer(c_int), parameter :: RCPACK_VERSION_MINOR = 1
+  integer(c_int), parameter :: RCPACK_VERSION_PATCH = 0
+  ! The gap fraction f of the RP algorithm (Farr & Groot 2009).
+  real(c_double), parameter :: RCPACK_GAP_FRACTION = 0.7654_c_double
+  ! Largest number of rods accepted by any call (2^40, about 1.1e12). Above it,
+  ! RCP_EN_RANGE. Far below it memory may run out: then RCP_ENOMEM.
+  integer(c_int64_t), parameter :: RCPACK_MAX_RODS = 1099511627776_c_int64_t
+  ! Supported range. A lognormal width above RCPACK_SIGMA_MAX, or components
+  ! whose d43 differ by more than RCPACK_DIAMETER_RATIO_MAX, are outside what
+  ! the kernels are verified for: the adding call returns RCP_ERANGE.
+  real(c_double), parameter :: RCPACK_SIGMA_MAX = 6.0_c_double
+  real(c_double), parameter :: RCPACK_DIAMETER_RATIO_MAX = 1e12_c_double
+  ! Status codes: one per cause.
+  integer(c_int), parameter :: RCP_SUCCESS = 0
+  integer(c_int), parameter :: RCP_ENULL = -1        ! a required pointer argument is NULL
+  integer(c_int), parameter :: RCP_EINVAL = -2       ! a value is NaN, infinite, negative or
+                                                     ! otherwise invalid
+  integer(c_int), parameter :: RCP_EN_RANGE = -3     ! n < 1 or n > RCPACK_MAX_RODS
+  integer(c_int), parameter :: RCP_ENOMEM = -4       ! memory could not be allocated
+  integer(c_int), parameter :: RCP_EEMPTY = -5       ! distribution has no component with positive
+                                                     ! volume
+  integer(c_int), parameter :: RCP_EUNSORTED = -6    ! rods are not in non-increasing order
+  integer(c_int), parameter :: RCP_EBADROD = -7      ! a rod is NaN, infinite or negative
+  integer(c_int), parameter :: RCP_EZERORODS = -8    ! every rod has length zero: phi is undefined
+  integer(c_int), parameter :: RCP_ERANGE = -9       ! input valid but outside the supported range,
+                                                     ! or a result (a rod length) not representable
+                                                     ! as a normal double
+  integer(c_int), parameter :: RCP_EINTERNAL = -10   ! an internal invariant failed, e.g. the
+                                                     ! bracketed root finder did not converge;
+                                                     ! unreachable by construction: please report it
+                                                     ! if seen
+
+  ! ---- Functions
+  interface
+    ! Create an empty distribution in *out. RCP_ENULL if out is NULL.
+    function rcp_dist_create(out) bind(C, name="rcp_dist_create") result(res)
+      import :: c_int, c_ptr
+      implicit none
+      type(c_ptr), intent(out) :: out
+      integer(c_int) :: res
+    end function rcp_dist_create
+
+    ! Free a distribution. NULL is a no-op.
+    subroutine rcp_dist_destroy(d) bind(C, name="rcp_dist_destroy")
+      import :: c_ptr
+      implicit none
+      type(c_ptr), value :: d
+    end subroutine rcp_dist_destroy
+
+    ! Add a lognormal component: volume-weighted mean diameter d43 (> 0, finite),
+    ! log-width sigma (>= 0, finite; sigma = sqrt(ln(d43/d32))) and occluded
+    ! volume (>= 0, finite; only ratios between components matter).
+    ! sigma == 0 is exactly a monodisperse component of diameter d43.
+    ! A rejected call leaves the distribution unchanged.
+    function rcp_dist_add_lognormal(d, d43, sigma, volume) bind(C, &
+        name="rcp_dist_add_lognormal") result(res)
+      import :: c_double, c_int, c_ptr
+      implicit none
+      type(c_ptr), value :: d
+      real(c_double), value :: d43
+      real(c_double), value :: sigma
+      real(c_double), value :: volume
+      integer(c_int) :: res
+    end function rcp_dist_add_lognormal
+
+    ! Add a monodisperse component; identical to rcp_dist_add_lognormal(d, D, 0, v).
+    function rcp_dist_add_mono(d, diameter, volume) bind(C, name="rcp_dist_add_mono") result(res)
+      import :: c_double, c_int, c_ptr
+      implicit none
+      type(c_ptr), value :: d
+      real(c_double), value :: diameter
+      real(c_double), value :: volume
+      integer(c_int) :: res
+    end function rcp_dist_add_mono
+
+    ! The n rods of Eq. 24, L_i = F^-1((2n - 2i + 1) / (2n)), i = 1..n, written
+    ! to rods[0..n-1] in non-increasing order. rods must hold n doubles.
+    function rcp_rods(d, n, rods) bind(C, name="rcp_rods") result(res)
+      import :: c_double, c_int, c_int64_t, c_ptr
+      implicit none
+      type(c_ptr), value :: d
+      integer(c_int64_t), value :: n
+      real(c_double), intent(inout) :: rods(*)
+      integer(c_int) :: res
+    end function rcp_rods
+
+    ! Pack n caller-supplied rods (finite, >= 0, non-increasing, not all zero)
+    ! with gap fraction f (>= 0, finite) and return the packing fraction.
+    function rcp_pack(n, rods, f, phi) bind(C, name="rcp_pack") result(res)
+      import :: c_double, c_int, c_int64_t
+      implicit none
+      integer(c_int64_t), value :: n
+      real(c_double), intent(in) :: rods(*)
+      real(c_double), value :: f
+      real(c_double), intent(inout) :: phi
+      integer(c_int) :: res
+    end function rcp_pack
+
+    ! phi_RP of the distribution with n rods and f = RCPACK_GAP_FRACTION.
+    ! Equal to rcp_pack(n, rcp_rods(d, n), RCPACK_GAP_FRACTION); stores no rods.
+    function rcp_phi(d, n, phi) bind(C, name="rcp_phi") result(res)
+      import :: c_double, c_int, c_int64_t, c_ptr
+      implicit none
+      type(c_ptr), value :: d
+      integer(c_int64_t), value :: n
+      real(c_double), intent(inout) :: phi
+      integer(c_int) :: res
+    end function rcp_phi
+
+    ! A short static message for a status; non-NULL for any int.
+    function rcp_strerror(status) bind(C, name="rcp_strerror") result(res)
+      import :: c_int, c_ptr
+      implicit none
+      integer(c_int), value :: status
+      type(c_ptr) :: res
+    end function rcp_strerror
+
+    ! Library version (may differ from the RCPACK_VERSION_* of the header used to
+    ! compile the caller). Any pointer may be NULL. Always RCP_SUCCESS.
+    function rcp_version(major, minor, patch) bind(C, name="rcp_version") result(res)
+      import :: c_int
+      implicit none
+      integer(c_int), intent(inout) :: major
+      integer(c_int), intent(inout) :: minor
+      integer(c_int), intent(inout) :: patch
+      integer(c_int) :: res
+    end function rcp_version
+
+    ! Pack like rcp_pack (same rods, f, validation and statuses, and the same phi
+    ! up to rounding) and report where each rod sits on the final periodic line
+    ! of length *line_length: rods[i] occupies [left_ends[i], left_ends[i] +
+    ! rods[i]], with rods[0] at 0 and every left end in [0, *line_length]. Where
+    ! the largest gap is not unique, the rod goes into the left-most one
+    ! (ALGORITHM.md section 2). left_ends must hold n doubles and may be rods
+    ! itself. O(n log n) time, about 40 bytes per rod of scratch memory.
+    ! RCP_ERANGE if the line length is not a finite double in the rods' units
+    ! (rcp_pack, which returns a ratio only, may still succeed).
+    function rcp_pack_positions(n, rods, f, left_ends, line_length, phi) bind(C, &
+        name="rcp_pack_positions") result(res)
+      import :: c_double, c_int, c_int64_t
+      implicit none
+      integer(c_int64_t), value :: n
+      real(c_double), intent(in) :: rods(*)
+      real(c_double), value :: f
+      real(c_double), intent(inout) :: left_ends(*)
+      real(c_double), intent(inout) :: line_length
+      real(c_double), intent(inout) :: phi
+      integer(c_int) :: res
+    end function rcp_pack_positions
+
+    ! strlen(3), for the string helpers.
+    function c_strlen(s) bind(C, name="strlen") result(n)
+      import :: c_ptr, c_size_t
+      implicit none
+      type(c_ptr), value :: s
+      integer(c_size_t) :: n
+    end function c_strlen
+  end interface
+
+contains
+
+  ! rcp_strerror as a Fortran string ('' for a NULL result).
+  function rcp_strerror_f(status) result(str)
+    implicit none
+    integer(c_int), value :: status
+    character(len=:), allocatable :: str
+    type(c_ptr) :: p
+    character(kind=c_char), pointer :: chars(:)
+    integer(c_size_t) :: length, i
+    p = rcp_strerror(status)
+    if (.not. c_associated(p)) then
+      str = ''
+      return
+    end if
+    length = c_strlen(p)
+    call c_f_pointer(p, chars, [length])
+    allocate(character(len=length) :: str)
+    do i = 1, length
+      str(i:i) = chars(i)
+    end do
+  end function rcp_strerror_f
+
+end module rcpack

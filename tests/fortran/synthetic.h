@@ -1,0 +1,62 @@
+/* A header in rcpack.h's style exercising every kind of declaration the
+ * Fortran generator supports (tests/test_gen_fortran.py). */
+#ifndef SYNTHETIC_H
+#define SYNTHETIC_H
+
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define SYN_INT 7
+#define SYN_NEG (-5)
+#define SYN_BIG ((int64_t)3 << 33)
+#define SYN_DBL 2.5e-3
+#define SYN_DERIVED (SYN_INT * 2 + 1)
+
+enum {
+    SYN_A = -1,   /* minus one */
+    SYN_B,        /* follows: zero */
+    SYN_C = 10
+};
+
+typedef struct syn_obj syn_obj;
+
+/* Create in *out (value 0). */
+int syn_create(syn_obj **out);
+
+/* Free; NULL is a no-op. */
+void syn_destroy(syn_obj *o);
+
+/* Set the object's value. */
+int syn_set(syn_obj *o, double value);
+
+/* Sum of x[0..n-1]. */
+double syn_sum(int64_t n, const double *x);
+
+/* 2 k, in 64 bits. */
+int64_t syn_twice(int64_t k);
+
+/* vals[i] = value * (i + 1); vals must hold n doubles. *count = n and
+ * *flag = 1: single output values. */
+int syn_fill(const syn_obj *o, int64_t n, double *vals, int64_t *count, int *flag);
+
+/* "alpha" for 0, "beta" otherwise. */
+const char *syn_name(int which);
+
+/* out_values[i] = in[i] * k + (int64_t)scale, ivals[i] = i; out_values
+ * must hold n values and ivals must hold n ints. */
+int syn_ints(int64_t n, const int64_t *in, int64_t *out_values, int *ivals, double scale, int k);
+
+/* *length = strlen(text). */
+int syn_label(const char *text, int *length);
+
+/* Sets the first byte of buf to size (void *: type(c_ptr), value). */
+int syn_void_ptr(void *buf, int64_t size);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* SYNTHETIC_H */

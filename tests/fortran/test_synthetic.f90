@@ -1,0 +1,58 @@
+! Calls every function of synthetic.h through the module generated from it.
+program test_synthetic
+  use, intrinsic :: iso_c_binding
+  use synthetic
+  implicit none
+  type(c_ptr) :: o
+  real(c_double) :: vals(4)
+  integer(c_int64_t) :: count, outv(3)
+  integer(c_int) :: flag, ivals(3), length
+  integer(c_int8_t), target :: buf(2)
+  integer :: failures
+
+  failures = 0
+  call check(SYN_INT == 7 .and. SYN_NEG == -5 .and. SYN_DERIVED == 15, 'int constants')
+  call check(SYN_BIG == 3_c_int64_t * 2_c_int64_t**33 .and. kind(SYN_BIG) == c_int64_t, 'int64 constant')
+  call check(abs(SYN_DBL - 2.5e-3_c_double) < 1e-18_c_double .and. kind(SYN_DBL) == c_double, 'double constant')
+  call check(SYN_A == -1 .and. SYN_B == 0 .and. SYN_C == 10, 'enum')
+
+  call check(syn_create(o) == 0 .and. c_associated(o), 'handle ** out')
+  call check(syn_set(o, 1.5_c_double) == 0, 'handle by value, double by value')
+  vals = 0
+  count = -1
+  flag = -1
+  call check(syn_fill(o, 4_c_int64_t, vals, count, flag) == 0, 'syn_fill')
+  call check(all(abs(vals - [1.5_c_double, 3.0_c_double, 4.5_c_double, 6.0_c_double]) < 1e-15_c_double), &
+             'output array ("vals must hold")')
+  call check(count == 4_c_int64_t .and. flag == 1, 'single output values')
+  call check(abs(syn_sum(3_c_int64_t, [1.0_c_double, 2.0_c_double, 4.0_c_double]) - 7.0_c_double) &
+             < 1e-15_c_double, 'double result, const array')
+  call check(syn_twice(2_c_int64_t**40) == 2_c_int64_t**41, 'int64 result and argument')
+  call check(syn_ints(3_c_int64_t, [1_c_int64_t, 2_c_int64_t, 2_c_int64_t**35], outv, ivals, 3.9_c_double, &
+             2_c_int) == 0, 'syn_ints')
+  call check(all(outv == [5_c_int64_t, 7_c_int64_t, 2_c_int64_t**36 + 3_c_int64_t]), 'int64 arrays')
+  call check(all(ivals == [0, 1, 2]), 'int array')
+  call check(syn_name_f(0_c_int) == 'alpha' .and. syn_name_f(1_c_int) == 'beta', 'string helper')
+  call check(syn_label('hello' // c_null_char, length) == 0 .and. length == 5, 'const char * argument')
+  buf = 0
+  call check(syn_void_ptr(c_loc(buf), 9_c_int64_t) == 0 .and. buf(1) == 9, 'void * argument')
+  call syn_destroy(o)
+
+  if (failures /= 0) then
+    print '(i0, a)', failures, ' check(s) failed'
+    error stop 1
+  end if
+  print '(a)', 'synthetic: all checks passed'
+
+contains
+
+  subroutine check(ok, what)
+    logical, intent(in) :: ok
+    character(len=*), intent(in) :: what
+    if (.not. ok) then
+      print '(a)', 'FAIL: ' // what
+      failures = failures + 1
+    end if
+  end subroutine check
+
+end program test_synthetic

@@ -1,0 +1,116 @@
+#!/usr/bin/env python3
+"""Tests of capi/fortran/gen_fortran.py beyond today's rcpack.h.
+
+  - a synthetic header with every declaration kind the generator supports:
+    the generated module is compiled with gfortran against a C
+    implementation and a Fortran program checks every value crossing;
+  - declarations it cannot translate stop it with an error;
+  - on rcpack.h, the array/scalar decisions for each pointer parameter.
+
+Usage: test_gen_fortran.py WORKDIR   (python3 stdlib; needs gcc and gfortran)
+"""
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import unittest
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+sys.path.insert(0, os.path.join(ROOT, "capi", "fortran"))
+import gen_fortran as gen  # noqa: E402
+
+WORKDIR = None
+
+
+def run(cmd, cwd):
+    p = subprocess.run(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    if p.returncode != 0:
+        raise AssertionError("%s failed (%d):\n%s" % (" ".join(cmd), p.returncode, p.stdout))
+    return p.stdout
+
+
+class Synthetic(unittest.TestCase):
+    def test_every_declaration_kind_compiles_and_passes_values(self):
+        for tool in ("gcc", "gfortran"):
+            self.assertIsNotNone(shutil.which(tool), tool + " is required (apt-get install gfortran)")
+        d = tempfile.mkdtemp(dir=WORKDIR)
+        header = os.path.join(HERE, "fortran", "synthetic.h")
+        run([sys.executable, os.path.join(ROOT, "capi", "fortran", "gen_fortran.py"), "--header", header,
+             "--output", os.path.join(d, "synthetic.f90"), "--module", "synthetic"], d)
+        run(["gcc", "-std=c99", "-Wall", "-Werror", "-c", os.path.join(HERE, "fortran", "synthetic.c"),
+             "-I", os.path.join(HERE, "fortran"), "-o", "synthetic_c.o"], d)
+        run(["gfortran", "-std=f2008", "-Wall", "-Wextra", "-pedantic", "-Werror", "-c", "synthetic.f90"], d)
+        run(["gfortran", "-std=f2008", "-Wall", "-Wextra", "-Werror", "-Wno-compare-reals",
+             os.path.join(HERE, "fortran", "test_synthetic.f90"), "synthetic.o", "synthetic_c.o",
+             "-o", "test_synthetic"], d)
+        out = run([os.path.join(d, "test_synthetic")], d)
+        self.assertIn("synthetic: all checks passed", out)
+
+
+def parse(text):
+    return gen.parse_header("#include <stdint.h>\n" + text)
+
+
+class Rejects(unittest.TestCase):
+    BAD = {
+        "float parameter": "int f(float x);",
+        "struct by value": "typedef struct s s;\nint f(s x);",
+        "unknown type": "int f(size_t n);",
+        "function pointer": "int f(int (*cb)(int));",
+        "unnamed parameter": "int f(double);",
+        "non-const char *": "int f(char *buf);",
+        "pointer to pointer to double": "int f(double **p);",
+        "function-like macro": "#define SQ(x) ((x) * (x))",
+        "unknown macro in a value": "#define A (B + 1)",
+        "names equal in Fortran": "int rcp_a(void);\nint RCP_A(void);",
+        "parameters equal in Fortran": "int f(int n, int N);",
+        "unsupported return type": "float f(void);",
+        "#elif": "#if defined(X)\n#elif defined(Y)\n#endif",
+        "struct definition": "struct s { int a; };",
+    }
+
+    def test_untranslatable_declarations_are_errors(self):
+        for what, text in self.BAD.items():
+            with self.subTest(what):
+                with self.assertRaises(gen.HeaderError):
+                    gen.generate(parse(text), "t.h")
+
+    def test_cplusplus_block_is_skipped(self):
+        h = parse('#ifdef __cplusplus\nextern "C" {\n#endif\nint f(int k);\n#ifdef __cplusplus\n}\n#endif\n')
+        self.assertEqual([f.name for f in h.functions], ["f"])
+
+
+class RcpackHeader(unittest.TestCase):
+    def setUp(self):
+        with open(os.path.join(ROOT, "include", "rcpack.h"), encoding="utf-8") as fh:
+            self.h = gen.parse_header(fh.read())
+        self.fns = {f.name: f for f in self.h.functions}
+
+    def decl(self, fn, param):
+        f = self.fns[fn]
+        p = next(p for p in f.params if p.name == param)
+        return gen.fortran_param(f, p, self.h.handles)[0]
+
+    def test_pointer_parameters(self):
+        self.assertEqual(self.decl("rcp_dist_create", "out"), "type(c_ptr), intent(out) :: out")
+        self.assertEqual(self.decl("rcp_phi", "d"), "type(c_ptr), value :: d")
+        self.assertEqual(self.decl("rcp_pack", "rods"), "real(c_double), intent(in) :: rods(*)")
+        self.assertEqual(self.decl("rcp_pack", "phi"), "real(c_double), intent(inout) :: phi")
+        self.assertEqual(self.decl("rcp_pack", "n"), "integer(c_int64_t), value :: n")
+        self.assertEqual(self.decl("rcp_rods", "rods"), "real(c_double), intent(inout) :: rods(*)")
+        self.assertEqual(self.decl("rcp_version", "major"), "integer(c_int), intent(inout) :: major")
+
+    def test_constants(self):
+        c = {k.name: k for k in self.h.constants}
+        self.assertEqual((c["RCPACK_MAX_RODS"].value, c["RCPACK_MAX_RODS"].kind), (2**40, "c_int64_t"))
+        self.assertEqual((c["RCPACK_GAP_FRACTION"].value, c["RCPACK_GAP_FRACTION"].kind), (0.7654, "c_double"))
+        self.assertEqual(c["RCP_SUCCESS"].value, 0)
+        self.assertTrue(all(c[k].value < 0 for k in c if k.startswith("RCP_E")))
+
+
+if __name__ == "__main__":
+    WORKDIR = sys.argv.pop(1) if len(sys.argv) > 1 else tempfile.mkdtemp()
+    os.makedirs(WORKDIR, exist_ok=True)
+    unittest.main(verbosity=2)
