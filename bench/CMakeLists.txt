@@ -15,3 +15,9 @@ endif()
 
 add_executable(scaling scaling.cpp)
 target_link_libraries(scaling PRIVATE rcpack)
+
+# Issue 3 report: rods against the extended-precision reference.
+add_executable(stiff stiff.cpp)
+target_include_directories(stiff PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+find_package(Threads REQUIRED)
+target_link_libraries(stiff PRIVATE rcpack Threads::Threads)
