@@ -22,9 +22,11 @@
 // ~ log10(t^2) digits, which the rods inherit from L itself and do not suffer from).
 //
 // Range: within the supported inputs (d43 1e-9..1e9, sigma 0..5, ratios 1e6,
-// volumes down to 1e-12) every intermediate stays between 1e-400 and 1e+400, so no
-// scaling is needed in quad; erfc terms that fall below 1e-4931 (t > ~150) become 0,
-// which is exact to far below any target (targets are >= 1/(2n) >= 5e-10).
+// volumes down to 1e-12, n <= 1e9) lengths, weights, L/D0 and L^2/mu2 stay well inside
+// 1e-400 .. 1e+400, so no scaling is needed in quad (ln(L/D0) is formed as log(L/D0),
+// never as a difference of two large logs). Normal-tail terms can be as small as the
+// exponent range allows; below ~1e-4931 (argument > ~150) they become 0, which is
+// exact to far below any target (targets are >= 1/(2n) >= 5e-10).
 //
 // Functions
 // ---------
@@ -37,11 +39,16 @@
 //             lognormal: Phic(t - 2s) - (L^2/mu2) Phic(t)  [guarded, see below]
 //             mono: (D - L)(D + L)/D^2 for L < D, else 0   [no cancellation]
 //             Guard: with T1 = Phic(t - 2s), the computed difference q has relative
-//             error <~ eps * T1 / q. If q <= 1e-6 * T1 (fewer than ~27 digits left in
-//             quad; happens for s <~ 1e-6 near and above the median) the component is
-//             recomputed in cpp_bin_float_50 (eps 1e-50: loss at s = 1e-12, t <= 1e3 is
-//             at most ~15 digits, leaving >= 35); if there q <= 1e-18 * T1, once more
-//             in cpp_bin_float_100.
+//             error <~ eps * T1 * max(1, t^2) / q (for t > 0 both terms carry ~eps t^2
+//             from the rounding of their arguments). If q <= 1e-6 * T1 * max(1, t^2)
+//             (fewer than ~27 digits left in quad; happens for s <~ 1e-6 near and above
+//             the median, and for s <~ 1e-3 far in the tail) the component is recomputed
+//             in cpp_bin_float_50 (eps 1e-50: the loss at s = 1e-12, t <= 1e3 is at most
+//             ~15 digits, leaving >= 35); if there q <= 1e-18 * T1 * max(1, t^2), once
+//             more in cpp_bin_float_100. Measured against an all-cpp_bin_float_100
+//             evaluation over t in [-20, 20]: F relative error <= 1.2e-32 and guarded Q
+//             <= 3.9e-28 for every sigma in {1e-12 .. 5} (unguarded quad Q: 4e-19 at
+//             sigma = 1e-12).
 //   ref_rod(c, n, i)  i-th rod (1-based) of Eq. 24. If 2i - 1 <= n (upper half, long
 //             rods) solve Q(L) = (2i-1)/(2n), else F(L) = (2n-2i+1)/(2n); both targets
 //             are exact integers in Real divided once (correctly rounded). Bracketed
@@ -53,8 +60,24 @@
 //   ref_rods(c, n[, threads])  all n rods (descending); intended for small n.
 //   ref_pack(rods, f)  ALGORITHM.md section 2 in long double with a
 //             std::priority_queue<long double> of gap sizes; the rod sum and the line
-//             length are Neumaier-compensated long double sums.
-//             Returns phi = sum(rods) / line length.
+//             length (L1 (1 + f) plus every widening L (1 + 2f) - g) are
+//             Neumaier-compensated long double sums. Returns phi = sum(rods) / length.
+//             Memory ~16 bytes per rod (the heap ends with n gaps).
+//   ref_phi(c, n)  ref_pack(ref_rods(c, n)).
+//
+// Validation (throwaway drivers, not part of the test suite):
+//   - ref_rod_real vs the same bisection run entirely in cpp_bin_float_100
+//     (ref_rod_real_t<Real100>): max relative difference 1.4e-32 over 608 rods
+//     (single lognormal sigma 0..5 with d43 1e-9, 1, 1e9; mixtures with ratio 1e6,
+//     volume shares 1e-12, sigma 0..3; n in {1, 2, 3, 16000, 1e9}, i at both ends and
+//     the median).
+//   - phi(N = 16000) for sigma = 0, 0.5, 1: 0.643485469176955, 0.707259088813773,
+//     0.801351148959695 (ALGORITHM.md: ...177, ...814, ...960; |diff| <= 3.1e-13).
+//   - N = 1: phi = 1/(1 + f) to all long double digits; mono rods equal the
+//     correctly rounded D * sqrt(target) exactly (d 1e-9..1e9, n up to 1e9).
+//   - Cost (one core): ~2.3 ms per lognormal rod (~125 evaluations, 2 erfc each),
+//     0.08 ms per mono rod, ~20 ms for sigma <~ 1e-6 upper-half rods (guard);
+//     ref_rods(n = 16000) ~ 37 s single-thread for sigma = 0.5.
 #pragma once
 
 #include <boost/math/constants/constants.hpp>
@@ -67,7 +90,6 @@
 #include <limits>
 #include <queue>
 #include <stdexcept>
-#include <string>
 #include <thread>
 #include <type_traits>
 #include <vector>
