@@ -53,6 +53,45 @@ target_link_options(rcpack PRIVATE
 set_property(TARGET rcpack APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/capi/rcpack.map)
 # ---- end of issue 6 section --------------------------------------------------
 
+# ---- Issue 9: inverse design (optimizer, viscosity) ---------------------------
+# rcp_kd_viscosity needs nothing; rcp_optimize_shares needs GSL (multimin).
+# The optimizer kernel (libsrc/design.cpp) is a static library linked into
+# librcpack only when GSL is found; otherwise rcp_optimize_shares is still
+# exported (one symbol set for every build) and returns RCP_EUNSUPPORTED.
+# A static libgsl (Debian's libgsl.a is PIC) is preferred: it becomes a
+# private copy inside librcpack (the version script hides its symbols), so
+# switching its error handler off cannot touch a caller's own GSL.
+target_sources(rcpack_core PRIVATE libsrc/viscosity.cpp)
+target_sources(rcpack PRIVATE capi/rcpack_design.cpp)
+option(RCPACK_WITH_GSL "Build the composition optimizer if GSL is found" ON)
+set(RCPACK_HAVE_GSL OFF)
+if(RCPACK_WITH_GSL)
+  find_package(GSL 2.0)
+  if(GSL_FOUND)
+    set(RCPACK_HAVE_GSL ON)
+    find_library(RCPACK_GSL_STATIC NAMES libgsl.a)
+    add_library(rcpack_design STATIC libsrc/design.cpp)
+    target_include_directories(rcpack_design PRIVATE ${GSL_INCLUDE_DIRS})
+    if(RCPACK_GSL_STATIC)
+      # libgslcblas.a is not PIC on Debian: CBLAS stays shared (it has no
+      # error handler or other state of its own).
+      target_link_libraries(rcpack_design PUBLIC rcpack_core ${RCPACK_GSL_STATIC} GSL::gslcblas m)
+      message(STATUS "rcpack: optimizer with a private static GSL (${RCPACK_GSL_STATIC})")
+    else()
+      target_link_libraries(rcpack_design PUBLIC rcpack_core GSL::gsl)
+      message(STATUS "rcpack: optimizer with the shared GSL (no static libgsl found)")
+    endif()
+    set_target_properties(rcpack_design PROPERTIES POSITION_INDEPENDENT_CODE ON
+      CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+    target_compile_options(rcpack_design PRIVATE -Wall -Wextra)
+    target_link_libraries(rcpack PRIVATE rcpack_design)
+    set_source_files_properties(capi/rcpack_design.cpp PROPERTIES COMPILE_DEFINITIONS RCPACK_HAVE_GSL=1)
+  else()
+    message(STATUS "rcpack: GSL not found: rcp_optimize_shares returns RCP_EUNSUPPORTED")
+  endif()
+endif()
+# ---- end of issue 9 section --------------------------------------------------
+
 add_subdirectory(bench)
 
 include(CTest)

@@ -32,6 +32,7 @@ static_assert(code(Status::bad_rod) == RCP_EBADROD, "status map");
 static_assert(code(Status::zero_rods) == RCP_EZERORODS, "status map");
 static_assert(code(Status::out_of_range) == RCP_ERANGE, "status map");
 static_assert(code(Status::internal_error) == RCP_EINTERNAL, "status map");
+static_assert(code(Status::unsupported) == RCP_EUNSUPPORTED, "status map");
 static_assert(rcpack::kMaxRods == RCPACK_MAX_RODS, "max rods");
 static_assert(rcpack::kSigmaMax == RCPACK_SIGMA_MAX, "sigma max");
 static_assert(rcpack::kDiameterRatioMax == RCPACK_DIAMETER_RATIO_MAX, "ratio max");
@@ -88,6 +89,7 @@ const char* rcp_strerror(int status) {
         case RCP_EZERORODS: return "every rod has length zero";
         case RCP_ERANGE: return "outside the supported range";
         case RCP_EINTERNAL: return "internal error (please report)";
+        case RCP_EUNSUPPORTED: return "not supported by this build (the optimizer needs GSL)";
         default: return "unknown status code";
     }
 }

@@ -55,9 +55,11 @@ enum {
     RCP_ERANGE      = -9,  /* input valid but outside the supported range, or a
                               result (a rod length) not representable as a
                               normal double */
-    RCP_EINTERNAL   = -10  /* an internal invariant failed, e.g. the bracketed
+    RCP_EINTERNAL   = -10, /* an internal invariant failed, e.g. the bracketed
                               root finder did not converge; unreachable by
                               construction: please report it if seen */
+    RCP_EUNSUPPORTED = -11 /* this build of the library lacks the feature:
+                              rcp_optimize_shares without GSL at build time */
 };
 
 /* Opaque size distribution: a mixture of components. */
@@ -111,6 +113,59 @@ int rcp_version(int *major, int *minor, int *patch);
  * (rcp_pack, which returns a ratio only, may still succeed). */
 int rcp_pack_positions(int64_t n, const double *rods, double f, double *left_ends,
                        double *line_length, double *phi);
+
+/* ---- Inverse design and viscosity (issue 9) --------------------------- */
+
+/* Largest number of components rcp_optimize_shares accepts. */
+#define RCPACK_OPT_MAX_COMPONENTS 64
+
+/* The volume shares that maximise phi_RP (n rods, f = RCPACK_GAP_FRACTION) of
+ * a mixture of k components with fixed sizes: component i is lognormal with
+ * volume-weighted mean diameter d43[i] and log-width sigma[i] (sigma NULL:
+ * all 0, monodisperse), as in rcp_dist_add_lognormal. The shares x are
+ * searched in {x : lower[i] <= x[i] <= upper[i], sum x = 1}; lower NULL means
+ * all 0, upper NULL all 1. shares_out must hold k doubles; on success it
+ * holds the best shares found (each exactly within its bounds, summing to 1
+ * up to rounding) and *phi_out their phi_RP, which rcp_phi of that mixture
+ * reproduces exactly. *evaluations (if not NULL) receives the number of phi_RP
+ * evaluations made, *simplex_size (if not NULL) the size of the final
+ * Nelder-Mead simplex (gsl_multimin_fminimizer_size, in parameter units;
+ * above 1e-4 where phi is flat along some direction, e.g. two equal sizes,
+ * or the iteration budget ended a run). Outputs may alias inputs.
+ *
+ * Method: GSL Nelder-Mead (nmsimplex2) on hyperspherical angles z, mapped
+ * onto the bounded simplex (weights y_j = cos^2 z_j prod_{i<j} sin^2 z_i,
+ * then x_i = lower_i + min(upper_i - lower_i, t y_i) with t such that
+ * sum x = 1), so that zero shares are reached exactly. Deterministic: runs
+ * from the equal-weight start and from one start biased to each free
+ * component (weight 0.6), each to a simplex size of 1e-4 or 300 iterations
+ * per dimension or 25 (dimension + 1) iterations without improvement, then
+ * two restarts from the best point with half the step. The best point of all
+ * runs is returned: the global maximum is likely, not guaranteed. Cost:
+ * about 300-500 evaluations of rcp_phi for k = 3.
+ *
+ * Statuses: RCP_ENULL (d43, shares_out or phi_out NULL); RCP_EINVAL (k < 1, a
+ * component value as in rcp_dist_add_lognormal, a bound NaN, infinite,
+ * outside [0, 1] or lower > upper, or bounds that admit no shares: sum lower
+ * > 1 or sum upper < 1, beyond k ulps); RCP_ERANGE (k >
+ * RCPACK_OPT_MAX_COMPONENTS, sigma > RCPACK_SIGMA_MAX, or d43 ratios beyond
+ * RCPACK_DIAMETER_RATIO_MAX); RCP_EN_RANGE; RCP_ENOMEM; RCP_EUNSUPPORTED
+ * (library built without GSL: the symbol exists in every build).
+ * Thread-safe. GSL's error handler (default: abort) is switched off while
+ * any call runs and restored after the last concurrent call returns; the
+ * library links its own private copy of GSL where a static libgsl exists
+ * (Debian's does), so the caller's GSL handler is never touched. */
+int rcp_optimize_shares(int k, const double *d43, const double *sigma, const double *lower,
+                        const double *upper, int64_t n, double *shares_out, double *phi_out,
+                        int64_t *evaluations, double *simplex_size);
+
+/* Krieger-Dougherty relative viscosity (Eq. 1 of the paper):
+ * *eta_r = (1 - phi/phi_max)^(-intrinsic_viscosity * phi_max), for
+ * 0 <= phi < phi_max <= 1 and intrinsic_viscosity >= 0 (2.5 for spheres).
+ * RCP_ENULL if eta_r is NULL; RCP_EINVAL for a NaN or infinite value,
+ * phi < 0, phi_max <= 0 or > 1, or intrinsic_viscosity < 0; RCP_ERANGE for
+ * phi >= phi_max (the viscosity diverges there) or a result that overflows. */
+int rcp_kd_viscosity(double phi, double phi_max, double intrinsic_viscosity, double *eta_r);
 
 #ifdef __cplusplus
 }

@@ -16,6 +16,7 @@ enum class Status : int {
     zero_rods = -8,
     out_of_range = -9,
     internal_error = -10,
+    unsupported = -11,  // feature not in this build (the optimizer without GSL)
 };
 
 }  // namespace rcpack

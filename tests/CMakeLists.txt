@@ -70,3 +70,20 @@ add_executable(rcpack_extended_tests test_extended_reference.cpp)
 target_include_directories(rcpack_extended_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rcpack_extended_tests PRIVATE rcpack GTest::gtest_main Threads::Threads)
 gtest_discover_tests(rcpack_extended_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# ---- Issue 9: inverse design (optimizer, viscosity, sweeps) ------------------
+if(RCPACK_HAVE_GSL)
+  add_executable(rcpack_design_tests test_design.cpp)
+  # GSL::gsl: the test plays a caller with its own (shared) GSL.
+  target_link_libraries(rcpack_design_tests PRIVATE rcpack GSL::gsl GTest::gtest_main Threads::Threads)
+  gtest_discover_tests(rcpack_design_tests DISCOVERY_TIMEOUT 60)
+  add_executable(rcpack_share_map_tests test_share_map.cpp)
+  target_link_libraries(rcpack_share_map_tests PRIVATE rcpack_design GTest::gtest_main)
+  gtest_discover_tests(rcpack_share_map_tests DISCOVERY_TIMEOUT 60)
+else()
+  message(WARNING "rcpack: GSL not found: the optimizer tests are skipped (install libgsl-dev)")
+  add_executable(test_design_nogsl test_design_nogsl.c)
+  target_link_libraries(test_design_nogsl PRIVATE rcpack)
+  add_test(NAME design_without_gsl COMMAND test_design_nogsl)
+endif()
+# ---- end of issue 9 section --------------------------------------------------

@@ -136,13 +136,14 @@ TEST(Status, RodsOutsideDoubleRange) {
 
 TEST(Status, EveryCodeHasADistinctMessage) {
     const int codes[] = {RCP_SUCCESS, RCP_ENULL, RCP_EINVAL, RCP_EN_RANGE, RCP_ENOMEM, RCP_EEMPTY,
-                         RCP_EUNSORTED, RCP_EBADROD, RCP_EZERORODS, RCP_ERANGE, RCP_EINTERNAL};
+                         RCP_EUNSORTED, RCP_EBADROD, RCP_EZERORODS, RCP_ERANGE, RCP_EINTERNAL,
+                         RCP_EUNSUPPORTED};
     std::set<std::string> seen;
     for (int c : codes) {
         ASSERT_NE(rcp_strerror(c), nullptr);
         EXPECT_TRUE(seen.insert(rcp_strerror(c)).second) << c;
     }
-    for (int c : {1, -11, -1000, 12345, std::numeric_limits<int>::min()}) {
+    for (int c : {1, -99, -1000, 12345, std::numeric_limits<int>::min()}) {
         ASSERT_NE(rcp_strerror(c), nullptr);
         EXPECT_EQ(seen.count(rcp_strerror(c)), 0u) << c;
     }

@@ -1,0 +1,117 @@
+// Inverse design (issue 9): the volume shares of components with fixed sizes
+// that maximise phi_RP at n rods.
+//
+// The feasible set is P = {x : l <= x <= u, sum x = 1}. The optimizer
+// searches an unconstrained z in R^m (m = number of free components - 1;
+// a component is free if u_i > l_i), mapped onto P by ShareMap:
+//   1. weights on the free components from hyperspherical angles,
+//        y_j = cos^2(z_j) prod_{i<j} sin^2(z_i)  (j < m),  y_m = prod_i sin^2(z_i),
+//      so y >= 0, sum y = 1, and every point of the simplex (faces and
+//      corners included: a weight of exactly zero) is reached at finite z;
+//   2. x_i = l_i + min(u_i - l_i, t y_i) for free i, x_i = l_i otherwise, with
+//      t >= 0 the unique solution of sum x = 1 ("water filling": the room
+//      above the lower bounds is split in proportion to y, each share capped
+//      at its upper bound and the excess spread over the others in
+//      proportion to y). Should every positive weight be capped (possible
+//      only where some y_j is exactly 0), the rest goes to the zero-weight
+//      components in proportion to u_i - l_i.
+// Without upper bounds (or with u_i >= l_i + 1 - sum l) no cap is active and
+// x = l + (1 - sum l) y exactly: the lower-bounded simplex. The map is onto
+// P, and continuous except at the corner case above (no continuous rule
+// exists there: the limit depends on how the zero weights are approached).
+//
+// Why not softmax: optimal compositions often lie on a face (a share of 0:
+// e.g. a tridisperse optimum that uses two sizes); softmax reaches a face
+// only as z -> -inf, and Nelder-Mead then walks down an ever flatter valley
+// until its budget ends (measured: 4059 evaluations and a final size of
+// 2.6e-2 against 305 and 9.5e-4 with the angles, d = 1, 2, 5, N = 16000).
+//
+// phi_RP is only piecewise smooth in the shares (each rod is a continuous,
+// piecewise smooth function of the shares; the packer's choices switch), so
+// the search is derivative-free: GSL's Nelder-Mead (nmsimplex2) with
+// deterministic restarts (see optimize_shares). No I/O, no global state
+// except GSL's error handler, handled as documented at optimize_shares.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "component.hpp"
+#include "status.hpp"
+
+namespace rcpack {
+
+// Largest number of components accepted by the optimizer (out_of_range above).
+constexpr int kDesignMaxComponents = 64;
+
+class ShareMap {
+public:
+    // lower/upper: k values each, or null (0 and 1). Checks 1 <= k <=
+    // kDesignMaxComponents (out_of_range above, invalid_value below), every
+    // bound finite with 0 <= l_i <= u_i <= 1, and sum l <= 1 <= sum u up to
+    // k ulps (invalid_value: the set P is empty).
+    static Status create(int k, const double* lower, const double* upper, ShareMap& out);
+
+    int k() const { return static_cast<int>(lo_.size()); }
+    int dims() const { return free_.empty() ? 0 : static_cast<int>(free_.size()) - 1; }
+
+    // x = M(z): z has dims() values, x receives k() shares, each exactly
+    // within its bounds, summing to 1 up to rounding.
+    void shares(const double* z, double* x) const;
+
+    // A parameter vector giving free component number j (0 <= j < free
+    // count) the weight w and the others (1 - w) equally; j < 0: all equal.
+    void start(int j, double w, double* z) const;
+
+private:
+    void weights(const double* z, double* y) const;  // step 1 above
+
+    std::vector<double> lo_, up_, cap_;  // cap = u - l
+    std::vector<int> free_;              // indices with cap > 0
+    double room_ = 0.0;                  // 1 - sum l
+};
+
+struct DesignResult {
+    std::vector<double> shares;    // k values
+    double phi = 0.0;              // phi_RP at shares (recomputed by phi_of)
+    std::int64_t evaluations = 0;  // phi_RP evaluations in all
+    double simplex_size = 0.0;     // gsl_multimin_fminimizer_size of the last run, in z
+    int runs = 0;                  // Nelder-Mead runs made
+};
+
+// Tuning of the search; the defaults are what the C API uses.
+struct DesignOptions {
+    double size_tol = 1e-4;       // a run stops when the simplex size (in z) is below this
+    double step = 0.3;            // initial simplex step in z (radians), per coordinate
+    double start_weight = 0.6;    // weight of the favoured component in the biased starts
+    int max_iter_per_dim = 300;   // a run stops after this many iterations per dimension
+    int stall_iter_per_dim = 25;  // ... or after (m + 1) times this many iterations without
+    double stall_ftol = 1e-13;    //     an improvement of the best phi by more than stall_ftol
+    int polish_runs = 2;          // restarts from the best point, step halved each time
+};
+
+// Maximises phi_RP(n rods, gap fraction f) of the mixture of components
+// (d43[i], sigma[i]) with volume shares in the ShareMap's set. components'
+// volume fields are ignored. Deterministic: the same input gives the same
+// output bit for bit, on any thread.
+//
+// Runs (each a Nelder-Mead search to size_tol or its iteration budget):
+//   - from the equal-weight start, then from one start biased towards each
+//     free component (weight start_weight): m + 2 runs for m + 1 free
+//     components; the best point of all is kept;
+//   - then polish_runs restarts from the best point with a fresh simplex of
+//     half the previous step.
+// With dims() == 0 the set is one point: one evaluation, simplex_size 0.
+//
+// Statuses: those of Distribution::add and phi_of (invalid_value,
+// out_of_range, n_out_of_range, out_of_memory), and out_of_memory if GSL
+// cannot allocate. Nothing is written to out on error.
+//
+// GSL's error handler (by default: abort) is switched off while any call is
+// inside this function and restored when the last concurrent call leaves
+// (a reference count under a mutex); no GSL error is expected in any case,
+// as the objective is always finite and all sizes are checked first.
+Status optimize_shares(const std::vector<Component>& components, const ShareMap& map, std::int64_t n,
+                       double f, const DesignOptions& options, DesignResult& out) noexcept;
+
+}  // namespace rcpack
