@@ -12,6 +12,17 @@ endif()
 
 find_package(Boost 1.74 REQUIRED)  # header-only: Boost.Math
 
+# Sanitizer builds (issue 7, .ci/run): e.g. -DRCPACK_SANITIZE=address,undefined
+# or =thread applies to every target of this build.
+set(RCPACK_SANITIZE "" CACHE STRING "-fsanitize= list for every target (empty: none)")
+if(RCPACK_SANITIZE)
+  add_compile_options(-fsanitize=${RCPACK_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${RCPACK_SANITIZE})
+endif()
+# Tests and bench/stiff against the extended-precision reference: its
+# quad-precision templates compile slowly, so sanitizer builds turn it off.
+option(RCPACK_EXTENDED_TESTS "Build the tests against the extended-precision reference" ON)
+
 # The kernels (no I/O, no C API), linked into the shared library and into
 # white-box tests.
 add_library(rcpack_core STATIC

@@ -17,7 +17,13 @@ add_executable(scaling scaling.cpp)
 target_link_libraries(scaling PRIVATE rcpack)
 
 # Issue 3 report: rods against the extended-precision reference.
-add_executable(stiff stiff.cpp)
-target_include_directories(stiff PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-find_package(Threads REQUIRED)
-target_link_libraries(stiff PRIVATE rcpack Threads::Threads)
+if(RCPACK_EXTENDED_TESTS)
+  add_executable(stiff stiff.cpp)
+  target_include_directories(stiff PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  find_package(Threads REQUIRED)
+  target_link_libraries(stiff PRIVATE rcpack Threads::Threads)
+endif()
+
+# Issue 7 soak run (not a CTest test: .ci/run runs it under ASan + LSan).
+add_executable(soak soak.cpp)
+target_link_libraries(soak PRIVATE rcpack)

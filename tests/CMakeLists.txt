@@ -65,11 +65,13 @@ add_test(NAME fortran_program
     ${PROJECT_SOURCE_DIR}/capi/fortran/rcpack.f90 ${CMAKE_CURRENT_SOURCE_DIR}/fortran/test_rcpack.f90
     $<TARGET_FILE_DIR:rcpack> ${CMAKE_CURRENT_BINARY_DIR}/fortran_program)
 
-# Against the extended-precision reference (issue 3).
-add_executable(rcpack_extended_tests test_extended_reference.cpp)
-target_include_directories(rcpack_extended_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rcpack_extended_tests PRIVATE rcpack GTest::gtest_main Threads::Threads)
-gtest_discover_tests(rcpack_extended_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# Against the extended-precision reference (issue 3); RCPACK_EXTENDED_TESTS.
+if(RCPACK_EXTENDED_TESTS)
+  add_executable(rcpack_extended_tests test_extended_reference.cpp)
+  target_include_directories(rcpack_extended_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(rcpack_extended_tests PRIVATE rcpack GTest::gtest_main Threads::Threads)
+  gtest_discover_tests(rcpack_extended_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endif()
 
 # ---- Issue 9: inverse design (optimizer, viscosity, sweeps) ------------------
 if(RCPACK_HAVE_GSL)
@@ -87,3 +89,17 @@ else()
   add_test(NAME design_without_gsl COMMAND test_design_nogsl)
 endif()
 # ---- end of issue 9 section --------------------------------------------------
+
+# Injected allocation failures (issue 7): replaces operator new in this program.
+add_executable(rcpack_alloc_tests test_alloc_failure.cpp)
+target_link_libraries(rcpack_alloc_tests PRIVATE rcpack GTest::gtest_main)
+gtest_discover_tests(rcpack_alloc_tests DISCOVERY_TIMEOUT 60)
+
+# Bad input, function by function (issue 7); the README table is checked against it.
+add_executable(rcpack_bad_input_tests test_bad_input.cpp)
+target_link_libraries(rcpack_bad_input_tests PRIVATE rcpack GTest::gtest)
+gtest_discover_tests(rcpack_bad_input_tests DISCOVERY_TIMEOUT 60)
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME readme_bad_input_table
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_input_table.py
+          $<TARGET_FILE:rcpack_bad_input_tests> ${PROJECT_SOURCE_DIR}/README.md)

@@ -1,0 +1,183 @@
+// Every public function of the core against every class of bad input
+// (issue 7). The table below is the single source: this program checks each
+// row (the status, and that nothing was lost: the distribution's phi and the
+// caller's outputs are as before), and `--markdown` prints it for the README,
+// where tests/check_bad_input_table.py keeps the two identical.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "rcpack.h"
+
+namespace {
+
+const double kNaN = std::numeric_limits<double>::quiet_NaN();
+const double kInf = std::numeric_limits<double>::infinity();
+constexpr double kSentinel = 42.0;
+
+const char* name(int s) {
+    switch (s) {
+        case RCP_SUCCESS: return "RCP_SUCCESS";
+        case RCP_ENULL: return "RCP_ENULL";
+        case RCP_EINVAL: return "RCP_EINVAL";
+        case RCP_EN_RANGE: return "RCP_EN_RANGE";
+        case RCP_ENOMEM: return "RCP_ENOMEM";
+        case RCP_EEMPTY: return "RCP_EEMPTY";
+        case RCP_EUNSORTED: return "RCP_EUNSORTED";
+        case RCP_EBADROD: return "RCP_EBADROD";
+        case RCP_EZERORODS: return "RCP_EZERORODS";
+        case RCP_ERANGE: return "RCP_ERANGE";
+        default: return "other";
+    }
+}
+
+// Fixture for one row: a distribution with two components, its phi, and
+// caller outputs preset to a sentinel.
+struct Ctx {
+    rcp_dist* d = nullptr;
+    rcp_dist* empty = nullptr;
+    double phi = kSentinel, line = kSentinel;
+    std::vector<double> rods = std::vector<double>(8, kSentinel), left = std::vector<double>(8, kSentinel);
+    std::vector<double> good = {1.0, 0.8, 0.8, 0.3, 0.1, 0.0, 0.0, 0.0};
+    Ctx() {
+        rcp_dist_create(&d);
+        rcp_dist_add_lognormal(d, 1.0, 0.5, 1.0);
+        rcp_dist_add_mono(d, 2.0, 0.5);
+        rcp_dist_create(&empty);
+    }
+    ~Ctx() {
+        rcp_dist_destroy(d);
+        rcp_dist_destroy(empty);
+    }
+    double phi_now() const {
+        double p = -1;
+        return rcp_phi(d, 1000, &p) == RCP_SUCCESS ? p : -1;
+    }
+};
+
+struct Row {
+    const char* function;
+    const char* input;
+    int expected;
+    std::function<int(Ctx&)> call;
+};
+
+std::vector<Row> rows() {
+    auto bad_rod = [](double x) {
+        return [x](Ctx& c) {
+            std::vector<double> r = c.good;
+            r[2] = x;
+            return rcp_pack(8, r.data(), RCPACK_GAP_FRACTION, &c.phi);
+        };
+    };
+    auto bad_rod_pos = [](double x) {
+        return [x](Ctx& c) {
+            std::vector<double> r = c.good;
+            r[2] = x;
+            return rcp_pack_positions(8, r.data(), RCPACK_GAP_FRACTION, c.left.data(), &c.line, &c.phi);
+        };
+    };
+    return {
+        {"rcp_dist_create", "NULL out", RCP_ENULL, [](Ctx&) { return rcp_dist_create(nullptr); }},
+        {"rcp_dist_destroy", "NULL", RCP_SUCCESS, [](Ctx&) { rcp_dist_destroy(nullptr); return RCP_SUCCESS; }},
+        {"rcp_dist_add_lognormal", "NULL d", RCP_ENULL, [](Ctx&) { return rcp_dist_add_lognormal(nullptr, 1, 0.5, 1); }},
+        {"rcp_dist_add_lognormal", "d43 NaN", RCP_EINVAL, [](Ctx& c) { return rcp_dist_add_lognormal(c.d, kNaN, 0.5, 1); }},
+        {"rcp_dist_add_lognormal", "d43 +Inf", RCP_EINVAL, [](Ctx& c) { return rcp_dist_add_lognormal(c.d, kInf, 0.5, 1); }},
+        {"rcp_dist_add_lognormal", "d43 -Inf", RCP_EINVAL, [](Ctx& c) { return rcp_dist_add_lognormal(c.d, -kInf, 0.5, 1); }},
+        {"rcp_dist_add_lognormal", "d43 negative", RCP_EINVAL, [](Ctx& c) { return rcp_dist_add_lognormal(c.d, -1, 0.5, 1); }},
+        {"rcp_dist_add_lognormal", "d43 zero", RCP_EINVAL, [](Ctx& c) { return rcp_dist_add_lognormal(c.d, 0, 0.5, 1); }},
+        {"rcp_dist_add_lognormal", "sigma NaN", RCP_EINVAL, [](Ctx& c) { return rcp_dist_add_lognormal(c.d, 1, kNaN, 1); }},
+        {"rcp_dist_add_lognormal", "sigma +Inf", RCP_EINVAL, [](Ctx& c) { return rcp_dist_add_lognormal(c.d, 1, kInf, 1); }},
+        {"rcp_dist_add_lognormal", "sigma negative", RCP_EINVAL, [](Ctx& c) { return rcp_dist_add_lognormal(c.d, 1, -0.1, 1); }},
+        {"rcp_dist_add_lognormal", "sigma > RCPACK_SIGMA_MAX", RCP_ERANGE, [](Ctx& c) { return rcp_dist_add_lognormal(c.d, 1, 6.5, 1); }},
+        {"rcp_dist_add_lognormal", "volume NaN", RCP_EINVAL, [](Ctx& c) { return rcp_dist_add_lognormal(c.d, 1, 0.5, kNaN); }},
+        {"rcp_dist_add_lognormal", "volume +Inf", RCP_EINVAL, [](Ctx& c) { return rcp_dist_add_lognormal(c.d, 1, 0.5, kInf); }},
+        {"rcp_dist_add_lognormal", "volume negative", RCP_EINVAL, [](Ctx& c) { return rcp_dist_add_lognormal(c.d, 1, 0.5, -1); }},
+        {"rcp_dist_add_lognormal", "d43 ratio > RCPACK_DIAMETER_RATIO_MAX", RCP_ERANGE, [](Ctx& c) { return rcp_dist_add_lognormal(c.d, 1e13, 0.5, 1); }},
+        {"rcp_dist_add_mono", "NULL d", RCP_ENULL, [](Ctx&) { return rcp_dist_add_mono(nullptr, 1, 1); }},
+        {"rcp_dist_add_mono", "diameter NaN", RCP_EINVAL, [](Ctx& c) { return rcp_dist_add_mono(c.d, kNaN, 1); }},
+        {"rcp_dist_add_mono", "diameter +Inf", RCP_EINVAL, [](Ctx& c) { return rcp_dist_add_mono(c.d, kInf, 1); }},
+        {"rcp_dist_add_mono", "diameter zero", RCP_EINVAL, [](Ctx& c) { return rcp_dist_add_mono(c.d, 0, 1); }},
+        {"rcp_dist_add_mono", "volume negative", RCP_EINVAL, [](Ctx& c) { return rcp_dist_add_mono(c.d, 1, -1); }},
+        {"rcp_dist_add_mono", "volume -Inf", RCP_EINVAL, [](Ctx& c) { return rcp_dist_add_mono(c.d, 1, -kInf); }},
+        {"rcp_rods", "NULL d", RCP_ENULL, [](Ctx& c) { return rcp_rods(nullptr, 8, c.rods.data()); }},
+        {"rcp_rods", "NULL rods", RCP_ENULL, [](Ctx& c) { return rcp_rods(c.d, 8, nullptr); }},
+        {"rcp_rods", "n = 0", RCP_EN_RANGE, [](Ctx& c) { return rcp_rods(c.d, 0, c.rods.data()); }},
+        {"rcp_rods", "n negative", RCP_EN_RANGE, [](Ctx& c) { return rcp_rods(c.d, -8, c.rods.data()); }},
+        {"rcp_rods", "n > RCPACK_MAX_RODS", RCP_EN_RANGE, [](Ctx& c) { return rcp_rods(c.d, RCPACK_MAX_RODS + 1, c.rods.data()); }},
+        {"rcp_rods", "empty distribution", RCP_EEMPTY, [](Ctx& c) { return rcp_rods(c.empty, 8, c.rods.data()); }},
+        {"rcp_pack", "NULL rods", RCP_ENULL, [](Ctx& c) { return rcp_pack(8, nullptr, 0.7, &c.phi); }},
+        {"rcp_pack", "NULL phi", RCP_ENULL, [](Ctx& c) { return rcp_pack(8, c.good.data(), 0.7, nullptr); }},
+        {"rcp_pack", "n = 0", RCP_EN_RANGE, [](Ctx& c) { return rcp_pack(0, c.good.data(), 0.7, &c.phi); }},
+        {"rcp_pack", "n > RCPACK_MAX_RODS", RCP_EN_RANGE, [](Ctx& c) { return rcp_pack(RCPACK_MAX_RODS + 1, c.good.data(), 0.7, &c.phi); }},
+        {"rcp_pack", "rod NaN", RCP_EBADROD, bad_rod(kNaN)},
+        {"rcp_pack", "rod +Inf", RCP_EBADROD, bad_rod(kInf)},
+        {"rcp_pack", "rod negative", RCP_EBADROD, bad_rod(-0.5)},
+        {"rcp_pack", "rods unsorted", RCP_EUNSORTED, bad_rod(0.9)},
+        {"rcp_pack", "all rods zero", RCP_EZERORODS, [](Ctx& c) { std::vector<double> z(8, 0.0); return rcp_pack(8, z.data(), 0.7, &c.phi); }},
+        {"rcp_pack", "f NaN", RCP_EINVAL, [](Ctx& c) { return rcp_pack(8, c.good.data(), kNaN, &c.phi); }},
+        {"rcp_pack", "f -Inf", RCP_EINVAL, [](Ctx& c) { return rcp_pack(8, c.good.data(), -kInf, &c.phi); }},
+        {"rcp_pack", "f negative", RCP_EINVAL, [](Ctx& c) { return rcp_pack(8, c.good.data(), -0.1, &c.phi); }},
+        {"rcp_phi", "NULL d", RCP_ENULL, [](Ctx& c) { return rcp_phi(nullptr, 8, &c.phi); }},
+        {"rcp_phi", "NULL phi", RCP_ENULL, [](Ctx& c) { return rcp_phi(c.d, 8, nullptr); }},
+        {"rcp_phi", "n = 0", RCP_EN_RANGE, [](Ctx& c) { return rcp_phi(c.d, 0, &c.phi); }},
+        {"rcp_phi", "n > RCPACK_MAX_RODS", RCP_EN_RANGE, [](Ctx& c) { return rcp_phi(c.d, RCPACK_MAX_RODS + 1, &c.phi); }},
+        {"rcp_phi", "n that cannot be allocated (2^40)", RCP_ENOMEM, [](Ctx& c) { return rcp_phi(c.d, RCPACK_MAX_RODS, &c.phi); }},
+        {"rcp_phi", "empty distribution", RCP_EEMPTY, [](Ctx& c) { return rcp_phi(c.empty, 8, &c.phi); }},
+        {"rcp_pack_positions", "NULL rods", RCP_ENULL, [](Ctx& c) { return rcp_pack_positions(8, nullptr, 0.7, c.left.data(), &c.line, &c.phi); }},
+        {"rcp_pack_positions", "NULL left_ends", RCP_ENULL, [](Ctx& c) { return rcp_pack_positions(8, c.good.data(), 0.7, nullptr, &c.line, &c.phi); }},
+        {"rcp_pack_positions", "NULL line_length", RCP_ENULL, [](Ctx& c) { return rcp_pack_positions(8, c.good.data(), 0.7, c.left.data(), nullptr, &c.phi); }},
+        {"rcp_pack_positions", "n = 0", RCP_EN_RANGE, [](Ctx& c) { return rcp_pack_positions(0, c.good.data(), 0.7, c.left.data(), &c.line, &c.phi); }},
+        {"rcp_pack_positions", "rod NaN", RCP_EBADROD, bad_rod_pos(kNaN)},
+        {"rcp_pack_positions", "rods unsorted", RCP_EUNSORTED, bad_rod_pos(0.9)},
+        {"rcp_pack_positions", "f +Inf", RCP_EINVAL, [](Ctx& c) { return rcp_pack_positions(8, c.good.data(), kInf, c.left.data(), &c.line, &c.phi); }},
+        {"rcp_strerror", "unknown code", RCP_SUCCESS, [](Ctx&) { return rcp_strerror(-12345) && rcp_strerror(99) ? RCP_SUCCESS : RCP_EINVAL; }},
+        {"rcp_version", "NULL pointers", RCP_SUCCESS, [](Ctx&) { return rcp_version(nullptr, nullptr, nullptr); }},
+    };
+}
+
+TEST(BadInput, EveryRowGivesItsStatusAndLosesNothing) {
+    for (const Row& r : rows()) {
+        Ctx c;
+        const double before = c.phi_now();
+        ASSERT_GT(before, 0.0);
+        const int s = r.call(c);
+        EXPECT_EQ(s, r.expected) << r.function << ": " << r.input << " gave " << name(s);
+        EXPECT_EQ(c.phi_now(), before) << r.function << ": " << r.input << " changed the distribution";
+        EXPECT_EQ(c.phi, kSentinel) << r.function << ": " << r.input << " wrote phi";
+        EXPECT_EQ(c.line, kSentinel) << r.function << ": " << r.input;
+        for (double x : c.rods) EXPECT_EQ(x, kSentinel) << r.function << ": " << r.input << " wrote rods";
+        for (double x : c.left) EXPECT_EQ(x, kSentinel) << r.function << ": " << r.input << " wrote left ends";
+        // A component added after the failure works and counts.
+        if (s != RCP_SUCCESS && std::strncmp(r.function, "rcp_dist_add", 12) == 0 && r.expected != RCP_ENULL) {
+            ASSERT_EQ(rcp_dist_add_mono(c.d, 3.0, 0.2), RCP_SUCCESS);
+            EXPECT_NE(c.phi_now(), before) << r.input;
+        }
+    }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    if (argc > 1 && std::strcmp(argv[1], "--markdown") == 0) {
+        std::printf("| function | bad input | status |\n|---|---|---|\n");
+        for (const Row& r : rows()) {
+            // Functions without a status: what the test checks instead.
+            if (std::strcmp(r.function, "rcp_dist_destroy") == 0)
+                std::printf("| `%s` | %s | no-op |\n", r.function, r.input);
+            else if (std::strcmp(r.function, "rcp_strerror") == 0)
+                std::printf("| `%s` | %s | a non-NULL message |\n", r.function, r.input);
+            else
+                std::printf("| `%s` | %s | `%s` |\n", r.function, r.input, name(r.expected));
+        }
+        return 0;
+    }
+    ::testing::InitGoogleTest(&argc, argv);
+    return RUN_ALL_TESTS();
+}
