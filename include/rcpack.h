@@ -136,13 +136,16 @@ int rcp_pack_positions(int64_t n, const double *rods, double f, double *left_end
  * Method: GSL Nelder-Mead (nmsimplex2) on hyperspherical angles z, mapped
  * onto the bounded simplex (weights y_j = cos^2 z_j prod_{i<j} sin^2 z_i,
  * then x_i = lower_i + min(upper_i - lower_i, t y_i) with t such that
- * sum x = 1), so that zero shares are reached exactly. Deterministic: runs
- * from the equal-weight start and from one start biased to each free
- * component (weight 0.6), each to a simplex size of 1e-4 or 300 iterations
- * per dimension or 25 (dimension + 1) iterations without improvement, then
- * two restarts from the best point with half the step. The best point of all
- * runs is returned: the global maximum is likely, not guaranteed. Cost:
- * about 300-500 evaluations of rcp_phi for k = 3.
+ * sum x = 1), so that zero shares are reached exactly. Deterministic: phi
+ * at every point of a lattice on the weights (the finest with at most 60
+ * points, or the k corners: k = 3 gives steps of 1/9), then Nelder-Mead from
+ * the 3 best lattice points that are not lattice neighbours of one another,
+ * each run to a simplex size of 1e-4, 300 iterations per dimension or
+ * 25 (dimension + 1) iterations without improvement, then two restarts from
+ * the best point with half the step. The best point of all runs is
+ * returned: phi_RP can have several local maxima in the shares; the global
+ * one is likely, not guaranteed. Cost for k = 3 (measured over the 20 x 20
+ * grid of bench/fig6): 383 evaluations of rcp_phi per call on average.
  *
  * Statuses: RCP_ENULL (d43, shares_out or phi_out NULL); RCP_EINVAL (k < 1, a
  * component value as in rcp_dist_add_lognormal, a bound NaN, infinite,

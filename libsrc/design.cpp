@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <cstdlib>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <new>
@@ -113,19 +115,24 @@ void ShareMap::shares(const double* z, double* x) const {
         if (!(y[j] > 0.0)) x[free_[j]] = lo_[free_[j]] + cap_[free_[j]] * share;
 }
 
-void ShareMap::start(int j, double w, double* z) const {
-    const int nf = static_cast<int>(free_.size());
+void ShareMap::angles(const double* y, double* z) const {
     const int m = dims();
-    if (m == 0) return;
-    const double other = nf > 1 ? (1.0 - w) / (nf - 1) : 1.0;
-    double y[kDesignMaxComponents];
-    for (int i = 0; i < nf; ++i) y[i] = j < 0 ? 1.0 / nf : (i == j ? w : other);
-    double rest = 1.0;  // 1 - sum_{i<j} y_i
+    double rest = 0.0;  // sum_{i>=j} y_i
+    for (int i = 0; i <= m; ++i) rest += y[i];
     for (int i = 0; i < m; ++i) {
-        const double c2 = rest > 0.0 ? std::min(1.0, y[i] / rest) : 1.0;
+        const double c2 = rest > 0.0 ? std::min(1.0, std::max(0.0, y[i] / rest)) : 1.0;
         z[i] = std::acos(std::sqrt(c2));
         rest -= y[i];
     }
+}
+
+void ShareMap::start(int j, double w, double* z) const {
+    const int nf = free_count();
+    if (dims() == 0) return;
+    const double other = nf > 1 ? (1.0 - w) / (nf - 1) : 1.0;
+    double y[kDesignMaxComponents];
+    for (int i = 0; i < nf; ++i) y[i] = j < 0 ? 1.0 / nf : (i == j ? w : other);
+    angles(y, z);
 }
 
 // ---- The optimizer --------------------------------------------------------
@@ -276,11 +283,59 @@ Status optimize_shares(const std::vector<Component>& components, const ShareMap&
             return Status::ok;
         }
         GslHandlerOff handler_off;
-        std::vector<double> z0(m);
+        // Global phase: the lattice of weights y = c / r (c_j >= 0 integers
+        // summing to r) with the finest r that keeps it within
+        // opt.lattice_points (r >= 1: at least the corners).
+        const int nf = map.free_count();
+        int r = 1;
+        for (;;) {
+            double count = 1.0;  // C(r + 1 + nf - 1, nf - 1)
+            for (int i = 1; i < nf; ++i) count = count * (r + 1 + i) / i;
+            if (count > opt.lattice_points) break;
+            ++r;
+        }
+        struct Site {
+            double phi;
+            std::vector<int> c;
+            std::vector<double> z;
+        };
+        std::vector<Site> sites;
+        std::vector<int> c(nf, 0);
+        std::vector<double> y(nf), z(m);
+        // Compositions of r into nf parts, in lexicographic order.
+        std::function<Status(int, int)> visit = [&](int i, int left) -> Status {
+            if (i == nf - 1) {
+                c[i] = left;
+                for (int j = 0; j < nf; ++j) y[j] = double(c[j]) / r;
+                map.angles(y.data(), z.data());
+                const double v = -o(z.data(), m);
+                if (o.status != Status::ok) return o.status;
+                sites.push_back(Site{v, c, z});
+                return Status::ok;
+            }
+            for (int v = left; v >= 0; --v) {
+                c[i] = v;
+                if (const Status s = visit(i + 1, left - v); s != Status::ok) return s;
+            }
+            return Status::ok;
+        };
+        if (const Status s = visit(0, r); s != Status::ok) return s;
+        std::stable_sort(sites.begin(), sites.end(), [](const Site& a, const Site& b) { return a.phi > b.phi; });
+        // Local phase: Nelder-Mead from the best sites, skipping lattice
+        // neighbours (all |c_j - c'_j| <= 1) of a site already used.
+        std::vector<const Site*> used;
         double size = 0.0;
-        for (int j = -1; j <= m; ++j) {  // equal start, then one biased start per free component
-            map.start(j, opt.start_weight, z0.data());
-            if (const Status s = run_nm(o, z0, opt.step, opt, size); s != Status::ok) return s;
+        for (const Site& st : sites) {
+            if (static_cast<int>(used.size()) >= opt.nm_starts) break;
+            bool near = false;
+            for (const Site* u : used) {
+                int dmax = 0;
+                for (int j = 0; j < nf; ++j) dmax = std::max(dmax, std::abs(st.c[j] - u->c[j]));
+                near = near || dmax <= 1;
+            }
+            if (near) continue;
+            used.push_back(&st);
+            if (const Status s = run_nm(o, st.z, opt.step, opt, size); s != Status::ok) return s;
             ++res.runs;
         }
         double step = opt.step;

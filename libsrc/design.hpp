@@ -53,14 +53,19 @@ public:
     static Status create(int k, const double* lower, const double* upper, ShareMap& out);
 
     int k() const { return static_cast<int>(lo_.size()); }
-    int dims() const { return free_.empty() ? 0 : static_cast<int>(free_.size()) - 1; }
+    int free_count() const { return static_cast<int>(free_.size()); }
+    int dims() const { return free_.empty() ? 0 : free_count() - 1; }
 
     // x = M(z): z has dims() values, x receives k() shares, each exactly
     // within its bounds, summing to 1 up to rounding.
     void shares(const double* z, double* x) const;
 
-    // A parameter vector giving free component number j (0 <= j < free
-    // count) the weight w and the others (1 - w) equally; j < 0: all equal.
+    // The angles z (dims() values) whose weights are y (free_count() values,
+    // >= 0, not all 0; normalised here): the inverse of step 1.
+    void angles(const double* y, double* z) const;
+
+    // The angles giving free component number j (0 <= j < free_count()) the
+    // weight w and the others (1 - w) equally; j < 0: all equal.
     void start(int j, double w, double* z) const;
 
 private:
@@ -83,7 +88,8 @@ struct DesignResult {
 struct DesignOptions {
     double size_tol = 1e-4;       // a run stops when the simplex size (in z) is below this
     double step = 0.3;            // initial simplex step in z (radians), per coordinate
-    double start_weight = 0.6;    // weight of the favoured component in the biased starts
+    int lattice_points = 60;      // global phase: at most this many lattice points (or the corners)
+    int nm_starts = 3;            // local phase: Nelder-Mead runs from the best distinct lattice points
     int max_iter_per_dim = 300;   // a run stops after this many iterations per dimension
     int stall_iter_per_dim = 25;  // ... or after (m + 1) times this many iterations without
     double stall_ftol = 1e-13;    //     an improvement of the best phi by more than stall_ftol
@@ -95,12 +101,18 @@ struct DesignOptions {
 // volume fields are ignored. Deterministic: the same input gives the same
 // output bit for bit, on any thread.
 //
-// Runs (each a Nelder-Mead search to size_tol or its iteration budget):
-//   - from the equal-weight start, then from one start biased towards each
-//     free component (weight start_weight): m + 2 runs for m + 1 free
-//     components; the best point of all is kept;
-//   - then polish_runs restarts from the best point with a fresh simplex of
-//     half the previous step.
+// Search (deterministic):
+//   - global phase: phi at every point of the lattice y = c / r on the
+//     weights (c_j >= 0 integers summing to r), r the largest with at most
+//     lattice_points points (k = 3: r = 9, 55 points; k = 8: r = 2, 36;
+//     never below r = 1, the corners);
+//   - local phase: Nelder-Mead (to size_tol, the iteration budget or the
+//     stall test) from the nm_starts best lattice points, skipping any
+//     lattice neighbour of a point already used (phi_RP has separate local
+//     maxima: e.g. d = 1, 1.58, 10 has one at 0.8275 beside the global
+//     0.8306);
+//   - then polish_runs restarts from the best point found, with a fresh
+//     simplex of half the previous step each.
 // With dims() == 0 the set is one point: one evaluation, simplex_size 0.
 //
 // Statuses: those of Distribution::add and phi_of (invalid_value,

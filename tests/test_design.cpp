@@ -85,7 +85,8 @@ double phi_at(const std::vector<double>& d43, const std::vector<double>& sigma, 
 // worse than the 0.01 scan and within 1e-4 of the refined scan.
 TEST(Design, MatchesBruteForceScanOfTheSimplex) {
     const std::int64_t n = 4000;
-    const double points[][3] = {{1.0, 2.0, 5.0}, {1.0, 3.0, 10.0}, {1.0, 1.5, 8.0}, {1.0, 1.2, 1.5}};
+    // (1, 10^0.2, 10) has a second local maximum (0.8275 against 0.8306 at N = 4000).
+    const double points[][3] = {{1.0, 2.0, 5.0}, {1.0, 3.0, 10.0}, {1.0, 1.5, 8.0}, {1.0, 1.2, 1.5}, {1.0, 1.584893192, 10.0}};
     for (const auto& d : points) {
         const Opt o = optimize({d[0], d[1], d[2]}, {}, nullptr, nullptr, n);
         ASSERT_EQ(o.status, RCP_SUCCESS);
