@@ -27,3 +27,19 @@ endif()
 # Issue 7 soak run (not a CTest test: .ci/run runs it under ASan + LSan).
 add_executable(soak soak.cpp)
 target_link_libraries(soak PRIVATE rcpack)
+
+# ---- Issue 9: inverse design: figures, sweeps, benchmarks --------------------
+# OpenMP and MPI are optional here; the tests that need them (tests/, issue 9
+# section) are skipped only if the package is missing.
+find_package(OpenMP COMPONENTS CXX)
+find_package(MPI COMPONENTS CXX)
+add_executable(fig6 fig6.cpp)
+target_link_libraries(fig6 PRIVATE rcpack)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(fig6 PRIVATE OpenMP::OpenMP_CXX)
+endif()
+if(MPI_CXX_FOUND)
+  target_link_libraries(fig6 PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(fig6 PRIVATE RCPACK_WITH_MPI=1)
+endif()
+# ---- end of issue 9 section --------------------------------------------------

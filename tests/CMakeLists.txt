@@ -88,6 +88,27 @@ else()
   target_link_libraries(test_design_nogsl PRIVATE rcpack)
   add_test(NAME design_without_gsl COMMAND test_design_nogsl)
 endif()
+# bench/fig6 (Fig. 6 sweep): the CSV does not depend on how the grid points
+# are distributed, over OpenMP threads or over MPI ranks. Skipped (not run)
+# only if OpenMP or MPI is missing; the README's install command has both.
+find_package(OpenMP COMPONENTS CXX)
+find_package(MPI COMPONENTS CXX)
+set(fig6_work ${CMAKE_CURRENT_BINARY_DIR}/fig6_identical)
+if(RCPACK_HAVE_GSL AND OpenMP_CXX_FOUND)
+  add_test(NAME fig6_openmp_identical COMMAND ${CMAKE_COMMAND} -DFIG6=$<TARGET_FILE:fig6>
+    -DWORK=${fig6_work}/openmp -DMODE=openmp -P ${CMAKE_CURRENT_SOURCE_DIR}/fig6_identical.cmake)
+else()
+  add_test(NAME fig6_openmp_identical COMMAND ${CMAKE_COMMAND} -E echo "skipped: no OpenMP or GSL")
+  set_tests_properties(fig6_openmp_identical PROPERTIES SKIP_REGULAR_EXPRESSION "skipped:")
+endif()
+if(RCPACK_HAVE_GSL AND MPI_CXX_FOUND)
+  add_test(NAME fig6_mpi_identical COMMAND ${CMAKE_COMMAND} -DFIG6=$<TARGET_FILE:fig6>
+    -DWORK=${fig6_work}/mpi -DMODE=mpi -DMPIEXEC=${MPIEXEC_EXECUTABLE} -DNPFLAG=${MPIEXEC_NUMPROC_FLAG}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/fig6_identical.cmake)
+else()
+  add_test(NAME fig6_mpi_identical COMMAND ${CMAKE_COMMAND} -E echo "skipped: no MPI or GSL")
+  set_tests_properties(fig6_mpi_identical PROPERTIES SKIP_REGULAR_EXPRESSION "skipped:")
+endif()
 # ---- end of issue 9 section --------------------------------------------------
 
 # Injected allocation failures (issue 7): replaces operator new in this program.
