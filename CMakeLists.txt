@@ -62,6 +62,8 @@ target_compile_options(rcpack PRIVATE -g)
 target_link_options(rcpack PRIVATE
   "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/capi/rcpack.map" "LINKER:--no-undefined")
 set_property(TARGET rcpack APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/capi/rcpack.map)
+# The command line (cli/).
+add_subdirectory(cli)
 # ---- end of issue 6 section --------------------------------------------------
 
 # ---- Issue 9: inverse design (optimizer, viscosity) ---------------------------

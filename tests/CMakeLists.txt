@@ -64,6 +64,42 @@ add_test(NAME fortran_program
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/fortran/run_fortran_program.sh ${GFORTRAN_EXECUTABLE}
     ${PROJECT_SOURCE_DIR}/capi/fortran/rcpack.f90 ${CMAKE_CURRENT_SOURCE_DIR}/fortran/test_rcpack.f90
     $<TARGET_FILE_DIR:rcpack> ${CMAKE_CURRENT_BINARY_DIR}/fortran_program)
+# Julia (not installable here): RCPack.jl's ccall signatures and constants
+# match rcpack.h, and the library called through ctypes with exactly those
+# signatures (dlopen by path, no header) gives the reference values.
+add_test(NAME julia_module_matches_header
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/test_ctypes.py $<TARGET_FILE:rcpack>
+    JuliaMatchesHeader)
+add_test(NAME julia_abi_via_ctypes
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/test_ctypes.py $<TARGET_FILE:rcpack>
+    LibraryThroughJuliaSignatures)
+# The command line: the argument parser driven directly (a table and
+# 200,000 fuzzed argument vectors, under ASan and UBSan where the compiler
+# has them), then the executable.
+add_executable(test_cli_parse test_cli_parse.c ${PROJECT_SOURCE_DIR}/cli/cli_args.c)
+target_include_directories(test_cli_parse PRIVATE ${PROJECT_SOURCE_DIR}/cli)
+target_link_libraries(test_cli_parse PRIVATE rcpack m)
+set_target_properties(test_cli_parse PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+target_compile_options(test_cli_parse PRIVATE -Wall -Wextra -pedantic)
+include(CheckCSourceCompiles)
+set(CMAKE_REQUIRED_FLAGS "-fsanitize=address,undefined")
+set(CMAKE_REQUIRED_LINK_OPTIONS "-fsanitize=address,undefined")
+check_c_source_compiles("int main(void) { return 0; }" RCPACK_HAVE_SANITIZERS)
+unset(CMAKE_REQUIRED_FLAGS)
+unset(CMAKE_REQUIRED_LINK_OPTIONS)
+if(RCPACK_HAVE_SANITIZERS)
+  target_compile_options(test_cli_parse PRIVATE -fsanitize=address,undefined -fno-sanitize-recover=all)
+  target_link_options(test_cli_parse PRIVATE -fsanitize=address,undefined)
+endif()
+add_test(NAME cli_parse COMMAND test_cli_parse)
+foreach(part values:Values bad_args:BadArguments progress:Progress)
+  string(REPLACE ":" ";" part ${part})
+  list(GET part 0 name)
+  list(GET part 1 case)
+  add_test(NAME cli_${name}
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.py $<TARGET_FILE:rcpack_cli>
+      ${CMAKE_CURRENT_BINARY_DIR}/cli_${name} ${case})
+endforeach()
 
 # Against the extended-precision reference (issue 3); RCPACK_EXTENDED_TESTS.
 if(RCPACK_EXTENDED_TESTS)

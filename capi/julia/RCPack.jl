@@ -1,0 +1,178 @@
+# RCPack.jl - Julia bindings to librcpack through its C ABI (include/rcpack.h).
+#
+# The library is opened by path or name with dlopen (no header, no build
+# step): set ENV["RCPACK_LIB"] to e.g. "/usr/local/lib/librcpack.so.0" before
+# loading this file, or have librcpack.so on the loader's search path.
+#
+#     ENV["RCPACK_LIB"] = "/usr/local/lib/librcpack.so.0"
+#     include("RCPack.jl"); using .RCPack
+#     d = RCPack.Dist()
+#     add_lognormal!(d, 1.0, 0.5, 1.0)
+#     phi(d, 16000)                    # 0.707259088814...
+#
+# Every C function has a wrapper below (one ccall each); a status other than
+# RCP_SUCCESS throws RCPackError. Julia is not installable on the project's
+# machines, so the CTest test julia_abi_via_ctypes reads the ccall
+# signatures and constants of this file, checks them against rcpack.h, and
+# calls the library through Python's ctypes with exactly those signatures.
+module RCPack
+
+export Dist, RCPackError, add_lognormal!, add_mono!, rods, phi, pack, pack_positions,
+       optimize_shares, kd_viscosity
+
+const librcpack = get(ENV, "RCPACK_LIB", "librcpack")
+
+# Constants of include/rcpack.h.
+const RCPACK_VERSION_MAJOR = Cint(0)
+const RCPACK_VERSION_MINOR = Cint(1)
+const RCPACK_VERSION_PATCH = Cint(0)
+const RCPACK_GAP_FRACTION = Cdouble(0.7654)
+const RCPACK_MAX_RODS = Int64(1099511627776)  # 2^40
+const RCPACK_SIGMA_MAX = Cdouble(6.0)
+const RCPACK_DIAMETER_RATIO_MAX = Cdouble(1e12)
+
+const RCP_SUCCESS = Cint(0)
+const RCP_ENULL = Cint(-1)
+const RCP_EINVAL = Cint(-2)
+const RCP_EN_RANGE = Cint(-3)
+const RCP_ENOMEM = Cint(-4)
+const RCP_EEMPTY = Cint(-5)
+const RCP_EUNSORTED = Cint(-6)
+const RCP_EBADROD = Cint(-7)
+const RCP_EZERORODS = Cint(-8)
+const RCP_ERANGE = Cint(-9)
+const RCP_EINTERNAL = Cint(-10)
+const RCP_EUNSUPPORTED = Cint(-11)
+
+const RCPACK_OPT_MAX_COMPONENTS = Cint(64)
+
+"""A failed library call: the C function and its status (`RCP_E*`)."""
+struct RCPackError <: Exception
+    func::Symbol
+    status::Cint
+end
+
+Base.showerror(io::IO, e::RCPackError) =
+    print(io, "rcpack: ", e.func, ": ", strerror(e.status), " (status ", e.status, ")")
+
+check(func::Symbol, status::Cint) = status == RCP_SUCCESS ? nothing : throw(RCPackError(func, status))
+
+"""A size distribution (a mixture of components); freed by the GC."""
+mutable struct Dist
+    ptr::Ptr{Cvoid}
+    function Dist()
+        out = Ref{Ptr{Cvoid}}(C_NULL)
+        check(:rcp_dist_create, ccall((:rcp_dist_create, librcpack), Cint, (Ref{Ptr{Cvoid}},), out))
+        d = new(out[])
+        finalizer(destroy!, d)
+        return d
+    end
+end
+
+Base.unsafe_convert(::Type{Ptr{Cvoid}}, d::Dist) = d.ptr
+
+"""Frees the distribution now (the finalizer does it otherwise); idempotent."""
+function destroy!(d::Dist)
+    ccall((:rcp_dist_destroy, librcpack), Cvoid, (Ptr{Cvoid},), d.ptr)
+    d.ptr = C_NULL
+    return nothing
+end
+
+"""Adds a lognormal component: d43 > 0, sigma >= 0, volume >= 0."""
+function add_lognormal!(d::Dist, d43::Real, sigma::Real, volume::Real)
+    check(:rcp_dist_add_lognormal,
+          ccall((:rcp_dist_add_lognormal, librcpack), Cint, (Ptr{Cvoid}, Cdouble, Cdouble, Cdouble), d, d43, sigma, volume))
+    return d
+end
+
+"""Adds a monodisperse component of the given diameter and volume."""
+function add_mono!(d::Dist, diameter::Real, volume::Real)
+    check(:rcp_dist_add_mono,
+          ccall((:rcp_dist_add_mono, librcpack), Cint, (Ptr{Cvoid}, Cdouble, Cdouble), d, diameter, volume))
+    return d
+end
+
+checked_n(func::Symbol, n::Integer) =
+    1 <= n <= RCPACK_MAX_RODS ? Int64(n) : throw(RCPackError(func, RCP_EN_RANGE))
+
+"""The n rods of Eq. 24, non-increasing."""
+function rods(d::Dist, n::Integer)
+    m = checked_n(:rcp_rods, n)
+    out = Vector{Cdouble}(undef, m)
+    check(:rcp_rods, ccall((:rcp_rods, librcpack), Cint, (Ptr{Cvoid}, Int64, Ptr{Cdouble}), d, m, out))
+    return out
+end
+
+"""The packing fraction phi_RP of the distribution with n rods."""
+function phi(d::Dist, n::Integer=16000)
+    p = Ref{Cdouble}(NaN)
+    check(:rcp_phi, ccall((:rcp_phi, librcpack), Cint, (Ptr{Cvoid}, Int64, Ref{Cdouble}), d, Int64(n), p))
+    return p[]
+end
+
+"""Packs caller rods (finite, >= 0, non-increasing, not all zero) with gap fraction f."""
+function pack(rods::AbstractVector{<:Real}, f::Real=RCPACK_GAP_FRACTION)
+    r = Vector{Cdouble}(rods)
+    p = Ref{Cdouble}(NaN)
+    check(:rcp_pack, ccall((:rcp_pack, librcpack), Cint, (Int64, Ptr{Cdouble}, Cdouble, Ref{Cdouble}), length(r), r, f, p))
+    return p[]
+end
+
+"""Packs like `pack` and returns (left_ends, line_length, phi): rods[i] sits on
+[left_ends[i], left_ends[i] + rods[i]] of a periodic line of length line_length."""
+function pack_positions(rods::AbstractVector{<:Real}, f::Real=RCPACK_GAP_FRACTION)
+    r = Vector{Cdouble}(rods)
+    left = Vector{Cdouble}(undef, length(r))
+    line = Ref{Cdouble}(NaN)
+    p = Ref{Cdouble}(NaN)
+    check(:rcp_pack_positions,
+          ccall((:rcp_pack_positions, librcpack), Cint, (Int64, Ptr{Cdouble}, Cdouble, Ptr{Cdouble}, Ref{Cdouble}, Ref{Cdouble}), length(r), r, f, left, line, p))
+    return (left_ends=left, line_length=line[], phi=p[])
+end
+
+# An optional array argument: C_NULL for nothing, else k doubles.
+function optional_array(name::Symbol, v, k::Integer)
+    v === nothing && return Ptr{Cdouble}(C_NULL)
+    length(v) == k || throw(ArgumentError(string(name, " must have ", k, " elements")))
+    return Vector{Cdouble}(v)
+end
+
+"""The volume shares of components (d43[i], sigma[i]) that maximise phi_RP with
+n rods, each share within [lower[i], upper[i]] (defaults 0 and 1). Returns
+(shares, phi, evaluations, simplex_size); see rcp_optimize_shares in rcpack.h."""
+function optimize_shares(d43::AbstractVector{<:Real}; sigma=nothing, lower=nothing, upper=nothing,
+                         n::Integer=16000)
+    k = length(d43)
+    d = Vector{Cdouble}(d43)
+    s = optional_array(:sigma, sigma, k)
+    lo = optional_array(:lower, lower, k)
+    hi = optional_array(:upper, upper, k)
+    shares = Vector{Cdouble}(undef, k)
+    p = Ref{Cdouble}(NaN)
+    evaluations = Ref{Int64}(0)
+    size = Ref{Cdouble}(NaN)
+    check(:rcp_optimize_shares,
+          ccall((:rcp_optimize_shares, librcpack), Cint, (Cint, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}, Ptr{Cdouble}, Int64, Ptr{Cdouble}, Ref{Cdouble}, Ref{Int64}, Ref{Cdouble}), k, d, s, lo, hi, n, shares, p, evaluations, size))
+    return (shares=shares, phi=p[], evaluations=evaluations[], simplex_size=size[])
+end
+
+"""Krieger-Dougherty relative viscosity (1 - phi/phi_max)^(-intrinsic_viscosity phi_max)."""
+function kd_viscosity(phi::Real, phi_max::Real, intrinsic_viscosity::Real=2.5)
+    eta = Ref{Cdouble}(NaN)
+    check(:rcp_kd_viscosity,
+          ccall((:rcp_kd_viscosity, librcpack), Cint, (Cdouble, Cdouble, Cdouble, Ref{Cdouble}), phi, phi_max, intrinsic_viscosity, eta))
+    return eta[]
+end
+
+"""The library's message for a status."""
+strerror(status::Integer) =
+    unsafe_string(ccall((:rcp_strerror, librcpack), Cstring, (Cint,), status))
+
+"""The library's version (may differ from the constants above)."""
+function version()
+    a, b, c = Ref{Cint}(0), Ref{Cint}(0), Ref{Cint}(0)
+    check(:rcp_version, ccall((:rcp_version, librcpack), Cint, (Ref{Cint}, Ref{Cint}, Ref{Cint}), a, b, c))
+    return VersionNumber(a[], b[], c[])
+end
+
+end # module RCPack

@@ -1,0 +1,47 @@
+/* Argument parsing of the rcpack command line, separate from main() so that
+ * it can be unit-tested and fuzzed: cli_parse() only reads argv and fills a
+ * struct (no I/O, no exit, no global state). */
+#ifndef RCPACK_CLI_ARGS_H
+#define RCPACK_CLI_ARGS_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+enum cli_action { CLI_PHI = 0, CLI_HELP, CLI_VERSION };
+
+struct cli_component {
+    double d43, sigma, volume; /* --mono D,V is {D, 0, V} */
+    int mono;                  /* given as --mono */
+    const char *text;          /* the option's value, for messages (points into argv) */
+};
+
+struct cli_options {
+    enum cli_action action;
+    struct cli_component *components; /* malloc'd; free with cli_free */
+    size_t n_components;
+    int64_t n;                  /* number of rods, default CLI_DEFAULT_N */
+    int json;
+    const char *rods_path;      /* NULL if not given (points into argv) */
+    const char *positions_path; /* NULL if not given (points into argv) */
+};
+
+#define CLI_DEFAULT_N 16000
+
+/* Length of the message buffers given to cli_parse. */
+#define CLI_ERROR_SIZE 256
+
+/* Parses argv[1..argc-1]. On success returns 0 and fills *opt (free with
+ * cli_free). On a bad argument returns 2 (the command line's exit status),
+ * leaves *opt empty and writes a one-line message naming the argument to
+ * err (at most CLI_ERROR_SIZE bytes, no trailing newline). Values are range
+ * checked as the library would (d43 > 0, sigma >= 0, volume >= 0, all
+ * finite, 1 <= n <= RCPACK_MAX_RODS); the library's supported-range limits
+ * (RCP_ERANGE) are left to the library. */
+int cli_parse(int argc, char *const argv[], struct cli_options *opt, char err[CLI_ERROR_SIZE]);
+
+void cli_free(struct cli_options *opt);
+
+/* The usage text. */
+extern const char cli_usage[];
+
+#endif

@@ -1,0 +1,151 @@
+/* cli_parse() of the command line, driven directly: a table of cases, then
+ * 200,000 random argument vectors built from option names, numbers and
+ * garbage (a deterministic mini-fuzzer; built with ASan and UBSan when the
+ * compiler has them). Every call must return 0 with consistent options or 2
+ * with a one-line message - never crash, leak or overrun. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli_args.h"
+#include "rcpack.h"
+
+static int failures = 0;
+#define CHECK(cond, ...)                                             \
+    do {                                                             \
+        if (!(cond)) {                                               \
+            printf("FAIL %s:%d: %s: ", __FILE__, __LINE__, #cond);   \
+            printf(__VA_ARGS__);                                     \
+            printf("\n");                                            \
+            ++failures;                                              \
+        }                                                            \
+    } while (0)
+
+/* Checks the contract of cli_parse for one call; returns its status. */
+static int parse_checked(int argc, char **argv, struct cli_options *opt) {
+    char err[CLI_ERROR_SIZE];
+    memset(err, 'Z', sizeof err);
+    const int rc = cli_parse(argc, argv, opt, err);
+    CHECK(rc == 0 || rc == 2, "rc %d", rc);
+    if (rc == 2) {
+        const char *nul = memchr(err, '\0', sizeof err);
+        const size_t len = nul ? (size_t)(nul - err) : sizeof err;
+        CHECK(nul && len > 0, "message length %zu", len);
+        CHECK(strchr(err, '\n') == NULL, "newline in '%s'", err);
+        CHECK(opt->components == NULL && opt->n_components == 0, "options not cleared");
+    } else if (opt->action == CLI_PHI) {
+        CHECK(opt->n_components > 0, "no component");
+        CHECK(opt->n >= 1 && opt->n <= RCPACK_MAX_RODS, "n %lld", (long long)opt->n);
+        for (size_t i = 0; i < opt->n_components; ++i) {
+            const struct cli_component *c = &opt->components[i];
+            CHECK(isfinite(c->d43) && c->d43 > 0 && isfinite(c->sigma) && c->sigma >= 0 && isfinite(c->volume) &&
+                      c->volume >= 0,
+                  "component %zu", i);
+            CHECK(!c->mono || c->sigma == 0, "mono with sigma");
+        }
+    }
+    return rc;
+}
+
+struct expected {
+    const char *args[8];
+    int rc;
+    long long n;
+    size_t components;
+    const char *message_part;
+};
+
+static const struct expected table[] = {
+    {{"phi", "--lognormal", "1.0,0.5,1", "--mono", "2.0,0.5", "-n", "64000"}, 0, 64000, 2, NULL},
+    {{"phi", "--mono=2,0.5", "-n1e6"}, 0, 1000000, 1, NULL},
+    {{"phi", "--mono", "2,0.5"}, 0, CLI_DEFAULT_N, 1, NULL},
+    {{"phi", "--mono", "2,0.5", "-n", "1099511627776"}, 0, 1099511627776LL, 1, NULL},
+    {{"phi", "--mono", "2,0.5", "-n", "1099511627777"}, 2, 0, 0, "-n '1099511627777'"},
+    {{"phi", "--mono", "2,0.5", "-n", "0x10"}, 2, 0, 0, "-n '0x10'"},
+    {{"phi", "--lognormal", "1,0.5"}, 2, 0, 0, "expected 3 numbers"},
+    {{"phi", "--lognormal", "1,0.5,1,"}, 2, 0, 0, "got 4"},
+    {{"phi", "--lognormal", "1,0.5,1", "--json=x"}, 2, 0, 0, "--json takes no value"},
+    {{"phi", "--lognormal"}, 2, 0, 0, "--lognormal: missing value"},
+    {{"phi", "--mono", "1,1", "--rods", "a", "--positions", "a"}, 2, 0, 0, "same file"},
+    {{"phi", "--mono", "1,-0"}, 0, CLI_DEFAULT_N, 1, NULL}, /* -0 is >= 0 */
+    {{"nope"}, 2, 0, 0, "unknown command 'nope'"},
+    {{NULL}, 2, 0, 0, "missing command"},
+};
+
+static unsigned long long rng_state = 0x9E3779B97F4A7C15ULL;
+static unsigned long long next_random(void) {
+    rng_state ^= rng_state << 13;
+    rng_state ^= rng_state >> 7;
+    rng_state ^= rng_state << 17;
+    return rng_state;
+}
+
+static const char *const pool[] = {
+    "phi", "--lognormal", "--mono", "-n", "--json", "--rods", "--positions", "--help", "-h", "--version",
+    "--lognormal=", "--mono=", "-n", "--rods=", "1,0.5,1", "2,0.5", "1", "0", "-1", "1e6", "1e400", "nan",
+    "inf", "-inf", "1,2,3,4", ",,", ",", "", "0x1p3,0,1", "1e-320,0,1", "9999999999999999999999",
+    "1099511627776", "-9223372036854775808", " 1", "1 ", "=", "--=", "-", "--", "phi phi", "\xff\xfe",
+    "1,nan,1", "1,0.5,inf", "out.txt", "-nnn", "-n-1", "--lognormal=1,0,0", "--mono=1,0",
+};
+#define POOL (sizeof pool / sizeof pool[0])
+
+int main(void) {
+    struct cli_options opt;
+    for (size_t t = 0; t < sizeof table / sizeof table[0]; ++t) {
+        const struct expected *e = &table[t];
+        char *argv[10] = {"rcpack"};
+        int argc = 1;
+        while (argc - 1 < 8 && e->args[argc - 1]) {
+            argv[argc] = (char *)e->args[argc - 1];
+            ++argc;
+        }
+        char err[CLI_ERROR_SIZE];
+        const int rc = cli_parse(argc, argv, &opt, err);
+        CHECK(rc == e->rc, "case %zu: rc %d", t, rc);
+        if (rc == 0) {
+            CHECK(opt.n == e->n, "case %zu: n %lld", t, (long long)opt.n);
+            CHECK(opt.n_components == e->components, "case %zu: %zu components", t, opt.n_components);
+        } else if (e->message_part) {
+            CHECK(strstr(err, e->message_part) != NULL, "case %zu: message '%s'", t, err);
+        }
+        cli_free(&opt);
+    }
+    /* The mini-fuzzer. */
+    char buf[8][96];
+    int accepted = 0, rejected = 0;
+    for (int iter = 0; iter < 200000; ++iter) {
+        char *argv[10] = {"rcpack"};
+        const int argc = 1 + (int)(next_random() % 9);
+        for (int i = 1; i < argc; ++i) {
+            const char *a = pool[next_random() % POOL];
+            const char *b = pool[next_random() % POOL];
+            switch (next_random() % 6) {
+                case 0: /* concatenation */
+                    snprintf(buf[i - 1], sizeof buf[i - 1], "%s%s", a, b);
+                    break;
+                case 1: { /* random bytes */
+                    const size_t len = next_random() % 20;
+                    for (size_t k = 0; k < len; ++k) buf[i - 1][k] = (char)(1 + next_random() % 255);
+                    buf[i - 1][len] = '\0';
+                    break;
+                }
+                case 2: /* a truncated entry */
+                    snprintf(buf[i - 1], sizeof buf[i - 1], "%.*s", (int)(next_random() % 8), a);
+                    break;
+                default:
+                    snprintf(buf[i - 1], sizeof buf[i - 1], "%s", a);
+            }
+            argv[i] = buf[i - 1];
+        }
+        if (iter % 3 == 0 && argc > 1) argv[1] = "phi";
+        if (parse_checked(argc, argv, &opt) == 0)
+            ++accepted;
+        else
+            ++rejected;
+        cli_free(&opt);
+    }
+    printf("table: %zu cases; fuzz: %d accepted, %d rejected\n", sizeof table / sizeof table[0], accepted, rejected);
+    CHECK(accepted > 100 && rejected > 100, "the fuzzer should reach both outcomes");
+    return failures == 0 ? 0 : 1;
+}

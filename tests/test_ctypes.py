@@ -1,0 +1,221 @@
+#!/usr/bin/env python3
+"""CTest julia_abi_via_ctypes: the Julia bindings' path - dlopen the library
+by path, no header - exercised with Python's ctypes (Julia is not installable
+on the project's machines).
+
+The ccall signatures and constants are read from capi/julia/RCPack.jl and
+  1. checked against include/rcpack.h (every function wrapped, each argument
+     and result type the Julia equivalent of the C type, every constant equal);
+  2. turned into ctypes prototypes, with which the library is called and real
+     values are checked.
+
+Usage: test_ctypes.py LIBRARY   (python3 stdlib only)
+"""
+import ctypes
+import math
+import os
+import re
+import sys
+import unittest
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+JULIA = os.path.join(ROOT, "capi", "julia", "RCPack.jl")
+HEADER = os.path.join(ROOT, "include", "rcpack.h")
+sys.path.insert(0, os.path.join(ROOT, "capi", "fortran"))
+import gen_fortran  # noqa: E402  (its header parser)
+
+LIBRARY = None
+
+# Julia type -> ctypes type.
+CTYPES = {
+    "Cint": ctypes.c_int, "Int64": ctypes.c_int64, "Cdouble": ctypes.c_double, "Cvoid": None,
+    "Ptr{Cvoid}": ctypes.c_void_p, "Ref{Ptr{Cvoid}}": ctypes.POINTER(ctypes.c_void_p),
+    "Ptr{Ptr{Cvoid}}": ctypes.POINTER(ctypes.c_void_p),
+    "Ptr{Cdouble}": ctypes.POINTER(ctypes.c_double), "Ref{Cdouble}": ctypes.POINTER(ctypes.c_double),
+    "Ptr{Cint}": ctypes.POINTER(ctypes.c_int), "Ref{Cint}": ctypes.POINTER(ctypes.c_int),
+    "Ptr{Int64}": ctypes.POINTER(ctypes.c_int64), "Ref{Int64}": ctypes.POINTER(ctypes.c_int64),
+    "Cstring": ctypes.c_char_p,
+}
+SCALARS = {"int": "Cint", "int64_t": "Int64", "double": "Cdouble"}
+KIND = {"Cint": "c_int", "Int64": "c_int64_t", "Cdouble": "c_double"}
+
+
+def julia_types_for(ctype, handles, is_result):
+    """The Julia spellings acceptable for a C type of rcpack.h."""
+    if ctype.pointers == 0:
+        if ctype.base == "void":
+            return {"Cvoid"}
+        return {SCALARS[ctype.base]}
+    if ctype.pointers == 1 and ctype.base == "char" and ctype.const and is_result:
+        return {"Cstring"}
+    if ctype.pointers == 1 and (ctype.base in handles or ctype.base == "void"):
+        return {"Ptr{Cvoid}"}
+    if ctype.pointers == 2 and ctype.base in handles:
+        return {"Ref{Ptr{Cvoid}}", "Ptr{Ptr{Cvoid}}"}
+    if ctype.pointers == 1 and ctype.base in SCALARS:
+        j = SCALARS[ctype.base]
+        return {"Ptr{%s}" % j, "Ref{%s}" % j}
+    raise AssertionError("no Julia mapping for C type '%s'" % ctype)
+
+
+def read_julia():
+    with open(JULIA, encoding="utf-8") as fh:
+        text = fh.read()
+    calls = {}
+    for m in re.finditer(r"ccall\(\(:(\w+),\s*librcpack\),\s*([\w{}]+),\s*\(([^()]*)\)", text):
+        name, ret = m.group(1), m.group(2)
+        args = tuple(a.strip() for a in m.group(3).split(",") if a.strip())
+        sig = (ret, args)
+        if name in calls and calls[name] != sig:
+            raise AssertionError("%s: two different ccall signatures in RCPack.jl" % name)
+        calls[name] = sig
+    consts = {}
+    for m in re.finditer(r"^const (\w+) = (Cint|Int64|Cdouble)\(([^)]*)\)", text, re.M):
+        consts[m.group(1)] = (m.group(2), float(m.group(3)) if m.group(2) == "Cdouble" else int(m.group(3)))
+    return calls, consts
+
+
+class JuliaMatchesHeader(unittest.TestCase):
+    def setUp(self):
+        with open(HEADER, encoding="utf-8") as fh:
+            self.h = gen_fortran.parse_header(fh.read())
+        self.calls, self.consts = read_julia()
+
+    def test_every_function_wrapped_with_the_header_types(self):
+        for f in self.h.functions:
+            with self.subTest(f.name):
+                self.assertIn(f.name, self.calls, "RCPack.jl has no ccall of " + f.name)
+                ret, args = self.calls[f.name]
+                self.assertIn(ret, julia_types_for(f.ret, self.h.handles, True), f.name + " result")
+                self.assertEqual(len(args), len(f.params), f.name + " argument count")
+                for a, p in zip(args, f.params):
+                    self.assertIn(a, julia_types_for(p.ctype, self.h.handles, False),
+                                  "%s: argument %s (%s)" % (f.name, p.name, p.ctype))
+        extra = set(self.calls) - {f.name for f in self.h.functions}
+        self.assertFalse(extra, "RCPack.jl calls functions not in rcpack.h")
+
+    def test_constants(self):
+        for c in self.h.constants:
+            with self.subTest(c.name):
+                self.assertIn(c.name, self.consts, "RCPack.jl lacks constant " + c.name)
+                jtype, value = self.consts[c.name]
+                self.assertEqual(KIND[jtype], c.kind)
+                self.assertEqual(value, c.value)
+
+
+class LibraryThroughJuliaSignatures(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.lib = ctypes.CDLL(LIBRARY)  # dlopen by path
+        calls, cls.consts = read_julia()
+        for name, (ret, args) in calls.items():
+            fn = getattr(cls.lib, name)
+            fn.restype = CTYPES[ret]
+            fn.argtypes = [CTYPES[a] for a in args]
+
+    def const(self, name):
+        return self.consts[name][1]
+
+    def dist(self, *components):
+        d = ctypes.c_void_p()
+        self.assertEqual(self.lib.rcp_dist_create(ctypes.byref(d)), 0)
+        self.addCleanup(self.lib.rcp_dist_destroy, d)
+        for c in components:
+            self.assertEqual(self.lib.rcp_dist_add_lognormal(d, *c), self.const("RCP_SUCCESS"))
+        return d
+
+    def phi(self, d, n):
+        p = ctypes.c_double(-1.0)
+        self.assertEqual(self.lib.rcp_phi(d, n, ctypes.byref(p)), 0)
+        return p.value
+
+    def test_reference_values(self):
+        # ALGORITHM.md section 3
+        self.assertAlmostEqual(self.phi(self.dist((1.0, 0.5, 1.0)), 16000), 0.707259088814, delta=1e-9)
+        self.assertAlmostEqual(self.phi(self.dist((1.0, 1.0, 1.0)), 64000), 0.801379854980, delta=1e-9)
+        mix = self.dist((1.0, 0.3, 0.5))
+        self.assertEqual(self.lib.rcp_dist_add_mono(mix, 2.0, 0.5), 0)
+        self.assertAlmostEqual(self.phi(mix, 16000), 0.70236, delta=5e-6)
+        self.assertAlmostEqual(self.phi(self.dist((1.0, 0.5, 1.0)), 1), 1 / (1 + self.const("RCPACK_GAP_FRACTION")),
+                               delta=1e-15)
+
+    def test_rods_pack_and_positions(self):
+        n = 5000
+        d = self.dist((1.0, 0.5, 1.0))
+        rods = (ctypes.c_double * n)()
+        self.assertEqual(self.lib.rcp_rods(d, n, rods), 0)
+        self.assertTrue(all(rods[i] >= rods[i + 1] for i in range(n - 1)))
+        p = ctypes.c_double()
+        self.assertEqual(self.lib.rcp_pack(n, rods, self.const("RCPACK_GAP_FRACTION"), ctypes.byref(p)), 0)
+        self.assertAlmostEqual(p.value, self.phi(d, n), delta=1e-13)
+        left = (ctypes.c_double * n)()
+        line, q = ctypes.c_double(), ctypes.c_double()
+        self.assertEqual(self.lib.rcp_pack_positions(n, rods, self.const("RCPACK_GAP_FRACTION"), left,
+                                                     ctypes.byref(line), ctypes.byref(q)), 0)
+        self.assertAlmostEqual(q.value, p.value, delta=1e-13)
+        self.assertAlmostEqual(math.fsum(rods) / line.value, q.value, delta=1e-13)
+        # hand-worked (tests/test_positions.cpp)
+        hand = (ctypes.c_double * 5)(2, 2, 0.5, 0.5, 0.5)
+        self.assertEqual(self.lib.rcp_pack_positions(5, hand, 0.5, left, ctypes.byref(line), ctypes.byref(q)), 0)
+        self.assertEqual(list(left[:5]), [0.0, 3.75, 3.0, 6.0, 2.25])
+        self.assertEqual(line.value, 6.75)
+
+    def test_statuses_and_strings(self):
+        d = self.dist((1.0, 0.5, 1.0))
+        p = ctypes.c_double(42.0)
+        # 2^40 + 1 must arrive as a 64-bit value, not be truncated to 1.
+        self.assertEqual(self.lib.rcp_phi(d, self.const("RCPACK_MAX_RODS") + 1, ctypes.byref(p)),
+                         self.const("RCP_EN_RANGE"))
+        self.assertEqual(self.lib.rcp_phi(None, 10, ctypes.byref(p)), self.const("RCP_ENULL"))
+        self.assertEqual(self.lib.rcp_phi(d, 10, None), self.const("RCP_ENULL"))
+        self.assertEqual(self.lib.rcp_dist_add_mono(d, float("nan"), 1.0), self.const("RCP_EINVAL"))
+        self.assertEqual(self.lib.rcp_dist_add_lognormal(d, 1.0, 7.0, 1.0), self.const("RCP_ERANGE"))
+        bad = (ctypes.c_double * 3)(1.0, 0.5, 0.6)
+        self.assertEqual(self.lib.rcp_pack(3, bad, 0.7654, ctypes.byref(p)), self.const("RCP_EUNSORTED"))
+        self.assertEqual(p.value, 42.0)
+        codes = [v for k, (_, v) in self.consts.items() if k.startswith("RCP_")]
+        messages = {self.lib.rcp_strerror(c).decode() for c in codes}
+        self.assertEqual(len(messages), len(codes))
+        self.assertEqual(self.lib.rcp_strerror(0), b"success")
+
+    def test_viscosity_and_optimizer(self):
+        eta = ctypes.c_double()
+        self.assertEqual(self.lib.rcp_kd_viscosity(0.3, 0.64, 2.5, ctypes.byref(eta)), 0)
+        self.assertAlmostEqual(eta.value, (1 - 0.3 / 0.64) ** (-2.5 * 0.64), delta=1e-12)
+        self.assertEqual(self.lib.rcp_kd_viscosity(0.7, 0.64, 2.5, ctypes.byref(eta)), self.const("RCP_ERANGE"))
+        k, n = 2, 2000
+        d43 = (ctypes.c_double * k)(1.0, 5.0)
+        shares = (ctypes.c_double * k)()
+        phi, size = ctypes.c_double(), ctypes.c_double()
+        evaluations = ctypes.c_int64()
+        s = self.lib.rcp_optimize_shares(k, d43, None, None, None, n, shares, ctypes.byref(phi),
+                                         ctypes.byref(evaluations), ctypes.byref(size))
+        if s == self.const("RCP_EUNSUPPORTED"):
+            self.skipTest("library built without GSL")
+        self.assertEqual(s, 0)
+        self.assertAlmostEqual(shares[0] + shares[1], 1.0, delta=1e-12)
+        self.assertGreater(evaluations.value, 0)
+        # phi_out is rcp_phi of that mixture (NULL sigma: monodisperse)
+        d = self.dist()
+        for i in range(k):
+            self.assertEqual(self.lib.rcp_dist_add_mono(d, d43[i], shares[i]), 0)
+        self.assertEqual(self.phi(d, n), phi.value)
+        # and no worse than either pure component or the even mix
+        for mix in ((1.0, 0.0), (0.0, 1.0), (0.5, 0.5)):
+            m = self.dist()
+            for i in range(k):
+                self.assertEqual(self.lib.rcp_dist_add_mono(m, d43[i], mix[i]), 0)
+            self.assertGreaterEqual(phi.value, self.phi(m, n) - 1e-12)
+
+    def test_version(self):
+        v = [ctypes.c_int(-1) for _ in range(3)]
+        self.assertEqual(self.lib.rcp_version(*[ctypes.byref(x) for x in v]), 0)
+        self.assertEqual([x.value for x in v], [self.const("RCPACK_VERSION_MAJOR"),
+                                                self.const("RCPACK_VERSION_MINOR"),
+                                                self.const("RCPACK_VERSION_PATCH")])
+
+
+if __name__ == "__main__":
+    LIBRARY = sys.argv.pop(1)
+    unittest.main(verbosity=2)
