@@ -18,6 +18,7 @@ set(RCPACK_SANITIZE "" CACHE STRING "-fsanitize= list for every target (empty: n
 if(RCPACK_SANITIZE)
   add_compile_options(-fsanitize=${RCPACK_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=${RCPACK_SANITIZE})
+  add_compile_definitions(RCPACK_NO_TARGET_CLONES)
 endif()
 # Tests and bench/stiff against the extended-precision reference: its
 # quad-precision templates compile slowly, so sanitizer builds turn it off.

@@ -95,7 +95,9 @@ Status QuantileTable::build(const RodCdf& cdf, bool upper, std::int64_t n, Quant
     return Status::ok;
 }
 
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+// (Not in sanitizer builds: an IFUNC resolver runs before the sanitizer
+// runtime is up.)
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(RCPACK_NO_TARGET_CLONES)
 __attribute__((target_clones("avx2", "default")))
 #endif
 void QuantileTable::eval_many(const Piece& p, double a0, double step, double two_n, double* out,
