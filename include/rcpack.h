@@ -86,7 +86,8 @@ int rcp_dist_add_mono(rcp_dist *d, double diameter, double volume);
 int rcp_rods(const rcp_dist *d, int64_t n, double *rods);
 
 /* Pack n caller-supplied rods (finite, >= 0, non-increasing, not all zero)
- * with gap fraction f (>= 0, finite) and return the packing fraction. */
+ * with gap fraction f (>= 0, finite) and return the packing fraction.
+ * RCP_ERANGE if f is so large that the line length overflows a double. */
 int rcp_pack(int64_t n, const double *rods, double f, double *phi);
 
 /* phi_RP of the distribution with n rods and f = RCPACK_GAP_FRACTION.

@@ -79,7 +79,9 @@ void Packer::place(const double* rods, std::int64_t count) {
     if (scale_ == 0.0 && count > 0) {
         // First rod: the line is L (1 + f) with one gap f L to its own image.
         // Rescale by a power of two so that sums cannot overflow.
-        scale_ = std::ldexp(1.0, -std::ilogb(rods[0]));
+        // (Exponent clamped so that the scale stays finite for a subnormal
+        // first rod, which it then makes normal: found by fuzzing.)
+        scale_ = std::ldexp(1.0, -std::max(std::ilogb(rods[0]), -1022));
         const double L = rods[0] * scale_;
         buf_[0] = L;
         line_.add(L * (1.0 + f));
@@ -143,7 +145,12 @@ Status pack_rods(std::int64_t n, const double* rods, double f, double& phi, doub
     Packer p;
     if (const Status s = p.init(f, n, work); s != Status::ok) return s;
     p.add(rods, n);
-    phi = p.phi();
+    // A huge f can overflow the line length (found by fuzzing): a range
+    // status, never a NaN or 0 with status ok.
+    // phi <= 1 exactly; with f = 0 the two sums may round 1 ulp apart.
+    const double result = p.phi();
+    if (!(std::isfinite(result) && result > 0.0)) return Status::out_of_range;
+    phi = std::min(result, 1.0);
     return Status::ok;
 }
 

@@ -124,6 +124,7 @@ std::vector<Row> rows() {
         {"rcp_pack", "f NaN", RCP_EINVAL, [](Ctx& c) { return rcp_pack(8, c.good.data(), kNaN, &c.phi); }},
         {"rcp_pack", "f -Inf", RCP_EINVAL, [](Ctx& c) { return rcp_pack(8, c.good.data(), -kInf, &c.phi); }},
         {"rcp_pack", "f negative", RCP_EINVAL, [](Ctx& c) { return rcp_pack(8, c.good.data(), -0.1, &c.phi); }},
+        {"rcp_pack", "f so large the line length overflows (DBL_MAX)", RCP_ERANGE, [](Ctx& c) { return rcp_pack(8, c.good.data(), 1.7976931348623157e308, &c.phi); }},
         {"rcp_phi", "NULL d", RCP_ENULL, [](Ctx& c) { return rcp_phi(nullptr, 8, &c.phi); }},
         {"rcp_phi", "NULL phi", RCP_ENULL, [](Ctx& c) { return rcp_phi(c.d, 8, nullptr); }},
         {"rcp_phi", "n = 0", RCP_EN_RANGE, [](Ctx& c) { return rcp_phi(c.d, 0, &c.phi); }},

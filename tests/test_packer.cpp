@@ -59,4 +59,12 @@ TEST(Packer, ScaleFreeIncludingExtremes) {
     }
 }
 
+// Regression (fuzzing, issue 7): a subnormal first rod made the power-of-two
+// scale overflow and phi NaN with status 0.
+TEST(Packer, SubnormalRods) {
+    EXPECT_NEAR(pack({5e-324}, 2.0), 1.0 / 3.0, 1e-15);
+    EXPECT_NEAR(pack({1e-310, 1e-310}), 1.0 / (1.0 + f), 1e-15);
+    EXPECT_NEAR(pack({4e-320, 1e-321, 0.0}), pack({4.0, 0.1, 0.0}), 1e-3);  // subnormals carry few digits
+}
+
 }  // namespace

@@ -113,6 +113,7 @@ module rcpack
 
     ! Pack n caller-supplied rods (finite, >= 0, non-increasing, not all zero)
     ! with gap fraction f (>= 0, finite) and return the packing fraction.
+    ! RCP_ERANGE if f is so large that the line length overflows a double.
     function rcp_pack(n, rods, f, phi) bind(C, name="rcp_pack") result(res)
       import :: c_double, c_int, c_int64_t
       implicit none
