@@ -56,15 +56,18 @@ target_sources(rcpack_core PRIVATE libsrc/packer_positions.cpp)
 target_sources(rcpack PRIVATE capi/rcpack_positions.cpp)
 # Export only the rcp_* functions of include/rcpack.h: hidden visibility by
 # default (capi/capi_util.hpp re-enables it for the header) and a version
-# script. -g: DWARF of the C layer, which abidiff needs to compare types.
+# script. -g: DWARF of the C layer, which abidiff needs to compare types
+# (with source paths relative to the checkout, so that builds match).
 set_target_properties(rcpack_core rcpack PROPERTIES
   C_VISIBILITY_PRESET hidden CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-target_compile_options(rcpack PRIVATE -g)
+target_compile_options(rcpack PRIVATE -g "-ffile-prefix-map=${CMAKE_CURRENT_SOURCE_DIR}/=")
 target_link_options(rcpack PRIVATE
   "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/capi/rcpack.map" "LINKER:--no-undefined")
 set_property(TARGET rcpack APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/capi/rcpack.map)
-# The command line (cli/).
+# The command line (cli/), and cmake --install: library, header, Fortran
+# source, Julia module, CLI, pkg-config file and CMake package (cmake/).
 add_subdirectory(cli)
+include(cmake/install.cmake)
 # ---- end of issue 6 section --------------------------------------------------
 
 # ---- Issue 9: inverse design (optimizer, viscosity) ---------------------------

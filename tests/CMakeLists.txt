@@ -100,6 +100,28 @@ foreach(part values:Values bad_args:BadArguments progress:Progress)
     COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.py $<TARGET_FILE:rcpack_cli>
       ${CMAKE_CURRENT_BINARY_DIR}/cli_${name} ${case})
 endforeach()
+# cmake --install into a temporary prefix; an external C program built
+# against it with pkg-config and with find_package(rcpack).
+find_program(PKG_CONFIG_EXECUTABLE NAMES pkg-config pkgconf REQUIRED)
+find_program(OBJDUMP_EXECUTABLE NAMES objdump REQUIRED)
+add_test(NAME install_consumers
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR}
+    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_consumers ${CMAKE_C_COMPILER})
+# ABI stability: librcpack.so against the committed baseline (abidiff);
+# the checker itself on tiny libraries (an addition passes; a removal and a
+# changed parameter type fail). How to refresh: README, "ABI baseline".
+find_program(ABIDIFF_EXECUTABLE abidiff)
+find_program(ABIDW_EXECUTABLE abidw)
+if(NOT ABIDIFF_EXECUTABLE OR NOT ABIDW_EXECUTABLE)
+  set(ABIDIFF_EXECUTABLE abidiff)  # the tests then fail, naming the package
+  set(ABIDW_EXECUTABLE abidw)
+endif()
+add_test(NAME abi_compatible
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_abi.py ${ABIDIFF_EXECUTABLE}
+    ${PROJECT_SOURCE_DIR}/abi/librcpack.so.0.abi $<TARGET_FILE:rcpack> ${PROJECT_SOURCE_DIR}/include)
+add_test(NAME abi_check_self_test
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_abi.py --self-test ${ABIDIFF_EXECUTABLE}
+    ${ABIDW_EXECUTABLE} ${CMAKE_C_COMPILER} ${CMAKE_CURRENT_BINARY_DIR}/abi_self_test)
 
 # Against the extended-precision reference (issue 3); RCPACK_EXTENDED_TESTS.
 if(RCPACK_EXTENDED_TESTS)
