@@ -6,7 +6,10 @@
 //
 // Each (sigma, N) runs in a forked child, so that getrusage's peak RSS is
 // that of one rcp_phi call: bytes/rod = (peak RSS - RSS before the call) / N.
-// Time is the median of 3 calls in that child (1 for N = 1e8).
+// Time is thread CPU time (user + system, so page faults count; robust to
+// other load on the machine), the median of 3 calls in that child (1 for
+// N = 1e8). The slope is fitted over all N and over N >= 1e5, where the
+// fixed costs (table build, about 0.5 ms) no longer dominate.
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -51,7 +54,7 @@ Result run_child(double sigma, long n) {
         const long before = rss_now_kb();
         std::vector<double> ms;
         const int reps = n >= 100000000 ? 1 : 3;
-        for (int k = 0; k < reps; ++k) ms.push_back(time_ms([&] { r.status |= rcp_phi(d, n, &r.phi); }));
+        for (int k = 0; k < reps; ++k) ms.push_back(cpu_ms([&] { r.status |= rcp_phi(d, n, &r.phi); }));
         struct rusage ru;
         getrusage(RUSAGE_SELF, &ru);
         r.ms = median(ms);
@@ -83,8 +86,8 @@ int main(int argc, char** argv) {
     std::printf("%5s %10s %10s %10s %12s %15s\n", "sigma", "N", "ms", "ns/rod", "bytes/rod", "phi");
     int failures = 0;
     for (double sigma : sigmas) {
-        double sx = 0, sy = 0, sxx = 0, sxy = 0;
-        int m = 0;
+        double sx = 0, sy = 0, sxx = 0, sxy = 0, tx = 0, ty = 0, txx = 0, txy = 0;
+        int m = 0, mt = 0;
         for (int e = 3; e <= max_exp; ++e) {
             const long n = std::lround(std::pow(10.0, e));
             const Result r = run_child(sigma, n);
@@ -99,15 +102,17 @@ int main(int argc, char** argv) {
             std::fprintf(csv, "%.1f,%ld,%.6f,%.4f,%.4f,%.15f\n", sigma, n, r.ms, ns, bpr, r.phi);
             const double x = std::log10(static_cast<double>(n)), y = std::log10(r.ms);
             sx += x, sy += y, sxx += x * x, sxy += x * y, ++m;
+            if (e >= 5) tx += x, ty += y, txx += x * x, txy += x * y, ++mt;
         }
         if (m > 1)
-            std::printf("sigma %.1f: log-log slope of time against N = %.3f\n\n", sigma,
-                        (m * sxy - sx * sy) / (m * sxx - sx * sx));
+            std::printf("sigma %.1f: log-log slope of time against N = %.3f (N >= 1e5: %.3f)\n\n", sigma,
+                        (m * sxy - sx * sy) / (m * sxx - sx * sx),
+                        mt > 1 ? (mt * txy - tx * ty) / (mt * txx - tx * tx) : 0.0);
     }
     std::fclose(csv);
-    const std::string gp = "gnuplot -e \"set terminal pngcairo size 900,600; set output '" + prefix +
+    const std::string gp = "gnuplot -e \"set terminal pngcairo size 900,600 noenhanced; set output '" + prefix +
                            ".png'; set datafile separator ','; set logscale xy; set key top left; "
-                           "set xlabel 'N (rods)'; set ylabel 'rcp_phi time (ms)'; "
+                           "set xlabel 'N (rods)'; set ylabel 'rcp_phi CPU time (ms)'; "
                            "set title 'rcp_phi: time against N (dashed: slope 1)'; "
                            "plot for [s in '0.0 0.5 1.0 3.0'] '" + prefix +
                            ".csv' using (strcol(1) eq s ? \\$2 : 1/0):3 with linespoints title 'sigma = '.s, "

@@ -2,8 +2,8 @@
 // and timings, and the paper's method (bench/paper_method.cpp) measured here,
 // side by side in this process. Usage: table1 [repeats >= 7]
 //
-// Times are medians over `repeats` alternating runs (ours, paper method,
-// ours, ...). For N >= 1e6 the paper method takes seconds per run, so it is
+// Times are thread CPU times (robust to other load on the machine), medians
+// over `repeats` alternating runs (ours, paper method, ours, ...). For N >= 1e6 the paper method takes seconds per run, so it is
 // run once at N = 1e6 and not at all at N = 1e7.
 #include <cmath>
 #include <cstdio>
@@ -27,11 +27,13 @@ int main(int argc, char** argv) {
                         {0.5, 64000, 0.707262, 2151}, {1.0, 64000, 0.801368, 2644},
                         {0.0, 1000000, 0, 0},         {0.5, 1000000, 0, 0},
                         {1.0, 1000000, 0, 0},         {0.0, 10000000, 0, 0},
-                        {0.5, 10000000, 0, 0},        {1.0, 10000000, 0, 0}};
+                        {0.5, 10000000, 0, 0},        {1.0, 10000000, 0, 0},
+                        {1.0, 16000000, 0, 0}};
     std::printf("Table 1 of Farr (2013): single lognormal, d43 = 1, f = %.4f\n", RCPACK_GAP_FRACTION);
     std::printf("paper: 3.2 GHz Pentium (as printed). ours: rcp_phi. method: the paper's method\n");
     std::printf("(Eq. 26, bisection, binary heap; bench/paper_method.cpp) run here, side by side.\n");
-    std::printf("ms: median of %d alternating runs (method: 1 run at N = 1e6, none at 1e7)\n\n", repeats);
+    std::printf("ms: thread CPU time, median of %d alternating runs (method: 1 run at N = 1e6, none at 1e7)\n\n",
+                repeats);
     std::printf("%5s %8s %9s %14s %10s %9s %9s %10s %9s %9s\n", "sigma", "N", "phi paper", "phi ours",
                 "ours-paper", "ms paper", "ms ours", "ms method", "paper/us", "method/us");
     int status = 0;
@@ -42,9 +44,9 @@ int main(int argc, char** argv) {
         const int method_runs = r.n >= 10000000 ? 0 : r.n >= 1000000 ? 1 : repeats;
         std::vector<double> ours, method;
         for (int k = 0; k < repeats; ++k) {
-            ours.push_back(time_ms([&] { status |= rcp_phi(d, r.n, &phi); }));
+            ours.push_back(cpu_ms([&] { status |= rcp_phi(d, r.n, &phi); }));
             if (k < method_runs)
-                method.push_back(time_ms([&] { phi_method = paper::phi(1.0, r.sigma, r.n, RCPACK_GAP_FRACTION); }));
+                method.push_back(cpu_ms([&] { phi_method = paper::phi(1.0, r.sigma, r.n, RCPACK_GAP_FRACTION); }));
         }
         rcp_dist_destroy(d);
         const double t = median(ours);
