@@ -42,4 +42,12 @@ if(MPI_CXX_FOUND)
   target_link_libraries(fig6 PRIVATE MPI::MPI_CXX)
   target_compile_definitions(fig6 PRIVATE RCPACK_WITH_MPI=1)
 endif()
+# Figures and timings (README, "Inverse design"); OpenMP where it helps.
+foreach(prog optimize_time fig5 fig1_2 practical packed_line)
+  add_executable(${prog} ${prog}.cpp)
+  target_link_libraries(${prog} PRIVATE rcpack)
+  if(OpenMP_CXX_FOUND)
+    target_link_libraries(${prog} PRIVATE OpenMP::OpenMP_CXX)
+  endif()
+endforeach()
 # ---- end of issue 9 section --------------------------------------------------

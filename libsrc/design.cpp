@@ -235,7 +235,9 @@ Status run_nm(Objective& o, const std::vector<double>& z0, double step, const De
     size = gsl_multimin_fminimizer_size(s.get());
     const long max_iter = static_cast<long>(opt.max_iter_per_dim) * m;
     const long stall = static_cast<long>(opt.stall_iter_per_dim) * (m + 1);
-    double best = gsl_multimin_fminimizer_minimum(s.get());
+    // Not gsl_multimin_fminimizer_minimum here: GSL sets it only in iterate
+    // (reading it after set is an uninitialised read; valgrind found it).
+    double best = HUGE_VAL;
     long improved = 0;
     for (long it = 1; it <= max_iter; ++it) {
         const int r = gsl_multimin_fminimizer_iterate(s.get());

@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <thread>
 #include <vector>
@@ -205,6 +206,38 @@ TEST(Design, DeterministicAcrossThreadsAndRepeats) {
         EXPECT_EQ(g.phi, ref.phi);
         EXPECT_EQ(g.evals, ref.evals);
         EXPECT_EQ(g.size, ref.size);
+    }
+}
+
+// The result must not depend on what freed heap memory holds (an
+// uninitialised read would make it depend on the allocation history): fill
+// and free blocks of the sizes GSL and the optimizer allocate with two
+// different patterns before otherwise identical calls.
+void pollute_heap(double value) {
+    std::vector<void*> blocks;
+    for (int i = 0; i < 400; ++i) {
+        const std::size_t bytes = 16 + 8 * (i % 48);
+        double* p = static_cast<double*>(std::malloc(bytes));
+        for (std::size_t j = 0; j < bytes / sizeof(double); ++j) p[j] = value;
+        blocks.push_back(p);
+    }
+    for (void* p : blocks) std::free(p);
+}
+
+TEST(Design, IndependentOfHeapContents) {
+    const std::vector<double> d43 = {1.0, 1.6, 3.2, 10.0};
+    pollute_heap(0.0);
+    const Opt a = optimize(d43, {}, nullptr, nullptr, 1000);
+    pollute_heap(-1e300);
+    const Opt b = optimize(d43, {}, nullptr, nullptr, 1000);
+    pollute_heap(std::numeric_limits<double>::quiet_NaN());
+    const Opt c = optimize(d43, {}, nullptr, nullptr, 1000);
+    ASSERT_EQ(a.status, RCP_SUCCESS);
+    for (const Opt* o : {&b, &c}) {
+        EXPECT_EQ(o->status, RCP_SUCCESS);
+        EXPECT_EQ(o->x, a.x);
+        EXPECT_EQ(o->phi, a.phi);
+        EXPECT_EQ(o->evals, a.evals);
     }
 }
 
