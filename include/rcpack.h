@@ -146,7 +146,7 @@ int rcp_pack_positions(int64_t n, const double *rods, double f, double *left_end
  * the best point with half the step. The best point of all runs is
  * returned: phi_RP can have several local maxima in the shares; the global
  * one is likely, not guaranteed. Cost for k = 3 (measured over the 20 x 20
- * grid of bench/fig6): 383 evaluations of rcp_phi per call on average.
+ * grid of bench/fig6): 387 evaluations of rcp_phi per call on average.
  *
  * Statuses: RCP_ENULL (d43, shares_out or phi_out NULL); RCP_EINVAL (k < 1, a
  * component value as in rcp_dist_add_lognormal, a bound NaN, infinite,
