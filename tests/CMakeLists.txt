@@ -167,6 +167,16 @@ else()
   add_test(NAME fig6_mpi_identical COMMAND ${CMAKE_COMMAND} -E echo "skipped: no MPI or GSL")
   set_tests_properties(fig6_mpi_identical PROPERTIES SKIP_REGULAR_EXPRESSION "skipped:")
 endif()
+# The optimizer and the viscosity law through the generated Fortran module.
+find_program(RCPACK_GFORTRAN NAMES gfortran)
+if(NOT RCPACK_GFORTRAN)
+  set(RCPACK_GFORTRAN gfortran)  # the test then fails, naming it
+endif()
+add_test(NAME fortran_design
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/fortran_design.sh ${RCPACK_GFORTRAN}
+    ${PROJECT_SOURCE_DIR}/capi/fortran/rcpack.f90 ${CMAKE_CURRENT_SOURCE_DIR}/fortran_design.f90
+    $<TARGET_FILE_DIR:rcpack> ${CMAKE_CURRENT_BINARY_DIR}/fortran_design)
+set_tests_properties(fortran_design PROPERTIES SKIP_REGULAR_EXPRESSION "skipped:")
 # ---- end of issue 9 section --------------------------------------------------
 
 # Injected allocation failures (issue 7): replaces operator new in this program.
