@@ -109,6 +109,13 @@ if(RCPACK_WITH_GSL)
 endif()
 # ---- end of issue 9 section --------------------------------------------------
 
+# ---- Issue 8: measured and parametric distributions -------------------------
+# Tables, samples, power law, Rosin-Rammler, truncated Gaussian (libsrc/shape.*,
+# special functions libsrc/special.*) and their extern "C" layer.
+target_sources(rcpack_core PRIVATE libsrc/shape.cpp libsrc/special.cpp)
+target_sources(rcpack PRIVATE capi/rcpack_psd.cpp)
+# ---- end of issue 8 section --------------------------------------------------
+
 add_subdirectory(bench)
 
 include(CTest)

@@ -33,6 +33,11 @@ static_assert(code(Status::zero_rods) == RCP_EZERORODS, "status map");
 static_assert(code(Status::out_of_range) == RCP_ERANGE, "status map");
 static_assert(code(Status::internal_error) == RCP_EINTERNAL, "status map");
 static_assert(code(Status::unsupported) == RCP_EUNSUPPORTED, "status map");
+// Issue 8: tables and samples.
+static_assert(code(Status::bad_edges) == RCP_EEDGES, "status map");
+static_assert(code(Status::bad_shares) == RCP_ESHARES, "status map");
+static_assert(code(Status::bad_sample) == RCP_ESAMPLE, "status map");
+static_assert(code(Status::bad_count) == RCP_ECOUNT, "status map");
 static_assert(rcpack::kMaxRods == RCPACK_MAX_RODS, "max rods");
 static_assert(rcpack::kSigmaMax == RCPACK_SIGMA_MAX, "sigma max");
 static_assert(rcpack::kDiameterRatioMax == RCPACK_DIAMETER_RATIO_MAX, "ratio max");
@@ -90,6 +95,11 @@ const char* rcp_strerror(int status) {
         case RCP_ERANGE: return "outside the supported range";
         case RCP_EINTERNAL: return "internal error (please report)";
         case RCP_EUNSUPPORTED: return "not supported by this build (the optimizer needs GSL)";
+        // Issue 8: tables and samples.
+        case RCP_EEDGES: return "size-class edges are not finite, positive and strictly increasing";
+        case RCP_ESHARES: return "volume shares are not finite and non-negative, or do not sum to 1 within 0.5%";
+        case RCP_ESAMPLE: return "a sample diameter is not finite and positive, or a weight is negative, not finite, or all are 0";
+        case RCP_ECOUNT: return "number of size classes or sample diameters out of range (1 .. RCPACK_MAX_POINTS)";
         default: return "unknown status code";
     }
 }

@@ -22,6 +22,9 @@ const char cli_usage[] =
     "  --lognormal D43,SIGMA,VOLUME  a lognormal component: volume-weighted mean\n"
     "                     diameter D43 > 0, log-width SIGMA >= 0, volume >= 0\n"
     "  --mono D,VOLUME    a monodisperse component of diameter D > 0\n"
+    "  --psd FILE         a measured component of VOLUME 1: size classes (rows\n"
+    "                     'lower,upper,volume %') or a sample (one diameter per\n"
+    "                     row, optionally a number weight); see cli/psd_file.h\n"
     "                     (components repeat; only volume ratios matter)\n"
     "  -n N               number of rods (default 16000; 1e6 is accepted)\n"
     "  --json             print a JSON object instead of text\n"
@@ -225,6 +228,7 @@ int cli_parse(int argc, char *const argv[], struct cli_options *opt, char err[CL
             }
         }
         const int takes_value = !strcmp(name, "--lognormal") || !strcmp(name, "--mono") || !strcmp(name, "-n") ||
+                                !strcmp(name, "--psd") ||
                                 !strcmp(name, "--rods") || !strcmp(name, "--positions");
         const int is_flag = !strcmp(name, "--json") || !strcmp(name, "--help") || !strcmp(name, "-h");
         if (!takes_value && !is_flag) {
@@ -253,7 +257,7 @@ int cli_parse(int argc, char *const argv[], struct cli_options *opt, char err[CL
             }
             value = argv[++i];
         }
-        if (!strcmp(name, "--lognormal") || !strcmp(name, "--mono")) {
+        if (!strcmp(name, "--lognormal") || !strcmp(name, "--mono") || !strcmp(name, "--psd")) {
             if (opt->n_components == cap) {
                 const size_t ncap = cap ? 2 * cap : 4;
                 struct cli_component *c = realloc(opt->components, ncap * sizeof *c);
@@ -264,7 +268,18 @@ int cli_parse(int argc, char *const argv[], struct cli_options *opt, char err[CL
                 opt->components = c;
                 cap = ncap;
             }
-            if (!parse_component(name, value, name[2] == 'm', &opt->components[opt->n_components], err)) goto bad;
+            if (!strcmp(name, "--psd")) { /* the file is read by main (psd_file.c) */
+                if (value[0] == '\0') {
+                    fail(err, "--psd: empty file name");
+                    goto bad;
+                }
+                struct cli_component *c = &opt->components[opt->n_components];
+                memset(c, 0, sizeof *c);
+                c->volume = 1.0;
+                c->text = c->psd_path = value;
+            } else if (!parse_component(name, value, name[2] == 'm', &opt->components[opt->n_components], err)) {
+                goto bad;
+            }
             ++opt->n_components;
         } else if (!strcmp(name, "-n")) {
             if (have_n) {
@@ -287,7 +302,7 @@ int cli_parse(int argc, char *const argv[], struct cli_options *opt, char err[CL
         }
     }
     if (opt->action == CLI_PHI && opt->n_components == 0) {
-        fail(err, "phi: no component given (use --lognormal D43,SIGMA,VOLUME or --mono D,VOLUME)");
+        fail(err, "phi: no component given (use --lognormal D43,SIGMA,VOLUME, --mono D,VOLUME or --psd FILE)");
         goto bad;
     }
     if (opt->rods_path && opt->positions_path && !strcmp(opt->rods_path, opt->positions_path)) {

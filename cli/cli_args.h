@@ -13,6 +13,7 @@ struct cli_component {
     double d43, sigma, volume; /* --mono D,V is {D, 0, V} */
     int mono;                  /* given as --mono */
     const char *text;          /* the option's value, for messages (points into argv) */
+    const char *psd_path;      /* --psd FILE (issue 8): a measured table or sample, volume 1; else NULL */
 };
 
 struct cli_options {

@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "cli_args.h"
+#include "psd_file.h"
 #include "rcpack.h"
 
 enum { EXIT_FAILED = 1, EXIT_USAGE = 2 };
@@ -164,7 +165,24 @@ static int close_output(struct output_file *f, int discard) {
     return ok;
 }
 
-static const char *component_option(const struct cli_component *c) { return c->mono ? "--mono" : "--lognormal"; }
+static const char *component_option(const struct cli_component *c) {
+    return c->psd_path ? "--psd" : c->mono ? "--mono" : "--lognormal";
+}
+
+/* --psd FILE: read and add (issue 8). 0 on success, else the exit status. */
+static int add_psd(rcp_dist *d, const struct cli_component *c) {
+    struct psd_data data;
+    char err[PSD_ERROR_SIZE];
+    if (psd_read(c->psd_path, &data, err) != 0) {
+        fprintf(stderr, "rcpack: --psd: %s\n", err);
+        return EXIT_USAGE;
+    }
+    const int s = psd_add(d, &data, c->volume);
+    psd_free(&data);
+    if (s == RCP_SUCCESS) return 0;
+    fprintf(stderr, "rcpack: --psd '%s': %s\n", c->psd_path, rcp_strerror(s));
+    return s == RCP_ENOMEM ? EXIT_FAILED : EXIT_USAGE;
+}
 
 int main(int argc, char **argv) {
     struct cli_options opt;
@@ -208,6 +226,11 @@ int main(int argc, char **argv) {
     }
     for (size_t i = 0; i < opt.n_components; ++i) {
         const struct cli_component *c = &opt.components[i];
+        if (c->psd_path) {
+            if ((status = add_psd(d, c)) != 0) goto done;
+            status = EXIT_FAILED;
+            continue;
+        }
         s = rcp_dist_add_lognormal(d, c->d43, c->sigma, c->volume);
         if (s != RCP_SUCCESS) {
             fprintf(stderr, "rcpack: %s '%s': %s%s\n", component_option(c), c->text, rcp_strerror(s),
@@ -275,6 +298,12 @@ int main(int argc, char **argv) {
                num(RCPACK_GAP_FRACTION).s);
         for (size_t i = 0; i < opt.n_components; ++i) {
             const struct cli_component *c = &opt.components[i];
+            if (c->psd_path) {
+                printf("%s{\"kind\": \"psd\", \"file\": ", i ? ", " : "");
+                json_string(stdout, c->psd_path);
+                printf(", \"volume\": %s}", num(c->volume).s);
+                continue;
+            }
             printf("%s{\"kind\": \"%s\", \"d43\": %s, \"sigma\": %s, \"volume\": %s}", i ? ", " : "",
                    c->mono ? "mono" : "lognormal", num(c->d43).s, num(c->sigma).s, num(c->volume).s);
         }

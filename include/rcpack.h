@@ -171,6 +171,93 @@ int rcp_optimize_shares(int k, const double *d43, const double *sigma, const dou
  * phi >= phi_max (the viscosity diverges there) or a result that overflows. */
 int rcp_kd_viscosity(double phi, double phi_max, double intrinsic_viscosity, double *eta_r);
 
+/* ---- Measured and parametric size distributions (issue 8) ------------ */
+/*
+ * Components beyond the lognormal. Each is one component of the mixture,
+ * like a lognormal: its occluded volume `volume` (>= 0, finite; only ratios
+ * matter) weights it by surface share volume / d32 (Eq. 15), and its rod
+ * CDF is Eq. 25 of its own size distribution, evaluated in closed form
+ * (F and Q = 1 - F each directly, no cancellation). All kinds mix freely.
+ * Every call checks all its input before changing anything: a rejected
+ * call leaves the distribution unchanged. RCP_ENULL for a NULL d or array
+ * (weights may be NULL); RCP_EINVAL for an invalid volume or parameter;
+ * RCP_ERANGE beyond the supported range below, or if the sizes of the new
+ * component and of any present one differ by more than
+ * RCPACK_DIAMETER_RATIO_MAX; RCP_ENOMEM.
+ */
+
+/* Status codes of the table and sample calls (they continue the enum above). */
+enum {
+    RCP_EEDGES  = -13, /* class edges are not finite, > 0 and strictly increasing */
+    RCP_ESHARES = -14, /* volume shares are not finite and >= 0, or do not sum to
+                          1 within RCPACK_SHARE_SUM_TOLERANCE */
+    RCP_ESAMPLE = -15, /* a sample diameter is not finite and > 0, a weight is not
+                          finite and >= 0, or every weight is 0 */
+    RCP_ECOUNT  = -16  /* the number of classes or of sample diameters is < 1 or
+                          > RCPACK_MAX_POINTS */
+};
+
+/* Largest number of classes or sample diameters (memory runs out first). */
+#define RCPACK_MAX_POINTS ((int64_t)1 << 40)
+/* Volume shares of a table must sum to 1 within this (they are then scaled to 1). */
+#define RCPACK_SHARE_SUM_TOLERANCE 0.005
+/* Supported ranges: Rosin-Rammler uniformity, |power-law exponent|, Gaussian mean / sd. */
+#define RCPACK_RR_UNIFORMITY_MIN 1.1
+#define RCPACK_RR_UNIFORMITY_MAX 30.0
+#define RCPACK_POWER_EXPONENT_MAX 10.0
+#define RCPACK_GAUSSIAN_MEAN_OVER_SD_MAX 1e6
+
+/* A measured size distribution (laser diffraction, sieving): nclasses size
+ * classes [edges[k], edges[k+1]] (edges holds nclasses + 1 values, finite,
+ * > 0, strictly increasing: else RCP_EEDGES) with volume (= mass) fractions
+ * volume_share[k] (finite, >= 0, summing to 1 within 0.5%: else
+ * RCP_ESHARES; they are scaled to sum 1). Convention: inside a class the
+ * volume density is uniform in ln D (as laser-diffraction software
+ * assumes), so a class [a, b] with share p has p ln(D/a)/ln(b/a) of its
+ * volume below D. Empty classes at either end are dropped; the remaining
+ * edges may span at most RCPACK_DIAMETER_RATIO_MAX (else RCP_ERANGE).
+ * nclasses < 1: RCP_ECOUNT. */
+int rcp_dist_add_table(rcp_dist *d, int64_t nclasses, const double *edges, const double *volume_share,
+                       double volume);
+
+/* An empirical set of n particle diameters (image analysis, a DEM run):
+ * diameters[i] finite and > 0, with NUMBER weights weights[i] (finite,
+ * >= 0, not all 0; particle i stands for weights[i] particles), or
+ * weights == NULL: each diameter is one particle (else RCP_ESAMPLE). The
+ * rod CDF is Eq. 30 over the points (sorted once, prefix sums: O(log n) per
+ * evaluation, and closed-form rods when the mixture holds only samples and
+ * monodisperse components). Diameters with weight > 0 may span at most
+ * RCPACK_DIAMETER_RATIO_MAX (else RCP_ERANGE). n < 1: RCP_ECOUNT. The
+ * distribution keeps its own copy (about 40 bytes per distinct diameter). */
+int rcp_dist_add_sample(rcp_dist *d, int64_t n, const double *diameters, const double *weights,
+                        double volume);
+
+/* Gates-Gaudin-Schuhmann / Fuller-Andreasen / Dinger-Funk power law by
+ * volume: the volume fraction passing D is (D^q - dmin^q)/(dmax^q - dmin^q)
+ * for dmin <= D <= dmax (ln(D/dmin)/ln(dmax/dmin) for q = 0), i.e. volume
+ * density proportional to D^(q-1); Fuller q = 0.5, Andreasen q = 0.37.
+ * 0 < dmin < dmax finite, q finite (else RCP_EINVAL); |q| <=
+ * RCPACK_POWER_EXPONENT_MAX and dmax/dmin <= RCPACK_DIAMETER_RATIO_MAX
+ * (else RCP_ERANGE). dmin = 0 is not accepted: for q <= 1 the surface would
+ * be infinite; give a small dmin instead. */
+int rcp_dist_add_power_law(rcp_dist *d, double dmin, double dmax, double q, double volume);
+
+/* Rosin-Rammler (RRSB, Weibull) by volume (= mass, as sieving measures it):
+ * the volume fraction passing D is 1 - exp(-(D/d63)^uniformity), d63 > 0 the
+ * size that 63.2% of the volume passes. uniformity must be > 1 (at or below
+ * 1 the surface is infinite and the construction fails: RCP_EINVAL) and is
+ * supported in [RCPACK_RR_UNIFORMITY_MIN, RCPACK_RR_UNIFORMITY_MAX] (else
+ * RCP_ERANGE). */
+int rcp_dist_add_rosin_rammler(rcp_dist *d, double d63, double uniformity, double volume);
+
+/* A Gaussian by NUMBER truncated at 0 (image-analysis counts): number density
+ * proportional to exp(-(D - mean)^2 / (2 sd^2)) for D > 0, mean and sd those
+ * of the parent normal (not of the truncated one). mean finite, sd > 0
+ * finite (else RCP_EINVAL); 0 <= mean <= RCPACK_GAUSSIAN_MEAN_OVER_SD_MAX sd
+ * (else RCP_ERANGE). (By volume a Gaussian reaching D = 0 would have
+ * infinite surface.) */
+int rcp_dist_add_gaussian(rcp_dist *d, double mean, double sd, double volume);
+
 #ifdef __cplusplus
 }
 #endif

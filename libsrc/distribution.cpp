@@ -1,5 +1,6 @@
 #include "distribution.hpp"
 
+#include <algorithm>
 #include <new>
 
 namespace rcpack {
@@ -8,7 +9,8 @@ Status Distribution::add(const Component& c) noexcept {
     const Status s = validate(c);
     if (s != Status::ok) return s;
     for (const Component& o : components_) {
-        const double ratio = c.d43 > o.d43 ? c.d43 / o.d43 : o.d43 / c.d43;
+        // Two lognormals: the ratio of their d43. Shapes: of the extreme sizes.
+        const double ratio = std::max(c.size_hi(), o.size_hi()) / std::min(c.size_lo(), o.size_lo());
         if (!(ratio <= kDiameterRatioMax)) return Status::out_of_range;
     }
     try {

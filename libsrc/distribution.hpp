@@ -11,8 +11,9 @@ namespace rcpack {
 
 class Distribution {
 public:
-    // Validates c, and that its d43 is within kDiameterRatioMax of every
-    // component already present; may report out_of_memory.
+    // Validates c, and that its d43 (its sizes, for a shape) is within
+    // kDiameterRatioMax of every component already present; may report
+    // out_of_memory.
     Status add(const Component& c) noexcept;
 
     const std::vector<Component>& components() const { return components_; }

@@ -1,6 +1,9 @@
-// Closed-form rods for a mixture of monodisperse components (Eq. 30): on each
-// interval between diameters F is A + B L^2 (and Q is C - B L^2), so every
-// quantile is one square root. No erfc, no iteration.
+// Closed-form rods for a mixture of monodisperse components and samples
+// (Eq. 30; a sample is a list of monodisperse points, RodCdf::mono_parts):
+// on each interval between diameters F is A + B L^2 (and Q is C - B L^2), so
+// every quantile is one square root. No erfc, no iteration. Building is
+// O(m log m) for m distinct diameters (a sort, then prefix and suffix sums),
+// a quantile O(log m) (a binary search for its interval).
 #pragma once
 
 #include <cstdint>

@@ -79,8 +79,8 @@ Status QuantileTable::build(const RodCdf& cdf, bool upper, std::int64_t n, Quant
         std::vector<double> cuts;
         for (double s = 0.5; s > s_min; s *= kRatio) cuts.push_back(s);
         cuts.push_back(s_min);
-        for (const auto& part : cdf.mono_parts()) {
-            const double s = upper ? cdf.tail(part.first) : cdf.cdf(part.first);
+        for (const double kink : cdf.kinks()) {  // mono diameters, class edges, ...
+            const double s = upper ? cdf.tail(kink) : cdf.cdf(kink);
             if (s > s_min && s < 0.5) cuts.push_back(s);
         }
         std::sort(cuts.begin(), cuts.end());

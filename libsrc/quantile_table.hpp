@@ -4,8 +4,8 @@
 //
 // Pieces start as half octaves of s (the quantile is singular only at s = 0,
 // so on [a, a sqrt 2] an interpolant converges like 11.7^-k and degree 16
-// reaches the noise floor of its nodes), split at the kinks
-// of monodisperse components, and are halved until the last three Chebyshev
+// reaches the noise floor of its nodes), split at the kinks of F
+// (RodCdf::kinks: monodisperse diameters, class edges, power-law ends), and are halved until the last three Chebyshev
 // coefficients fall below kTol of the first. A piece that holds few rods, or
 // that will not converge (a kink, a very narrow component), is marked exact:
 // its rods are solved one by one. Nodes are exact quantiles (solve_quantile).

@@ -18,8 +18,11 @@ Status RodCdf::build(const Distribution& d, RodCdf& out) noexcept {
     const int e = std::ilogb(dmax);
 
     std::vector<Term> terms;
+    std::vector<ShapePtr> shapes;
     try {
         terms.reserve(d.components().size());
+        for (const Component& c : d.components())
+            if (c.shape && c.volume > 0.0) shapes.push_back(c.shape);
     } catch (const std::bad_alloc&) {
         return Status::out_of_memory;
     }
@@ -30,6 +33,18 @@ Status RodCdf::build(const Distribution& d, RodCdf& out) noexcept {
         if (!(c.volume > 0.0)) continue;
         const double dn = std::ldexp(c.d43, -e);  // exact
         Term t;
+        t.shape = nullptr;
+        t.shift = 0;
+        if (c.shape) {
+            t.mono = false;
+            t.sigma = t.two_sigma2 = t.d = 0.0;
+            t.shape = c.shape.get();
+            t.shift = e - c.shape->exp2();
+            t.weight = std::log(c.volume) - std::log(std::ldexp(c.shape->d32(), -e));  // log(v/d32)
+            log_wmax = std::max(log_wmax, t.weight);
+            terms.push_back(t);
+            continue;
+        }
         t.mono = c.mono();
         t.sigma = c.sigma;
         t.two_sigma2 = 2.0 * c.sigma * c.sigma;
@@ -46,6 +61,7 @@ Status RodCdf::build(const Distribution& d, RodCdf& out) noexcept {
     for (Term& t : terms) t.weight /= wsum;
 
     out.terms_ = std::move(terms);
+    out.shapes_ = std::move(shapes);
     out.scale_ = std::ldexp(1.0, e);
     return Status::ok;
 }
@@ -57,7 +73,11 @@ double RodCdf::density(double L) const { return eval(L, false).density; }
 RodCdf::Eval RodCdf::eval(double L, bool upper_tail) const {
     double v = 0.0, p = 0.0;
     for (const Term& c : terms_) {
-        if (c.mono) {  // Eq. 30: F = (L/D)^2 below D; Q = (D - L)(D + L)/D^2, D - L exact near D
+        if (c.shape) {
+            const Shape::Eval e = c.shape->eval(std::ldexp(L, c.shift), upper_tail);
+            v += c.weight * e.value;
+            p += c.weight * std::ldexp(e.density, c.shift);
+        } else if (c.mono) {  // Eq. 30: F = (L/D)^2 below D; Q = (D - L)(D + L)/D^2, D - L exact near D
             if (L < c.d) {
                 const double r = L / c.d;
                 v += c.weight * (upper_tail ? ((c.d - L) / c.d) * ((c.d + L) / c.d) : r * r);
@@ -76,23 +96,60 @@ RodCdf::Eval RodCdf::eval(double L, bool upper_tail) const {
 
 bool RodCdf::all_mono() const {
     for (const Term& c : terms_)
-        if (!c.mono) return false;
+        if (!c.mono && !(c.shape && c.shape->piecewise_quadratic())) return false;
     return true;
 }
 
 std::vector<std::pair<double, double>> RodCdf::mono_parts() const {
     std::vector<std::pair<double, double>> out;
-    for (const Term& c : terms_)
-        if (c.mono) out.emplace_back(c.d, c.weight);
+    for (const Term& c : terms_) {
+        if (c.mono) {
+            out.emplace_back(c.d, c.weight);
+        } else if (c.shape && c.shape->piecewise_quadratic()) {
+            const std::size_t first = out.size();
+            c.shape->points(out);
+            for (std::size_t i = first; i < out.size(); ++i)
+                out[i] = {std::ldexp(out[i].first, -c.shift), c.weight * out[i].second};
+        }
+    }
     return out;
 }
 
+std::vector<double> RodCdf::kinks() const {
+    std::vector<double> out;
+    for (const Term& c : terms_) {
+        if (c.mono) {
+            out.push_back(c.d);
+        } else if (c.shape) {
+            const std::size_t first = out.size();
+            c.shape->kinks(out);
+            for (std::size_t i = first; i < out.size(); ++i) out[i] = std::ldexp(out[i], -c.shift);
+        }
+    }
+    return out;
+}
+
+std::size_t RodCdf::kink_count() const {
+    std::size_t n = 0;
+    for (const Term& c : terms_) n += c.mono ? 1 : (c.shape ? c.shape->kink_count() : 0);
+    return n;
+}
+
 // F_i(L) <= L^2 / mu2_i for every component (Eq. 25: D^2 <= L^2 below L), so
-// F(L) <= L^2 sum_i w_i / mu2_i.
+// F(L) <= L^2 sum_i w_i / mu2_i over the lognormal and mono terms (p/4 at
+// the bound). Other shapes: below each one's own bound for p/4, F_j <= p/4.
 double RodCdf::lower_bound(double p) const {
-    double s = 0.0;
-    for (const Term& c : terms_) s += c.weight / (c.d * c.d * (c.mono ? 1.0 : std::exp(c.two_sigma2)));
-    return 0.5 * std::sqrt(p / s);
+    double s = 0.0, L = HUGE_VAL;
+    bool classic = false;
+    for (const Term& c : terms_) {
+        if (c.shape) {
+            L = std::min(L, std::ldexp(c.shape->lower_bound(0.25 * p), -c.shift));
+        } else {
+            s += c.weight / (c.d * c.d * (c.mono ? 1.0 : std::exp(c.two_sigma2)));
+            classic = true;
+        }
+    }
+    return classic ? std::min(L, 0.5 * std::sqrt(p / s)) : L;
 }
 
 // Q_i(L) <= Phic(t - 2 sigma) for a lognormal, Q_i = 0 above D for a mono, so
@@ -100,11 +157,16 @@ double RodCdf::lower_bound(double p) const {
 double RodCdf::upper_bound(double q) const {
     double L = 0.0;
     const double z = normal_q_inv(q);
+    double Ls = 0.0;
     for (const Term& c : terms_) {
+        if (c.shape) {
+            Ls = std::max(Ls, std::ldexp(c.shape->upper_bound(q), -c.shift));
+            continue;
+        }
         const double Li = c.mono ? c.d : c.d * std::exp(c.sigma * (2.0 * c.sigma + z));
         L = std::max(L, Li);
     }
-    return 2.0 * L;
+    return 2.0 * std::max(L, Ls);
 }
 
 }  // namespace rcpack

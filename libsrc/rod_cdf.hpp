@@ -2,6 +2,8 @@
 // F(L), its upper tail Q(L) = 1 - F(L) and its density dF/dL, each evaluated
 // directly (no 1 - F), on a length scale normalised by a power of two so that
 // nothing overflows whatever the caller's units (ALGORITHM.md section 1).
+// Components of other shapes (issue 8, shape.hpp) are evaluated by their
+// Shape, in its own power-of-two units, shifted exactly.
 #pragma once
 
 #include <utility>
@@ -31,9 +33,17 @@ public:
     };
     Eval eval(double L, bool upper_tail) const;
 
-    // Monodisperse parts: (diameter, surface weight) per mono component.
+    // True if F is piecewise A + B L^2 (monodisperse components and
+    // samples only): then mono_parts() lists (diameter, surface weight) of
+    // every monodisperse component and every sample point, and F is Eq. 30
+    // of that list.
     bool all_mono() const;
     std::vector<std::pair<double, double>> mono_parts() const;
+
+    // Lengths where F is not analytic: monodisperse diameters, class edges,
+    // power-law ends, sample diameters (unsorted, may repeat); their count.
+    std::vector<double> kinks() const;
+    std::size_t kink_count() const;
 
     // Bounds on the rods: F(lower_bound(p)) <= p and Q(upper_bound(q)) <= q.
     double lower_bound(double p) const;
@@ -46,7 +56,10 @@ private:
         double d;       // mono: diameter; lognormal: number median D0 (Eq. 12)
         double sigma;
         double two_sigma2;  // 2 sigma^2: mu2 = D0^2 exp(2 sigma^2)
+        const Shape* shape;  // other shapes: L in its units is ldexp(L, shift)
+        int shift;
     };
+    std::vector<ShapePtr> shapes_;  // keeps the shapes of terms_ alive
     std::vector<Term> terms_;
     double scale_ = 1.0;
 };

@@ -19,7 +19,7 @@ Status RodGenerator::create(const RodCdf& cdf, std::int64_t n, RodGenerator& out
     if (cdf.all_mono()) {
         g.mode_ = Mode::mono;
         if (const Status s = MonoQuantile::build(cdf, g.mono_); s != Status::ok) return s;
-    } else if (use_table && n >= kTableMinRods) {
+    } else if (use_table && n >= kTableMinRods && cdf.kink_count() <= kTableMaxKinks) {
         g.mode_ = Mode::table;
         for (int half = 0; half < 2; ++half)
             if (const Status s = QuantileTable::build(cdf, half == 1, n, g.table_[half]); s != Status::ok)

@@ -5,9 +5,11 @@
 // the lower half (F(L) = s) (ALGORITHM.md section 1).
 //
 // Three ways to a quantile, chosen per distribution:
-//   - monodisperse mixtures: closed form (MonoQuantile), no erfc;
-//   - otherwise, for n >= kTableMinRods: a piecewise Chebyshev table of each
-//     half (QuantileTable), exact solves only where the table is not worth it;
+//   - mixtures of monodisperse components and samples (F piecewise
+//     quadratic): closed form (MonoQuantile), no erfc;
+//   - otherwise, for n >= kTableMinRods and at most kTableMaxKinks kinks of
+//     F: a piecewise Chebyshev table of each half (QuantileTable), exact
+//     solves only where the table is not worth it;
 //   - otherwise: an exact solve per rod (solve_quantile), started from the
 //     linear extrapolation of the two previous rods.
 #pragma once
@@ -26,6 +28,8 @@ constexpr std::int64_t kMaxRods = std::int64_t(1) << 40;
 class RodGenerator {
 public:
     static constexpr std::int64_t kTableMinRods = 1024;
+    // More kinks than this (a sample mixed with a lognormal): exact solves.
+    static constexpr std::size_t kTableMaxKinks = 4096;
 
     // cdf must outlive the generator; 1 <= n <= kMaxRods. use_table = false
     // forces exact solves (for tests and cross-checks).

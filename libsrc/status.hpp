@@ -17,6 +17,11 @@ enum class Status : int {
     out_of_range = -9,
     internal_error = -10,
     unsupported = -11,  // feature not in this build (the optimizer without GSL)
+    // Issue 8 (tables and samples); -11 and -12 are taken by other issues.
+    bad_edges = -13,   // class edges not finite, > 0 and strictly increasing
+    bad_shares = -14,  // volume shares not finite and >= 0, or not summing to 1 within 0.5%
+    bad_sample = -15,  // a sample diameter not finite and > 0, or a weight not finite and >= 0, or all 0
+    bad_count = -16,   // number of classes or of sample diameters < 1 (or > 2^40)
 };
 
 }  // namespace rcpack

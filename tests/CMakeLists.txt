@@ -192,3 +192,22 @@ find_package(Python3 COMPONENTS Interpreter REQUIRED)
 add_test(NAME readme_bad_input_table
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_input_table.py
           $<TARGET_FILE:rcpack_bad_input_tests> ${PROJECT_SOURCE_DIR}/README.md)
+
+# ---- Issue 8: measured and parametric distributions -------------------------
+# White-box: each kind's F, Q, dF/dL against quadrature of Eq. 25; brackets;
+# rods of every kind against exact solves.
+add_executable(rcpack_psd_kernel_tests test_psd_kernels.cpp)
+target_link_libraries(rcpack_psd_kernel_tests PRIVATE rcpack_core GTest::gtest_main)
+gtest_discover_tests(rcpack_psd_kernel_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# The public API, and the file parser (cli/psd_file.c, compiled in) on the
+# example files of tests/data.
+add_executable(rcpack_psd_tests test_psd_api.cpp ${PROJECT_SOURCE_DIR}/cli/psd_file.c)
+target_include_directories(rcpack_psd_tests PRIVATE ${PROJECT_SOURCE_DIR}/cli)
+target_compile_definitions(rcpack_psd_tests PRIVATE RCPACK_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_link_libraries(rcpack_psd_tests PRIVATE rcpack GTest::gtest_main)
+gtest_discover_tests(rcpack_psd_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# The command line: rcpack phi --psd FILE on the example files.
+add_test(NAME cli_psd
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_psd.py $<TARGET_FILE:rcpack_cli>
+    ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/cli_psd_work)
+# ---- end of issue 8 section --------------------------------------------------

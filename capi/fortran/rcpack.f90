@@ -56,6 +56,26 @@ module rcpack
                                                       ! time
   ! Largest number of components rcp_optimize_shares accepts.
   integer(c_int), parameter :: RCPACK_OPT_MAX_COMPONENTS = 64
+  ! Status codes of the table and sample calls (they continue the enum above).
+  integer(c_int), parameter :: RCP_EEDGES = -13      ! class edges are not finite, > 0 and strictly
+                                                     ! increasing
+  integer(c_int), parameter :: RCP_ESHARES = -14     ! volume shares are not finite and >= 0, or do
+                                                     ! not sum to 1 within
+                                                     ! RCPACK_SHARE_SUM_TOLERANCE
+  integer(c_int), parameter :: RCP_ESAMPLE = -15     ! a sample diameter is not finite and > 0, a
+                                                     ! weight is not finite and >= 0, or every
+                                                     ! weight is 0
+  integer(c_int), parameter :: RCP_ECOUNT = -16      ! the number of classes or of sample diameters
+                                                     ! is < 1 or > RCPACK_MAX_POINTS
+  ! Largest number of classes or sample diameters (memory runs out first).
+  integer(c_int64_t), parameter :: RCPACK_MAX_POINTS = 1099511627776_c_int64_t
+  ! Volume shares of a table must sum to 1 within this (they are then scaled to 1).
+  real(c_double), parameter :: RCPACK_SHARE_SUM_TOLERANCE = 0.005_c_double
+  ! Supported ranges: Rosin-Rammler uniformity, |power-law exponent|, Gaussian mean / sd.
+  real(c_double), parameter :: RCPACK_RR_UNIFORMITY_MIN = 1.1_c_double
+  real(c_double), parameter :: RCPACK_RR_UNIFORMITY_MAX = 30.0_c_double
+  real(c_double), parameter :: RCPACK_POWER_EXPONENT_MAX = 10.0_c_double
+  real(c_double), parameter :: RCPACK_GAUSSIAN_MEAN_OVER_SD_MAX = 1000000.0_c_double
 
   ! ---- Functions
   interface
@@ -248,6 +268,103 @@ module rcpack
       real(c_double), intent(inout) :: eta_r
       integer(c_int) :: res
     end function rcp_kd_viscosity
+
+    ! A measured size distribution (laser diffraction, sieving): nclasses size
+    ! classes [edges[k], edges[k+1]] (edges holds nclasses + 1 values, finite,
+    ! > 0, strictly increasing: else RCP_EEDGES) with volume (= mass) fractions
+    ! volume_share[k] (finite, >= 0, summing to 1 within 0.5%: else
+    ! RCP_ESHARES; they are scaled to sum 1). Convention: inside a class the
+    ! volume density is uniform in ln D (as laser-diffraction software
+    ! assumes), so a class [a, b] with share p has p ln(D/a)/ln(b/a) of its
+    ! volume below D. Empty classes at either end are dropped; the remaining
+    ! edges may span at most RCPACK_DIAMETER_RATIO_MAX (else RCP_ERANGE).
+    ! nclasses < 1: RCP_ECOUNT.
+    function rcp_dist_add_table(d, nclasses, edges, volume_share, volume) bind(C, &
+        name="rcp_dist_add_table") result(res)
+      import :: c_double, c_int, c_int64_t, c_ptr
+      implicit none
+      type(c_ptr), value :: d
+      integer(c_int64_t), value :: nclasses
+      real(c_double), intent(in) :: edges(*)
+      real(c_double), intent(in) :: volume_share(*)
+      real(c_double), value :: volume
+      integer(c_int) :: res
+    end function rcp_dist_add_table
+
+    ! An empirical set of n particle diameters (image analysis, a DEM run):
+    ! diameters[i] finite and > 0, with NUMBER weights weights[i] (finite,
+    ! >= 0, not all 0; particle i stands for weights[i] particles), or
+    ! weights == NULL: each diameter is one particle (else RCP_ESAMPLE). The
+    ! rod CDF is Eq. 30 over the points (sorted once, prefix sums: O(log n) per
+    ! evaluation, and closed-form rods when the mixture holds only samples and
+    ! monodisperse components). Diameters with weight > 0 may span at most
+    ! RCPACK_DIAMETER_RATIO_MAX (else RCP_ERANGE). n < 1: RCP_ECOUNT. The
+    ! distribution keeps its own copy (about 40 bytes per distinct diameter).
+    function rcp_dist_add_sample(d, n, diameters, weights, volume) bind(C, &
+        name="rcp_dist_add_sample") result(res)
+      import :: c_double, c_int, c_int64_t, c_ptr
+      implicit none
+      type(c_ptr), value :: d
+      integer(c_int64_t), value :: n
+      real(c_double), intent(in) :: diameters(*)
+      real(c_double), intent(in) :: weights(*)
+      real(c_double), value :: volume
+      integer(c_int) :: res
+    end function rcp_dist_add_sample
+
+    ! Gates-Gaudin-Schuhmann / Fuller-Andreasen / Dinger-Funk power law by
+    ! volume: the volume fraction passing D is (D^q - dmin^q)/(dmax^q - dmin^q)
+    ! for dmin <= D <= dmax (ln(D/dmin)/ln(dmax/dmin) for q = 0), i.e. volume
+    ! density proportional to D^(q-1); Fuller q = 0.5, Andreasen q = 0.37.
+    ! 0 < dmin < dmax finite, q finite (else RCP_EINVAL); |q| <=
+    ! RCPACK_POWER_EXPONENT_MAX and dmax/dmin <= RCPACK_DIAMETER_RATIO_MAX
+    ! (else RCP_ERANGE). dmin = 0 is not accepted: for q <= 1 the surface would
+    ! be infinite; give a small dmin instead.
+    function rcp_dist_add_power_law(d, dmin, dmax, q, volume) bind(C, &
+        name="rcp_dist_add_power_law") result(res)
+      import :: c_double, c_int, c_ptr
+      implicit none
+      type(c_ptr), value :: d
+      real(c_double), value :: dmin
+      real(c_double), value :: dmax
+      real(c_double), value :: q
+      real(c_double), value :: volume
+      integer(c_int) :: res
+    end function rcp_dist_add_power_law
+
+    ! Rosin-Rammler (RRSB, Weibull) by volume (= mass, as sieving measures it):
+    ! the volume fraction passing D is 1 - exp(-(D/d63)^uniformity), d63 > 0 the
+    ! size that 63.2% of the volume passes. uniformity must be > 1 (at or below
+    ! 1 the surface is infinite and the construction fails: RCP_EINVAL) and is
+    ! supported in [RCPACK_RR_UNIFORMITY_MIN, RCPACK_RR_UNIFORMITY_MAX] (else
+    ! RCP_ERANGE).
+    function rcp_dist_add_rosin_rammler(d, d63, uniformity, volume) bind(C, &
+        name="rcp_dist_add_rosin_rammler") result(res)
+      import :: c_double, c_int, c_ptr
+      implicit none
+      type(c_ptr), value :: d
+      real(c_double), value :: d63
+      real(c_double), value :: uniformity
+      real(c_double), value :: volume
+      integer(c_int) :: res
+    end function rcp_dist_add_rosin_rammler
+
+    ! A Gaussian by NUMBER truncated at 0 (image-analysis counts): number density
+    ! proportional to exp(-(D - mean)^2 / (2 sd^2)) for D > 0, mean and sd those
+    ! of the parent normal (not of the truncated one). mean finite, sd > 0
+    ! finite (else RCP_EINVAL); 0 <= mean <= RCPACK_GAUSSIAN_MEAN_OVER_SD_MAX sd
+    ! (else RCP_ERANGE). (By volume a Gaussian reaching D = 0 would have
+    ! infinite surface.)
+    function rcp_dist_add_gaussian(d, mean, sd, volume) bind(C, &
+        name="rcp_dist_add_gaussian") result(res)
+      import :: c_double, c_int, c_ptr
+      implicit none
+      type(c_ptr), value :: d
+      real(c_double), value :: mean
+      real(c_double), value :: sd
+      real(c_double), value :: volume
+      integer(c_int) :: res
+    end function rcp_dist_add_gaussian
 
     ! strlen(3), for the string helpers.
     function c_strlen(s) bind(C, name="strlen") result(n)

@@ -164,6 +164,63 @@ function kd_viscosity(phi::Real, phi_max::Real, intrinsic_viscosity::Real=2.5)
     return eta[]
 end
 
+# ---- Measured and parametric distributions (issue 8) ----------------------
+export add_table!, add_sample!, add_power_law!, add_rosin_rammler!, add_gaussian!
+
+const RCP_EEDGES = Cint(-13)
+const RCP_ESHARES = Cint(-14)
+const RCP_ESAMPLE = Cint(-15)
+const RCP_ECOUNT = Cint(-16)
+const RCPACK_MAX_POINTS = Int64(1099511627776)  # 2^40
+const RCPACK_SHARE_SUM_TOLERANCE = Cdouble(0.005)
+const RCPACK_RR_UNIFORMITY_MIN = Cdouble(1.1)
+const RCPACK_RR_UNIFORMITY_MAX = Cdouble(30.0)
+const RCPACK_POWER_EXPONENT_MAX = Cdouble(10.0)
+const RCPACK_GAUSSIAN_MEAN_OVER_SD_MAX = Cdouble(1e6)
+
+"""Adds a measured size distribution: length(shares) classes between the
+increasing `edges` (one more than shares), volume fractions summing to 1
+within 0.5%; volume uniform in ln D inside a class (see rcpack.h)."""
+function add_table!(d::Dist, edges::AbstractVector{<:Real}, shares::AbstractVector{<:Real}, volume::Real=1.0)
+    e = Vector{Cdouble}(edges)
+    s = Vector{Cdouble}(shares)
+    length(e) == length(s) + 1 || throw(ArgumentError("edges must have length(shares) + 1 elements"))
+    check(:rcp_dist_add_table,
+          ccall((:rcp_dist_add_table, librcpack), Cint, (Ptr{Cvoid}, Int64, Ptr{Cdouble}, Ptr{Cdouble}, Cdouble), d, length(s), e, s, volume))
+    return d
+end
+
+"""Adds a sample of diameters; `weights` (number weights) or nothing (each counts once)."""
+function add_sample!(d::Dist, diameters::AbstractVector{<:Real}, weights=nothing, volume::Real=1.0)
+    D = Vector{Cdouble}(diameters)
+    w = optional_array(:weights, weights, length(D))
+    GC.@preserve w check(:rcp_dist_add_sample,
+          ccall((:rcp_dist_add_sample, librcpack), Cint, (Ptr{Cvoid}, Int64, Ptr{Cdouble}, Ptr{Cdouble}, Cdouble), d, length(D), D, w, volume))
+    return d
+end
+
+"""Adds a power law by volume, (D^q - dmin^q)/(dmax^q - dmin^q) passing."""
+function add_power_law!(d::Dist, dmin::Real, dmax::Real, q::Real, volume::Real=1.0)
+    check(:rcp_dist_add_power_law,
+          ccall((:rcp_dist_add_power_law, librcpack), Cint, (Ptr{Cvoid}, Cdouble, Cdouble, Cdouble, Cdouble), d, dmin, dmax, q, volume))
+    return d
+end
+
+"""Adds a Rosin-Rammler (RRSB) component by volume: 1 - exp(-(D/d63)^uniformity) passing."""
+function add_rosin_rammler!(d::Dist, d63::Real, uniformity::Real, volume::Real=1.0)
+    check(:rcp_dist_add_rosin_rammler,
+          ccall((:rcp_dist_add_rosin_rammler, librcpack), Cint, (Ptr{Cvoid}, Cdouble, Cdouble, Cdouble), d, d63, uniformity, volume))
+    return d
+end
+
+"""Adds a Gaussian by number truncated at 0 (mean, sd of the parent normal)."""
+function add_gaussian!(d::Dist, mean::Real, sd::Real, volume::Real=1.0)
+    check(:rcp_dist_add_gaussian,
+          ccall((:rcp_dist_add_gaussian, librcpack), Cint, (Ptr{Cvoid}, Cdouble, Cdouble, Cdouble), d, mean, sd, volume))
+    return d
+end
+# ---- end of issue 8 --------------------------------------------------------
+
 """The library's message for a status."""
 strerror(status::Integer) =
     unsafe_string(ccall((:rcp_strerror, librcpack), Cstring, (Cint,), status))
