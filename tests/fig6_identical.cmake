@@ -15,6 +15,14 @@ if(MODE STREQUAL "openmp")
   set(ENV{OMP_NUM_THREADS} 2)
   execute_process(COMMAND ${FIG6} ${args} --out ${WORK}/other RESULT_VARIABLE rc)
 elseif(MODE STREQUAL "mpi")
+  # Open MPI never frees some of its own allocations: under LeakSanitizer
+  # (.ci/run's ASan stage) only the MPI run is spared leak detection; the
+  # same program without MPI (fig6_openmp_identical) keeps it.
+  if(DEFINED ENV{ASAN_OPTIONS})
+    set(ENV{ASAN_OPTIONS} "$ENV{ASAN_OPTIONS}:detect_leaks=0")
+  else()
+    set(ENV{ASAN_OPTIONS} "detect_leaks=0")
+  endif()
   set(ENV{OMPI_ALLOW_RUN_AS_ROOT} 1)
   set(ENV{OMPI_ALLOW_RUN_AS_ROOT_CONFIRM} 1)
   execute_process(COMMAND ${MPIEXEC} --version OUTPUT_VARIABLE version ERROR_QUIET)

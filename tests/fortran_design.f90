@@ -1,4 +1,4 @@
-! CTest fortran_design: the optimizer and the viscosity law through the
+! CTest fortran_program_design: the optimizer and the viscosity law through the
 ! generated Fortran module (issue 9). Fortran passes arrays, never NULL:
 ! sigma, lower and upper are given in full.
 program fortran_design

@@ -1,5 +1,5 @@
 #!/bin/sh
-# CTest fortran_design: compile the committed Fortran module and
+# CTest fortran_program_design: compile the committed Fortran module and
 # tests/fortran_design.f90 with gfortran, link librcpack, run.
 # Usage: fortran_design.sh GFORTRAN MODULE.f90 PROGRAM.f90 LIBDIR WORKDIR
 set -eu
