@@ -168,15 +168,17 @@ else()
   set_tests_properties(fig6_mpi_identical PROPERTIES SKIP_REGULAR_EXPRESSION "skipped:")
 endif()
 # The optimizer and the viscosity law through the generated Fortran module.
+# Named fortran_program_* so that .ci/run's sanitizer stage leaves it out like
+# fortran_program (an uninstrumented program cannot load the ASan library).
 find_program(RCPACK_GFORTRAN NAMES gfortran)
 if(NOT RCPACK_GFORTRAN)
   set(RCPACK_GFORTRAN gfortran)  # the test then fails, naming it
 endif()
-add_test(NAME fortran_design
+add_test(NAME fortran_program_design
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/fortran_design.sh ${RCPACK_GFORTRAN}
     ${PROJECT_SOURCE_DIR}/capi/fortran/rcpack.f90 ${CMAKE_CURRENT_SOURCE_DIR}/fortran_design.f90
     $<TARGET_FILE_DIR:rcpack> ${CMAKE_CURRENT_BINARY_DIR}/fortran_design)
-set_tests_properties(fortran_design PROPERTIES SKIP_REGULAR_EXPRESSION "skipped:")
+set_tests_properties(fortran_program_design PROPERTIES SKIP_REGULAR_EXPRESSION "skipped:")
 # ---- end of issue 9 section --------------------------------------------------
 
 # Injected allocation failures (issue 7): replaces operator new in this program.
