@@ -28,3 +28,13 @@ if(EXISTS ${TOP}/cli/cli_args.c)
   target_link_options(fuzz_cli PRIVATE ${FUZZ_FLAGS})
   target_link_libraries(fuzz_cli PRIVATE Boost::headers GSL::gsl)
 endif()
+
+# The PSD file parser (cli/psd_file.c, issue 8).
+if(EXISTS ${TOP}/cli/psd_file.c)
+  add_executable(fuzz_psd fuzz_psd.cpp ${TOP}/cli/psd_file.c ${LIB_SOURCES})
+  target_include_directories(fuzz_psd PRIVATE ${TOP}/include ${TOP}/libsrc ${TOP}/capi ${TOP}/cli ${GSL_INCLUDE_DIRS})
+  target_compile_definitions(fuzz_psd PRIVATE RCPACK_HAVE_GSL=1)
+  target_compile_options(fuzz_psd PRIVATE ${FUZZ_FLAGS})
+  target_link_options(fuzz_psd PRIVATE ${FUZZ_FLAGS})
+  target_link_libraries(fuzz_psd PRIVATE Boost::headers GSL::gsl)
+endif()
