@@ -46,11 +46,12 @@ Status validate(std::int64_t n, const double* rods, double f) {
 
 Status pack_positions_impl(std::int64_t n, const double* rods, double f, double* left_ends,
                            double& line_length, double& phi) {
-    // Lengths are packed as L * scale (a power of two, so exact), which
-    // keeps the line's sums far from overflow whatever the caller's units.
-    const int exponent = std::ilogb(rods[0]);
-    const double scale = std::ldexp(1.0, -exponent);
-    const auto rod = [&](Index i) { return rods[i] * scale; };
+    // Lengths are packed as L 2^-e with e the exponent of the longest rod
+    // (exact, by ldexp), which keeps the line's sums far from overflow
+    // whatever the caller's units. e >= -1022 as in rcp_pack, so that a huge
+    // f overflows (RCP_ERANGE) exactly when it does there.
+    const int exponent = std::max(std::ilogb(rods[0]), -1022);
+    const auto rod = [&](Index i) { return std::ldexp(rods[i], -exponent); };
 
     OrderList order(n);
     std::vector<double> gap(static_cast<std::size_t>(n));  // gap right of rod i
@@ -72,8 +73,9 @@ Status pack_positions_impl(std::int64_t n, const double* rods, double f, double*
         const Index r = heap.back();  // the largest gap, left-most among equals
         heap.pop_back();
         const double g = gap[static_cast<std::size_t>(r)];
-        const double need = L * (1.0 + 2.0 * f);
+        const double need = L > 0.0 ? L * (1.0 + 2.0 * f) : 0.0;  // not 0 * inf
         const double side = f * L;
+        if (!std::isfinite(need)) return Status::out_of_range;  // the line overflows
         // The rod goes f L right of rod r, in both cases; if the gap is too
         // small it is widened to exactly `need` (the line grows by need - g,
         // everything right of the gap shifts, implicitly).
@@ -95,10 +97,16 @@ Status pack_positions_impl(std::int64_t n, const double* rods, double f, double*
         line.add(gap[static_cast<std::size_t>(p)]);
     }
     const double line_scaled = line.value();
+    // A huge f overflows the line (rcp_pack: out_of_range too). phi <= 1
+    // exactly; the two sums may round an ulp or two apart when the gaps are
+    // negligible (f = 0 or tiny).
+    if (!std::isfinite(line_scaled)) return Status::out_of_range;
+    double p_out = total_rods.value() / line_scaled;
+    if (!(p_out > 0.0 && p_out <= 1.0 + 8 * std::numeric_limits<double>::epsilon()))
+        return Status::internal_error;
+    p_out = std::min(p_out, 1.0);
     const double line_out = std::ldexp(line_scaled, exponent);
     if (!std::isfinite(line_out)) return Status::out_of_range;
-    const double p_out = total_rods.value() / line_scaled;
-    if (!(p_out > 0.0 && p_out <= 1.0)) return Status::internal_error;
 
     // rods[p] is read before left_ends[p] is written: left_ends may be rods.
     CompensatedSum x;

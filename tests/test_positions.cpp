@@ -256,6 +256,37 @@ TEST(Positions, ScaleAndRange) {
     EXPECT_NEAR(pack_phi(huge, RCPACK_GAP_FRACTION), pack_phi({1.0, 1.0}, RCPACK_GAP_FRACTION), 1e-15);
 }
 
+// Extremes found by fuzzing rcp_pack: a subnormal longest rod, tiny and huge
+// f. Same status as rcp_pack, and the same phi when both succeed.
+TEST(Positions, ExtremesAsRcpPack) {
+    const double tiny = std::numeric_limits<double>::denorm_min();
+    const std::vector<std::vector<double>> sets = {
+        {tiny}, {tiny, tiny, 0.0}, {1e-310, 5e-311, 3e-320, 0.0}, {1.0, 1e-300, tiny},
+        {1e300, 1e300, 1.0}, {2.0, 2.0, 0.5, 0.5, 0.5}};
+    for (const auto& rods : sets) {
+        for (double f : {0.0, 1e-300, 1e-17, 0.5, 1e10, 1e300, std::numeric_limits<double>::max()}) {
+            double phi = sentinel;
+            const int s = rcp_pack(static_cast<std::int64_t>(rods.size()), rods.data(), f, &phi);
+            const Packed p = positions(rods, f);
+            if (s == RCP_SUCCESS && p.status == RCP_ERANGE) {
+                // Documented: the line length itself overflows in the rods'
+                // units (rcp_pack returns a ratio only). The line is at most
+                // sum(L) (1 + 2f), so that bound must overflow.
+                double sum = 0.0;
+                for (double x : rods) sum += x;
+                EXPECT_FALSE(std::isfinite(sum * (1.0 + 2.0 * f))) << rods[0] << " f " << f;
+                continue;
+            }
+            ASSERT_EQ(p.status, s) << rods[0] << " f " << f;
+            if (s != RCP_SUCCESS) continue;
+            EXPECT_NEAR(p.phi, phi, 1e-13) << rods[0] << " f " << f;
+            EXPECT_LE(p.phi, 1.0);
+            EXPECT_EQ(p.left[0], 0.0);
+            for (std::size_t i = 0; i < rods.size(); ++i) EXPECT_LE(p.left[i] + rods[i], p.line);
+        }
+    }
+}
+
 TEST(Positions, InPlace) {
     std::vector<double> rods = {2, 2, 0.5, 0.5, 0.5};
     double line = 0, phi = 0;
