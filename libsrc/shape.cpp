@@ -251,7 +251,7 @@ Status Sample::build(std::int64_t n, const double* d, const double* w, ShapePtr&
 // k = 30, tau = 745 where Q underflows); everything is in long double.
 class RosinRammler final : public Shape {
 public:
-    RosinRammler(double x, double k) : k_(k), a1_(1.0L - 1.0L / k), a3_(1.0L - 3.0L / k) {
+    RosinRammler(double x, double k) : k_(k), a1_(1.0L - 1.0L / k), gamma3_(1.0L - 3.0L / k) {
         exp2_ = std::ilogb(x);
         x_ = std::ldexp(x, -exp2_);
         g1_ = boost::math::tgamma(a1_, detail::NoThrow());
@@ -265,7 +265,7 @@ public:
         if (!(L > 0.0)) return {upper ? 1.0 : 0.0, 0.0};
         const LD r = static_cast<LD>(L) / x_;
         const LD tau = std::exp(k_ * std::log(r));
-        const LD beta = r * r * special::upper_gamma(a3_, tau) / g1_;
+        const LD beta = r * r * gamma3_(tau) / g1_;
         const double dens = static_cast<double>(2.0L * beta / L);
         if (!upper) return {static_cast<double>(boost::math::gamma_p(a1_, tau, detail::NoThrow()) + beta), dens};
         const LD q = boost::math::gamma_q(a1_, tau, detail::NoThrow()) - beta;
@@ -273,7 +273,9 @@ public:
     }
 
 private:
-    LD k_, a1_, a3_, x_ = 1.0L, g1_ = 1.0L;
+    LD k_, a1_;
+    special::UpperGamma gamma3_;  // Gamma(1 - 3/k, .)
+    LD x_ = 1.0L, g1_ = 1.0L;
 };
 
 // ---- Gaussian by number, truncated at 0 -------------------------------------

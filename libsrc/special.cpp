@@ -52,19 +52,32 @@ long double upper_gamma_cf(long double a, long double x) {
 
 }  // namespace
 
-long double upper_gamma(long double a, long double x) {
-    if (x >= 2.0L) return upper_gamma_cf(a, x);
-    // integral_x^2 t^(a-1) e^-t dt = sum_n (-1)^n / n! I(a + n; x, 2); the
-    // terms fall like 2^n / n!, the sum of their moduli is at most e^4 times
+long double upper_gamma(long double a, long double x) { return UpperGamma(a)(x); }
+
+UpperGamma::UpperGamma(long double a) : a_(a), g2_(upper_gamma_cf(a, 2.0L)), pow2a_(std::pow(2.0L, a)) {}
+
+long double UpperGamma::operator()(long double x) const {
+    if (x >= 2.0L) return upper_gamma_cf(a_, x);
+    // integral_x^2 t^(a-1) e^-t dt = sum_n (-1)^n / n! I(a + n; x, 2), with
+    // I(p; x, 2) = l 2^p E(-p l) (p >= 0) or l x^p E(p l) (p < 0), l = ln(2/x):
+    // powers by recurrence, one expm1 per term, no pole at a + n = 0. The
+    // terms fall like 2^n / n!; the sum of their moduli is at most e^4 times
     // the result (6 bits, long double has 11 to spare).
-    long double sum = 0.0L, fact = 1.0L;
-    for (int n = 0; n < 60; ++n) {
-        if (n > 0) fact *= static_cast<long double>(n);
-        const long double term = power_integral(a + n, x, 2.0L) / fact;
+    const long double l = std::log(2.0L / x), xa = std::pow(x, a_);
+    long double sum = 0.0L, p2 = pow2a_, px = xa, fact = 1.0L;
+    for (int n = 0; n < 80; ++n) {
+        if (n > 0) {
+            fact *= static_cast<long double>(n);
+            p2 *= 2.0L;
+            px *= x;
+        }
+        const long double p = a_ + n;
+        const long double I = p >= 0.0L ? l * p2 * expm1_over_x(-p * l) : l * px * expm1_over_x(p * l);
+        const long double term = I / fact;
         sum += (n % 2 ? -term : term);
-        if (n > 4 && std::fabs(term) <= kEpsL * 1e-3L * std::fabs(sum)) break;
+        if (n > 2 && term <= kEpsL * 0.01L * (g2_ + sum)) break;
     }
-    return upper_gamma_cf(a, 2.0L) + sum;
+    return g2_ + sum;
 }
 
 long double normal_pdf_l(long double x) { return kInvSqrt2PiL * std::exp(-0.5L * x * x); }

@@ -21,6 +21,17 @@ long double power_integral(long double p, long double a, long double b);
 // [x, 2] (terms I(a + n; x, 2) (-1)^n / n!, so no pole at a = 0, -1, -2).
 long double upper_gamma(long double a, long double x);
 
+// The same for one a, with Gamma(a, 2) computed once (Rosin-Rammler calls
+// it for every F): the series costs one expm1 per term.
+class UpperGamma {
+public:
+    explicit UpperGamma(long double a);
+    long double operator()(long double x) const;
+
+private:
+    long double a_, g2_, pow2a_;
+};
+
 // Partial moments of the standard normal: psi_n(x) = integral_x^inf (z - x)^n phi(z) dz.
 struct NormalPsi {
     long double p0, p1, p2;
