@@ -47,11 +47,13 @@ Status validate(std::int64_t n, const double* rods, double f) {
 Status pack_positions_impl(std::int64_t n, const double* rods, double f, double* left_ends,
                            double& line_length, double& phi) {
     // Lengths are packed as L 2^-e with e the exponent of the longest rod
-    // (exact, by ldexp), which keeps the line's sums far from overflow
-    // whatever the caller's units. e >= -1022 as in rcp_pack, so that a huge
-    // f overflows (RCP_ERANGE) exactly when it does there.
+    // (a power of two <= 2^1022, so the product is exact, subnormal rods
+    // included), which keeps the line's sums far from overflow whatever the
+    // caller's units. e >= -1022 as in rcp_pack, so that a huge f overflows
+    // (RCP_ERANGE) exactly when it does there.
     const int exponent = std::max(std::ilogb(rods[0]), -1022);
-    const auto rod = [&](Index i) { return std::ldexp(rods[i], -exponent); };
+    const double scale = std::ldexp(1.0, -exponent);
+    const auto rod = [&](Index i) { return rods[i] * scale; };
 
     OrderList order(n);
     std::vector<double> gap(static_cast<std::size_t>(n));  // gap right of rod i
