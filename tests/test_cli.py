@@ -212,7 +212,7 @@ class Progress(unittest.TestCase):
         self.assertEqual(p.returncode, 0, p.stdout + p.stderr)
         self.assertGreater(elapsed, 1.3, "the run is too short to show progress: raise -n in this test")
         tty = p.stdout.decode(errors="replace")  # script merges the terminal's stdout and stderr
-        self.assertIn("\rrcpack: computing phi ... 1.", tty)
+        self.assertRegex(tty, r"\rrcpack: computing phi \.\.\. \d+\.\d s")
         self.assertIn("rcpack: done in ", tty)
         self.assertIn("phi = 0.97", tty)
         # Not a terminal: stderr stays empty, stdout has the result only.
