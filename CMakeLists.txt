@@ -116,6 +116,11 @@ target_sources(rcpack_core PRIVATE libsrc/shape.cpp libsrc/special.cpp)
 target_sources(rcpack PRIVATE capi/rcpack_psd.cpp)
 # ---- end of issue 8 section --------------------------------------------------
 
+# ---- Issue 5: error control (rcp_phi_converged, component rods, Eq. 27) ----
+target_sources(rcpack_core PRIVATE libsrc/convergence.cpp)
+target_sources(rcpack PRIVATE capi/rcpack_convergence.cpp)
+# ---- end of issue 5 section --------------------------------------------------
+
 add_subdirectory(bench)
 
 include(CTest)

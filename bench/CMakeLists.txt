@@ -51,3 +51,10 @@ foreach(prog optimize_time fig5 fig1_2 practical packed_line)
   endif()
 endforeach()
 # ---- end of issue 9 section --------------------------------------------------
+
+# ---- Issue 5: error against run time, Eq. 27 against the limits --------------
+add_executable(error_vs_time error_vs_time.cpp)
+target_link_libraries(error_vs_time PRIVATE rcpack)
+target_compile_definitions(error_vs_time PRIVATE
+  RCPACK_LIMITS_CSV="${PROJECT_SOURCE_DIR}/tests/reference/convergence_limits.csv")
+# ---- end of issue 5 section --------------------------------------------------

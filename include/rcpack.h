@@ -58,8 +58,10 @@ enum {
     RCP_EINTERNAL   = -10, /* an internal invariant failed, e.g. the bracketed
                               root finder did not converge; unreachable by
                               construction: please report it if seen */
-    RCP_EUNSUPPORTED = -11 /* this build of the library lacks the feature:
+    RCP_EUNSUPPORTED = -11, /* this build of the library lacks the feature:
                               rcp_optimize_shares without GSL at build time */
+    RCP_ENOTCONV    = -12  /* rcp_phi_converged: tolerance not reached within
+                              n_max rods; the best estimate is still returned */
 };
 
 /* Opaque size distribution: a mixture of components. */
@@ -257,6 +259,66 @@ int rcp_dist_add_rosin_rammler(rcp_dist *d, double d63, double uniformity, doubl
  * (else RCP_ERANGE). (By volume a Gaussian reaching D = 0 would have
  * infinite surface.) */
 int rcp_dist_add_gaussian(rcp_dist *d, double mean, double sd, double volume);
+
+/* ---- Error control: phi_RP in the limit N -> infinity (issue 5) ------ */
+
+/* The N -> infinity limit of phi_RP (f = RCPACK_GAP_FRACTION) with an
+ * absolute error estimate: *phi to within *err. phi_N is biased at finite N
+ * (the error falls like N^-1.5 for monodisperse components, N^-0.9 at sigma
+ * = 0.5, only N^-0.5 at sigma = 3), so the limit is extrapolated from a
+ * ladder of rcp_phi calls. Returns RCP_SUCCESS as soon as *err <= tol, and
+ * RCP_ENOTCONV when the next rung would exceed n_max: then *phi, *err and
+ * *n_used still hold the best estimate: *err is +infinity if fewer than the
+ * 8 rungs an error bar needs fit below n_max (then *phi is phi_N of the top
+ * rung, or of n_max rods if not even N_0 <= n_max).
+ *
+ * Ladder: N_0, N_0 sqrt 2 (rounded), 2 N_0, 2 sqrt 2 N_0, ... (each rung
+ * exactly twice the one two below), while N <= n_max; *n_used is the largest
+ * N used. All rungs together cost about 3.4 *n_used rods of rcp_phi (time;
+ * memory is that of the top rung alone, about 5 bytes per rod). N_0 is the
+ * larger of 1000 and the smallest N at which every component holding at
+ * least 1e-6 of the volume expects at least 100 rods (rcp_component_rods):
+ * a large component with little surface is represented before anything
+ * counts as converged.
+ * Extrapolation and error bar (libsrc/convergence.hpp): on each ratio-2
+ * sub-ladder, Aitken's delta^2 and a variant whose ratio of successive
+ * differences drifts linearly (the estimate); err = 2 x the larger of half
+ * their difference and the change of the estimate over the last 4 rungs
+ * (never below 2e-14).
+ * Measured (tests/test_convergence.cpp, label long): over 33 distributions
+ * (sigma = 0..3, the paper's Table 2 mixtures, bimodal monodisperse mixtures
+ * of size ratio 2..1000, wider mixtures) and tolerances 1e-3..1e-12 with
+ * n_max = 2^24, against limits from N up to 1.3e8 (tests/reference/), the
+ * true error was at most err in 233 of 234 results and at most 1.36 err in
+ * all; err is conservative, typically 20 times the true error.
+ *
+ * Statuses (outputs untouched unless RCP_SUCCESS or RCP_ENOTCONV): RCP_ENULL
+ * (any pointer NULL); RCP_EINVAL (tol NaN, infinite or <= 0); RCP_EN_RANGE
+ * (n_max < 1 or > RCPACK_MAX_RODS); RCP_EEMPTY; RCP_ENOMEM (a rung's memory;
+ * n_max bounds it). Thread-safe. */
+int rcp_phi_converged(const rcp_dist *d, double tol, int64_t n_max, double *phi, double *err,
+                      int64_t *n_used);
+
+/* Expected number of rods of each component among n (1 <= n <=
+ * RCPACK_MAX_RODS): n times its share of surface, v_i / d32_i normalised
+ * over the components (d32 = d43 exp(-sigma^2)), rounded to the nearest
+ * integer (halves away from zero), so the counts may miss n by up to half
+ * the number of components. counts must hold one int64_t per component
+ * added, in the order added (0 for a component of zero volume).
+ * RCP_ENULL, RCP_EN_RANGE, RCP_EEMPTY; counts untouched on error. */
+int rcp_component_rods(const rcp_dist *d, int64_t n, int64_t *counts);
+
+/* The paper's fit of phi_RP for a single lognormal of width sigma, Eq. 27:
+ * 1 - 0.57 e^-s + 0.2135 e^(-0.57 s / 0.2135)
+ *   + 0.0019 (cos(2 pi (1 - e^(-0.75 s^0.7 - 0.025 s^4))) - 1).
+ * NaN for sigma NaN or < 0. Fitted by the paper to phi_RP at N = 64,000
+ * rods over sigma in (0, 3). Its error against the N -> infinity limit
+ * (rcp_phi_converged, bench/error_vs_time, sigma = 0, 0.1, ..., 3): at most
+ * 1.7e-4 for sigma <= 1.5 (largest at sigma = 0.2), -2.3e-4 at sigma = 2,
+ * -8.7e-4 at 2.5 and -1.7e-3 at 3 (Eq. 27 low: it inherits the bias of
+ * N = 64,000, itself -1.4e-3 at sigma = 3); against N = 64,000 it is within
+ * 2.7e-4 everywhere. Outside (0, 3) it is an extrapolation. */
+double rcp_phi_lognormal_fit(double sigma);
 
 #ifdef __cplusplus
 }

@@ -213,3 +213,34 @@ add_test(NAME cli_psd
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_psd.py $<TARGET_FILE:rcpack_cli>
     ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/cli_psd_work)
 # ---- end of issue 8 section --------------------------------------------------
+
+# ---- Issue 5: error control (rcp_phi_converged) ------------------------------
+# convergence_limits (tests/reference/limits.cpp) made
+# tests/reference/convergence_limits.csv; it took 21 minutes, so it
+# is built here but not run by ctest.
+add_executable(convergence_limits reference/limits.cpp)
+target_include_directories(convergence_limits PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/reference)
+target_link_libraries(convergence_limits PRIVATE rcpack rcpack_core)
+add_executable(rcpack_convergence_tests test_convergence.cpp)
+target_include_directories(rcpack_convergence_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(rcpack_convergence_tests PRIVATE
+  RCPACK_LIMITS_CSV="${CMAKE_CURRENT_SOURCE_DIR}/reference/convergence_limits.csv")
+target_link_libraries(rcpack_convergence_tests PRIVATE rcpack GTest::gtest_main)
+gtest_discover_tests(rcpack_convergence_tests DISCOVERY_TIMEOUT 60)
+# The long coverage check (7 minutes on the 2-core machine under load):
+# cmake -DRCPACK_LONG_TESTS=ON,
+# then ctest -L long.
+option(RCPACK_LONG_TESTS "Register the long tests (CTest label long)" OFF)
+if(RCPACK_LONG_TESTS)
+  add_executable(rcpack_convergence_long_tests test_convergence.cpp)
+  target_include_directories(rcpack_convergence_long_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(rcpack_convergence_long_tests PRIVATE RCPACK_COVERAGE_LONG=1
+    RCPACK_LIMITS_CSV="${CMAKE_CURRENT_SOURCE_DIR}/reference/convergence_limits.csv")
+  target_link_libraries(rcpack_convergence_long_tests PRIVATE rcpack GTest::gtest_main)
+  add_test(NAME convergence_coverage_long COMMAND rcpack_convergence_long_tests)
+  set_tests_properties(convergence_coverage_long PROPERTIES LABELS long TIMEOUT 3600)
+endif()
+add_executable(rcpack_convergence_kernel_tests test_convergence_kernel.cpp)
+target_link_libraries(rcpack_convergence_kernel_tests PRIVATE rcpack_core GTest::gtest_main)
+gtest_discover_tests(rcpack_convergence_kernel_tests DISCOVERY_TIMEOUT 60)
+# ---- end of issue 5 section --------------------------------------------------

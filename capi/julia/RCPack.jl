@@ -18,7 +18,8 @@
 module RCPack
 
 export Dist, RCPackError, add_lognormal!, add_mono!, rods, phi, pack, pack_positions,
-       optimize_shares, kd_viscosity
+       optimize_shares, kd_viscosity,
+       phi_converged, component_rods, phi_lognormal_fit
 
 const librcpack = get(ENV, "RCPACK_LIB", "librcpack")
 
@@ -43,6 +44,7 @@ const RCP_EZERORODS = Cint(-8)
 const RCP_ERANGE = Cint(-9)
 const RCP_EINTERNAL = Cint(-10)
 const RCP_EUNSUPPORTED = Cint(-11)
+const RCP_ENOTCONV = Cint(-12)
 
 const RCPACK_OPT_MAX_COMPONENTS = Cint(64)
 
@@ -220,6 +222,31 @@ function add_gaussian!(d::Dist, mean::Real, sd::Real, volume::Real=1.0)
     return d
 end
 # ---- end of issue 8 --------------------------------------------------------
+
+# ---- Error control (issue 5) ----
+
+"""The N -> infinity limit of phi_RP to within `tol`, extrapolated from a ladder
+of N up to `n_max` (rcp_phi_converged in rcpack.h). Returns (phi, err, n_used,
+converged): converged is false when n_max came first (RCP_ENOTCONV); phi and
+err are then still the best estimate (err may be Inf). Other statuses throw."""
+function phi_converged(d::Dist, tol::Real, n_max::Integer=Int64(1) << 27)
+    p, e, nu = Ref{Cdouble}(NaN), Ref{Cdouble}(NaN), Ref{Int64}(0)
+    s = ccall((:rcp_phi_converged, librcpack), Cint, (Ptr{Cvoid}, Cdouble, Int64, Ref{Cdouble}, Ref{Cdouble}, Ref{Int64}), d, tol, Int64(n_max), p, e, nu)
+    s == RCP_ENOTCONV || check(:rcp_phi_converged, s)
+    return (phi=p[], err=e[], n_used=nu[], converged=s == RCP_SUCCESS)
+end
+
+"""Expected rods of each of the `k` components of `d` (all added, in order)
+among n: n times the surface share, rounded (rcp_component_rods)."""
+function component_rods(d::Dist, n::Integer, k::Integer)
+    counts = Vector{Int64}(undef, k)
+    check(:rcp_component_rods,
+          ccall((:rcp_component_rods, librcpack), Cint, (Ptr{Cvoid}, Int64, Ptr{Int64}), d, checked_n(:rcp_component_rods, n), counts))
+    return counts
+end
+
+"""The paper's fit Eq. 27 of phi_RP for a single lognormal of width sigma."""
+phi_lognormal_fit(sigma::Real) = ccall((:rcp_phi_lognormal_fit, librcpack), Cdouble, (Cdouble,), sigma)
 
 """The library's message for a status."""
 strerror(status::Integer) =
