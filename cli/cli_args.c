@@ -115,6 +115,7 @@ static int parse_component(const char *opt, const char *value, int mono, struct 
         fail(err, "%s '%s': expected %d numbers %s, got %d", opt, quote(value).s, k, expect, count);
         return 0;
     }
+    memset(c, 0, sizeof *c); /* every field, psd_path (NULL) included: realloc'd memory is not zeroed */
     c->mono = mono;
     c->text = value;
     c->d43 = v[0];

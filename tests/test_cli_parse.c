@@ -39,6 +39,10 @@ static int parse_checked(int argc, char **argv, struct cli_options *opt) {
         CHECK(opt->n >= 1 && opt->n <= RCPACK_MAX_RODS, "n %lld", (long long)opt->n);
         for (size_t i = 0; i < opt->n_components; ++i) {
             const struct cli_component *c = &opt->components[i];
+            if (c->psd_path) { /* --psd FILE: only the path and volume 1 */
+                CHECK(c->text == c->psd_path && c->volume == 1.0 && !c->mono, "psd component %zu", i);
+                continue;
+            }
             CHECK(isfinite(c->d43) && c->d43 > 0 && isfinite(c->sigma) && c->sigma >= 0 && isfinite(c->volume) &&
                       c->volume >= 0,
                   "component %zu", i);
@@ -86,7 +90,8 @@ static const char *const pool[] = {
     "--lognormal=", "--mono=", "-n", "--rods=", "1,0.5,1", "2,0.5", "1", "0", "-1", "1e6", "1e400", "nan",
     "inf", "-inf", "1,2,3,4", ",,", ",", "", "0x1p3,0,1", "1e-320,0,1", "9999999999999999999999",
     "1099511627776", "-9223372036854775808", " 1", "1 ", "=", "--=", "-", "--", "phi phi", "\xff\xfe",
-    "1,nan,1", "1,0.5,inf", "out.txt", "-nnn", "-n-1", "--lognormal=1,0,0", "--mono=1,0",
+    "1,nan,1", "1,0.5,inf", "out.txt", "-nnn", "-n-1", "--lognormal=1,0,0", "--mono=1,0", "--psd",
+    "--psd=in.csv",
 };
 #define POOL (sizeof pool / sizeof pool[0])
 
@@ -109,6 +114,21 @@ int main(void) {
         } else if (e->message_part) {
             CHECK(strstr(err, e->message_part) != NULL, "case %zu: message '%s'", t, err);
         }
+        cli_free(&opt);
+    }
+    /* A --lognormal or --mono component has psd_path NULL even when its slot
+     * reuses memory that held --psd components (CI found main() calling
+     * fopen on a stale pointer): parse --psd x4, free, parse --mono x4; the
+     * allocator hands back the same block. */
+    for (int round = 0; round < 4; ++round) {
+        char *with_psd[] = {"rcpack", "phi", "--psd", "a.csv", "--psd", "b.csv", "--psd", "c.csv", "--psd", "d.csv"};
+        char *with_mono[] = {"rcpack", "phi", "--mono", "1,1", "--lognormal", "1,0.5,1", "--mono", "2,1", "--mono", "3,1"};
+        CHECK(parse_checked(10, with_psd, &opt) == 0, "--psd x4");
+        CHECK(opt.n_components == 4 && opt.components[3].psd_path != NULL, "--psd parsed");
+        cli_free(&opt);
+        CHECK(parse_checked(10, with_mono, &opt) == 0, "--mono x4");
+        for (size_t i = 0; i < opt.n_components; ++i)
+            CHECK(opt.components[i].psd_path == NULL, "round %d: component %zu has a stale psd_path", round, i);
         cli_free(&opt);
     }
     /* The mini-fuzzer. */
