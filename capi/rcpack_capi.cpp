@@ -82,6 +82,34 @@ int rcp_phi(const rcp_dist* d, int64_t n, double* phi) {
     return guarded([&] { return rcpack::phi_of(d->dist, n, RCPACK_GAP_FRACTION, *phi); });
 }
 
+int rcp_workspace_size(int64_t n, int64_t* lwork) {
+    if (!lwork) return RCP_ENULL;
+    if (n < 1 || n > RCPACK_MAX_RODS) return RCP_EN_RANGE;
+    *lwork = rcpack::Packer::workspace_doubles(n);
+    return RCP_SUCCESS;
+}
+
+// The workspace checks of rcp_pack_ws and rcp_phi_ws, in the order of the
+// header: pointers, n, then lwork.
+static int check_workspace(int64_t n, const double* work, int64_t lwork) {
+    if (!work) return RCP_ENULL;
+    if (n < 1 || n > RCPACK_MAX_RODS) return RCP_EN_RANGE;
+    if (lwork < rcpack::Packer::workspace_doubles(n)) return RCP_EWORKSPACE;
+    return RCP_SUCCESS;
+}
+
+int rcp_pack_ws(int64_t n, const double* rods, double f, double* phi, double* work, int64_t lwork) {
+    if (!rods || !phi) return RCP_ENULL;
+    if (const int s = check_workspace(n, work, lwork); s != RCP_SUCCESS) return s;
+    return guarded([&] { return rcpack::pack_rods(n, rods, f, *phi, work); });
+}
+
+int rcp_phi_ws(const rcp_dist* d, int64_t n, double* phi, double* work, int64_t lwork) {
+    if (!d || !phi) return RCP_ENULL;
+    if (const int s = check_workspace(n, work, lwork); s != RCP_SUCCESS) return s;
+    return guarded([&] { return rcpack::phi_of(d->dist, n, RCPACK_GAP_FRACTION, *phi, work); });
+}
+
 const char* rcp_strerror(int status) {
     switch (status) {
         case RCP_SUCCESS: return "success";
@@ -101,6 +129,7 @@ const char* rcp_strerror(int status) {
         case RCP_EEDGES: return "size-class edges are not finite, positive and strictly increasing";
         case RCP_ESHARES: return "volume shares are not finite and non-negative, or do not sum to 1 within 0.5%";
         case RCP_ESAMPLE: return "a sample diameter is not finite and positive, or a weight is negative, not finite, or all are 0";
+        case RCP_EWORKSPACE: return "workspace too small (lwork < rcp_workspace_size(n))";
         case RCP_ECOUNT: return "number of size classes or sample diameters out of range (1 .. RCPACK_MAX_POINTS)";
         default: return "unknown status code";
     }

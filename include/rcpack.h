@@ -117,6 +117,43 @@ int rcp_version(int *major, int *minor, int *patch);
 int rcp_pack_positions(int64_t n, const double *rods, double f, double *left_ends,
                        double *line_length, double *phi);
 
+/* ---- Caller-owned workspace (LAPACK habit) ---------------------------- */
+
+/* For hosts that manage their own memory: rcp_pack_ws and rcp_phi_ws are
+ * rcp_pack and rcp_phi with the gap structure (the only memory that grows
+ * with n) in a workspace the caller owns, giving bit-identical phi.
+ *
+ * rcp_workspace_size: *lwork = the number of doubles of workspace either
+ * call needs for n rods (n/2 + n/8 + 18: 5 bytes per rod). RCP_ENULL if
+ * lwork is NULL, RCP_EN_RANGE for n outside 1..RCPACK_MAX_RODS.
+ *
+ * work must hold lwork >= that many doubles (RCP_EWORKSPACE otherwise,
+ * checked before anything else is read) and must not overlap rods or phi;
+ * its contents on entry do not matter and on return are unspecified. One
+ * workspace serves any number of calls in turn (one at a time: concurrent
+ * calls need one workspace each).
+ *
+ * rcp_pack_ws allocates no memory at all (no malloc, no operator new, no
+ * mmap; tests/test_workspace.cpp counts them). rcp_phi_ws allocates only the
+ * distribution's rod CDF and quantile tables, which grow with the
+ * distribution and like log n, never in proportion to n: measured 288 bytes
+ * for two monodisperse components, 15 KB for one lognormal at n = 1e4 and
+ * 38 KB at n = 8e6 (its workspace: 40 MB), none of it mapped.
+ * Statuses are those of rcp_pack and rcp_phi, plus RCP_ENULL for a NULL
+ * work and RCP_EWORKSPACE. */
+int rcp_workspace_size(int64_t n, int64_t *lwork);
+
+/* rcp_pack with a caller-owned workspace: work must hold lwork doubles. */
+int rcp_pack_ws(int64_t n, const double *rods, double f, double *phi, double *work, int64_t lwork);
+
+/* rcp_phi with a caller-owned workspace: work must hold lwork doubles. */
+int rcp_phi_ws(const rcp_dist *d, int64_t n, double *phi, double *work, int64_t lwork);
+
+/* Status code of the workspace calls (continues the enums above and below). */
+enum {
+    RCP_EWORKSPACE = -17 /* workspace too small: lwork < rcp_workspace_size(n) */
+};
+
 /* ---- Inverse design and viscosity (issue 9) --------------------------- */
 
 /* Largest number of components rcp_optimize_shares accepts. */

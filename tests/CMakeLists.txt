@@ -186,6 +186,15 @@ add_executable(rcpack_alloc_tests test_alloc_failure.cpp)
 target_link_libraries(rcpack_alloc_tests PRIVATE rcpack GTest::gtest_main)
 gtest_discover_tests(rcpack_alloc_tests DISCOVERY_TIMEOUT 60)
 
+# Caller-owned workspace (issue 6): replaces malloc and mmap in this program
+# to count what the calls allocate (not under sanitizers, which own malloc).
+add_executable(rcpack_workspace_tests test_workspace.cpp)
+target_link_libraries(rcpack_workspace_tests PRIVATE rcpack GTest::gtest_main)
+if(RCPACK_SANITIZE)
+  target_compile_definitions(rcpack_workspace_tests PRIVATE RCPACK_NO_INTERPOSE)
+endif()
+gtest_discover_tests(rcpack_workspace_tests DISCOVERY_TIMEOUT 60)
+
 # Bad input, function by function (issue 7); the README table is checked against it.
 add_executable(rcpack_bad_input_tests test_bad_input.cpp)
 target_link_libraries(rcpack_bad_input_tests PRIVATE rcpack GTest::gtest)

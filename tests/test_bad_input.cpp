@@ -1,4 +1,4 @@
-// Every public function of the core against every class of bad input
+// Every public function of the core (and the workspace calls) against every class of bad input
 // (issue 7). The table below is the single source: this program checks each
 // row (the status, and that nothing was lost: the distribution's phi and the
 // caller's outputs are as before), and `--markdown` prints it for the README,
@@ -33,6 +33,7 @@ const char* name(int s) {
         case RCP_EBADROD: return "RCP_EBADROD";
         case RCP_EZERORODS: return "RCP_EZERORODS";
         case RCP_ERANGE: return "RCP_ERANGE";
+        case RCP_EWORKSPACE: return "RCP_EWORKSPACE";
         default: return "other";
     }
 }
@@ -45,6 +46,8 @@ struct Ctx {
     double phi = kSentinel, line = kSentinel;
     std::vector<double> rods = std::vector<double>(8, kSentinel), left = std::vector<double>(8, kSentinel);
     std::vector<double> good = {1.0, 0.8, 0.8, 0.3, 0.1, 0.0, 0.0, 0.0};
+    std::vector<double> work = std::vector<double>(64);  // scratch for 8 rods (23 doubles) and more
+    int64_t lwork = 42;                                  // rcp_workspace_size's output
     Ctx() {
         rcp_dist_create(&d);
         rcp_dist_add_lognormal(d, 1.0, 0.5, 1.0);
@@ -138,6 +141,20 @@ std::vector<Row> rows() {
         {"rcp_pack_positions", "rod NaN", RCP_EBADROD, bad_rod_pos(kNaN)},
         {"rcp_pack_positions", "rods unsorted", RCP_EUNSORTED, bad_rod_pos(0.9)},
         {"rcp_pack_positions", "f +Inf", RCP_EINVAL, [](Ctx& c) { return rcp_pack_positions(8, c.good.data(), kInf, c.left.data(), &c.line, &c.phi); }},
+        {"rcp_workspace_size", "NULL lwork", RCP_ENULL, [](Ctx&) { return rcp_workspace_size(8, nullptr); }},
+        {"rcp_workspace_size", "n = 0", RCP_EN_RANGE, [](Ctx& c) { return rcp_workspace_size(0, &c.lwork); }},
+        {"rcp_workspace_size", "n > RCPACK_MAX_RODS", RCP_EN_RANGE, [](Ctx& c) { return rcp_workspace_size(RCPACK_MAX_RODS + 1, &c.lwork); }},
+        {"rcp_pack_ws", "NULL work", RCP_ENULL, [](Ctx& c) { return rcp_pack_ws(8, c.good.data(), 0.7, &c.phi, nullptr, 64); }},
+        {"rcp_pack_ws", "lwork too small (22 for n = 8)", RCP_EWORKSPACE, [](Ctx& c) { return rcp_pack_ws(8, c.good.data(), 0.7, &c.phi, c.work.data(), 22); }},
+        {"rcp_pack_ws", "lwork negative", RCP_EWORKSPACE, [](Ctx& c) { return rcp_pack_ws(8, c.good.data(), 0.7, &c.phi, c.work.data(), -1); }},
+        {"rcp_pack_ws", "n > RCPACK_MAX_RODS", RCP_EN_RANGE, [](Ctx& c) { return rcp_pack_ws(RCPACK_MAX_RODS + 1, c.good.data(), 0.7, &c.phi, c.work.data(), 64); }},
+        {"rcp_pack_ws", "rod NaN (as rcp_pack)", RCP_EBADROD, [](Ctx& c) { std::vector<double> r = c.good; r[2] = kNaN; return rcp_pack_ws(8, r.data(), 0.7, &c.phi, c.work.data(), 64); }},
+        {"rcp_pack_ws", "f NaN (as rcp_pack)", RCP_EINVAL, [](Ctx& c) { return rcp_pack_ws(8, c.good.data(), kNaN, &c.phi, c.work.data(), 64); }},
+        {"rcp_phi_ws", "NULL d", RCP_ENULL, [](Ctx& c) { return rcp_phi_ws(nullptr, 8, &c.phi, c.work.data(), 64); }},
+        {"rcp_phi_ws", "NULL work", RCP_ENULL, [](Ctx& c) { return rcp_phi_ws(c.d, 8, &c.phi, nullptr, 64); }},
+        {"rcp_phi_ws", "n = 0", RCP_EN_RANGE, [](Ctx& c) { return rcp_phi_ws(c.d, 0, &c.phi, c.work.data(), 64); }},
+        {"rcp_phi_ws", "lwork too small (64 for n = 100)", RCP_EWORKSPACE, [](Ctx& c) { return rcp_phi_ws(c.d, 100, &c.phi, c.work.data(), 64); }},
+        {"rcp_phi_ws", "empty distribution", RCP_EEMPTY, [](Ctx& c) { return rcp_phi_ws(c.empty, 8, &c.phi, c.work.data(), 64); }},
         {"rcp_strerror", "unknown code", RCP_SUCCESS, [](Ctx&) { return rcp_strerror(-12345) && rcp_strerror(99) ? RCP_SUCCESS : RCP_EINVAL; }},
         {"rcp_version", "NULL pointers", RCP_SUCCESS, [](Ctx&) { return rcp_version(nullptr, nullptr, nullptr); }},
     };
@@ -153,6 +170,7 @@ TEST(BadInput, EveryRowGivesItsStatusAndLosesNothing) {
         EXPECT_EQ(c.phi_now(), before) << r.function << ": " << r.input << " changed the distribution";
         EXPECT_EQ(c.phi, kSentinel) << r.function << ": " << r.input << " wrote phi";
         EXPECT_EQ(c.line, kSentinel) << r.function << ": " << r.input;
+        EXPECT_EQ(c.lwork, 42) << r.function << ": " << r.input << " wrote lwork";
         for (double x : c.rods) EXPECT_EQ(x, kSentinel) << r.function << ": " << r.input << " wrote rods";
         for (double x : c.left) EXPECT_EQ(x, kSentinel) << r.function << ": " << r.input << " wrote left ends";
         // A component added after the failure works and counts.

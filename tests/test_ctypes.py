@@ -161,6 +161,25 @@ class LibraryThroughJuliaSignatures(unittest.TestCase):
         self.assertEqual(list(left[:5]), [0.0, 3.75, 3.0, 6.0, 2.25])
         self.assertEqual(line.value, 6.75)
 
+    def test_workspace_calls(self):
+        n = 5000
+        d = self.dist((1.0, 0.5, 1.0))
+        lwork = ctypes.c_int64(0)
+        self.assertEqual(self.lib.rcp_workspace_size(n, ctypes.byref(lwork)), 0)
+        self.assertEqual(lwork.value, n // 2 + n // 8 + 18)
+        work = (ctypes.c_double * lwork.value)()
+        p = ctypes.c_double(-1.0)
+        self.assertEqual(self.lib.rcp_phi_ws(d, n, ctypes.byref(p), work, lwork.value), 0)
+        self.assertEqual(p.value, self.phi(d, n))
+        rods = (ctypes.c_double * n)()
+        self.assertEqual(self.lib.rcp_rods(d, n, rods), 0)
+        q = ctypes.c_double(-1.0)
+        self.assertEqual(self.lib.rcp_pack_ws(n, rods, self.const("RCPACK_GAP_FRACTION"), ctypes.byref(q), work,
+                                              lwork.value), 0)
+        self.assertAlmostEqual(q.value, p.value, delta=1e-13)
+        self.assertEqual(self.lib.rcp_phi_ws(d, n, ctypes.byref(p), work, lwork.value - 1),
+                         self.const("RCP_EWORKSPACE"))
+
     def test_statuses_and_strings(self):
         d = self.dist((1.0, 0.5, 1.0))
         p = ctypes.c_double(42.0)

@@ -57,6 +57,9 @@ module rcpack
   integer(c_int), parameter :: RCP_ENOTCONV = -12    ! rcp_phi_converged: tolerance not reached
                                                      ! within n_max rods; the best estimate is still
                                                      ! returned
+  ! Status code of the workspace calls (continues the enums above and below).
+  integer(c_int), parameter :: RCP_EWORKSPACE = -17  ! workspace too small: lwork <
+                                                     ! rcp_workspace_size(n)
   ! Largest number of components rcp_optimize_shares accepts.
   integer(c_int), parameter :: RCPACK_OPT_MAX_COMPONENTS = 64
   ! Status codes of the table and sample calls (they continue the enum above).
@@ -198,6 +201,61 @@ module rcpack
       real(c_double), intent(inout) :: phi
       integer(c_int) :: res
     end function rcp_pack_positions
+
+    ! For hosts that manage their own memory: rcp_pack_ws and rcp_phi_ws are
+    ! rcp_pack and rcp_phi with the gap structure (the only memory that grows
+    ! with n) in a workspace the caller owns, giving bit-identical phi.
+    !
+    ! rcp_workspace_size: *lwork = the number of doubles of workspace either
+    ! call needs for n rods (n/2 + n/8 + 18: 5 bytes per rod). RCP_ENULL if
+    ! lwork is NULL, RCP_EN_RANGE for n outside 1..RCPACK_MAX_RODS.
+    !
+    ! work must hold lwork >= that many doubles (RCP_EWORKSPACE otherwise,
+    ! checked before anything else is read) and must not overlap rods or phi;
+    ! its contents on entry do not matter and on return are unspecified. One
+    ! workspace serves any number of calls in turn (one at a time: concurrent
+    ! calls need one workspace each).
+    !
+    ! rcp_pack_ws allocates no memory at all (no malloc, no operator new, no
+    ! mmap; tests/test_workspace.cpp counts them). rcp_phi_ws allocates only the
+    ! distribution's rod CDF and quantile tables, which grow with the
+    ! distribution and like log n, never in proportion to n: measured 288 bytes
+    ! for two monodisperse components, 15 KB for one lognormal at n = 1e4 and
+    ! 38 KB at n = 8e6 (its workspace: 40 MB), none of it mapped.
+    ! Statuses are those of rcp_pack and rcp_phi, plus RCP_ENULL for a NULL
+    ! work and RCP_EWORKSPACE.
+    function rcp_workspace_size(n, lwork) bind(C, name="rcp_workspace_size") result(res)
+      import :: c_int, c_int64_t
+      implicit none
+      integer(c_int64_t), value :: n
+      integer(c_int64_t), intent(inout) :: lwork
+      integer(c_int) :: res
+    end function rcp_workspace_size
+
+    ! rcp_pack with a caller-owned workspace: work must hold lwork doubles.
+    function rcp_pack_ws(n, rods, f, phi, work, lwork) bind(C, name="rcp_pack_ws") result(res)
+      import :: c_double, c_int, c_int64_t
+      implicit none
+      integer(c_int64_t), value :: n
+      real(c_double), intent(in) :: rods(*)
+      real(c_double), value :: f
+      real(c_double), intent(inout) :: phi
+      real(c_double), intent(inout) :: work(*)
+      integer(c_int64_t), value :: lwork
+      integer(c_int) :: res
+    end function rcp_pack_ws
+
+    ! rcp_phi with a caller-owned workspace: work must hold lwork doubles.
+    function rcp_phi_ws(d, n, phi, work, lwork) bind(C, name="rcp_phi_ws") result(res)
+      import :: c_double, c_int, c_int64_t, c_ptr
+      implicit none
+      type(c_ptr), value :: d
+      integer(c_int64_t), value :: n
+      real(c_double), intent(inout) :: phi
+      real(c_double), intent(inout) :: work(*)
+      integer(c_int64_t), value :: lwork
+      integer(c_int) :: res
+    end function rcp_phi_ws
 
     ! The volume shares that maximise phi_RP (n rods, f = RCPACK_GAP_FRACTION) of
     ! a mixture of k components with fixed sizes: component i is lognormal with

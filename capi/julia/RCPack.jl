@@ -132,6 +132,36 @@ function pack_positions(rods::AbstractVector{<:Real}, f::Real=RCPACK_GAP_FRACTIO
     return (left_ends=left, line_length=line[], phi=p[])
 end
 
+# ---- Caller-owned workspace (rcp_workspace_size, rcp_pack_ws, rcp_phi_ws) --
+export workspace_size, pack_ws, phi_ws
+
+const RCP_EWORKSPACE = Cint(-17)
+
+"""Doubles of workspace that `pack_ws` and `phi_ws` need for n rods."""
+function workspace_size(n::Integer)
+    l = Ref{Int64}(0)
+    check(:rcp_workspace_size, ccall((:rcp_workspace_size, librcpack), Cint, (Int64, Ref{Int64}), Int64(n), l))
+    return l[]
+end
+
+"""`pack` with a caller-owned workspace (length >= workspace_size(length(rods))):
+the library allocates nothing."""
+function pack_ws(rods::Vector{Cdouble}, work::Vector{Cdouble}, f::Real=RCPACK_GAP_FRACTION)
+    p = Ref{Cdouble}(NaN)
+    check(:rcp_pack_ws, ccall((:rcp_pack_ws, librcpack), Cint, (Int64, Ptr{Cdouble}, Cdouble, Ref{Cdouble}, Ptr{Cdouble}, Int64),
+                              length(rods), rods, f, p, work, length(work)))
+    return p[]
+end
+
+"""`phi` with a caller-owned workspace (length >= workspace_size(n)): no
+allocation that grows with n."""
+function phi_ws(d::Dist, n::Integer, work::Vector{Cdouble})
+    p = Ref{Cdouble}(NaN)
+    check(:rcp_phi_ws, ccall((:rcp_phi_ws, librcpack), Cint, (Ptr{Cvoid}, Int64, Ref{Cdouble}, Ptr{Cdouble}, Int64),
+                             d, Int64(n), p, work, length(work)))
+    return p[]
+end
+
 # An optional array argument: C_NULL for nothing, else k doubles.
 function optional_array(name::Symbol, v, k::Integer)
     v === nothing && return Ptr{Cdouble}(C_NULL)

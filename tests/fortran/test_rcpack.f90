@@ -6,9 +6,9 @@ program test_rcpack
   implicit none
   type(c_ptr) :: d
   real(c_double) :: phi, phi_pack, phi_pos, line, sentinel
-  real(c_double), allocatable :: rods(:), left(:)
+  real(c_double), allocatable :: rods(:), left(:), work(:)
   integer(c_int) :: major, minor, patch
-  integer(c_int64_t) :: n
+  integer(c_int64_t) :: n, lwork
   integer :: failures
 
   failures = 0
@@ -32,6 +32,21 @@ program test_rcpack
   call check(all(rods(1:n-1) >= rods(2:n)) .and. rods(n) > 0.0_c_double, 'rods non-increasing, positive')
   call check(rcp_pack(n, rods, RCPACK_GAP_FRACTION, phi_pack) == RCP_SUCCESS, 'rcp_pack')
   call check(abs(phi_pack - phi) < 1e-13_c_double, 'rcp_pack(rcp_rods) == rcp_phi')
+
+  ! A caller-owned workspace (the LAPACK habit): query, allocate, call.
+  call check(rcp_workspace_size(n, lwork) == RCP_SUCCESS .and. lwork == n / 2 + n / 8 + 18, &
+             'rcp_workspace_size')
+  allocate(work(lwork))
+  phi_pack = sentinel
+  call check(rcp_phi_ws(d, n, phi_pack, work, lwork) == RCP_SUCCESS .and. phi_pack == phi, &
+             'rcp_phi_ws == rcp_phi')
+  phi_pack = sentinel
+  call check(rcp_pack_ws(n, rods, RCPACK_GAP_FRACTION, phi_pack, work, lwork) == RCP_SUCCESS &
+             .and. abs(phi_pack - phi) < 1e-13_c_double, 'rcp_pack_ws == rcp_phi')
+  phi_pack = sentinel
+  call check(rcp_phi_ws(d, n, phi_pack, work, lwork - 1_c_int64_t) == RCP_EWORKSPACE &
+             .and. phi_pack == sentinel, 'lwork too small: EWORKSPACE, phi untouched')
+  deallocate(work)
 
   ! Positions: rods(1) at 0, no overlaps in the order of the line.
   left = sentinel
