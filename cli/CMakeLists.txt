@@ -10,7 +10,7 @@ target_link_libraries(rcpack_cli_args PUBLIC rcpack m)
 target_compile_options(rcpack_cli_args PRIVATE -Wall -Wextra -pedantic)
 set_target_properties(rcpack_cli_args PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
 
-add_executable(rcpack_cli main.c)
+add_executable(rcpack_cli main.c cli_common.c cmd_design.c)
 target_link_libraries(rcpack_cli PRIVATE rcpack_cli_args rcpack Threads::Threads)
 target_compile_options(rcpack_cli PRIVATE -Wall -Wextra -pedantic)
 set_target_properties(rcpack_cli PROPERTIES

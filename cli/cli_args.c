@@ -12,13 +12,18 @@
 #include "rcpack.h"
 
 const char cli_usage[] =
-    "usage: rcpack phi [--lognormal D43,SIGMA,VOLUME]... [--mono D,VOLUME]... [-n N]\n"
-    "                  [--json] [--rods FILE] [--positions FILE]\n"
+    "usage: rcpack phi [--lognormal D43,SIGMA,VOLUME]... [--mono D,VOLUME]... [--psd FILE]...\n"
+    "                  [-n N] [--tol TOL] [--json] [--rods FILE] [--positions FILE]\n"
+    "       rcpack optimize [--lognormal D43,SIGMA]... [--mono D]... [--range DMIN,DMAX,K]\n"
+    "                  [--lower X1,X2,...] [--upper X1,X2,...] [-n N] [--json]\n"
+    "       rcpack viscosity --phi PHI[,PHI...] (--phi-max PHI_MAX | COMPONENTS [-n N] [--tol TOL])\n"
+    "                  [--intrinsic ETA] [--json]\n"
     "       rcpack --help | --version\n"
     "\n"
     "Random close packing fraction phi_RP of a mixture of spheres by 1D rod\n"
     "packing (Farr & Groot 2009; Farr 2013), with f = RCPACK_GAP_FRACTION.\n"
     "\n"
+    "phi: phi_RP of a mixture.\n"
     "  --lognormal D43,SIGMA,VOLUME  a lognormal component: volume-weighted mean\n"
     "                     diameter D43 > 0, log-width SIGMA >= 0, volume >= 0\n"
     "  --mono D,VOLUME    a monodisperse component of diameter D > 0\n"
@@ -27,15 +32,36 @@ const char cli_usage[] =
     "                     row, optionally a number weight); see cli/psd_file.h\n"
     "                     (components repeat; only volume ratios matter)\n"
     "  -n N               number of rods (default 16000; 1e6 is accepted)\n"
+    "  --tol TOL          the N -> infinity limit to an absolute error TOL\n"
+    "                     (rcp_phi_converged): prints phi, its error and the\n"
+    "                     largest N used; -n is then the largest N allowed\n"
+    "                     (default 2^26); exit status 1 if TOL is not reached\n"
     "  --json             print a JSON object instead of text\n"
     "  --rods FILE        write the N rods, one per line, longest first\n"
     "  --positions FILE   write the packed periodic line: per rod its left end\n"
     "                     and length (in --rods order), and the line length\n"
+    "\n"
+    "optimize: the volume shares of components of fixed size that maximise\n"
+    "phi_RP (rcp_optimize_shares: GSL Nelder-Mead with restarts).\n"
+    "  --lognormal D43,SIGMA, --mono D   the components (no volume: the shares\n"
+    "                     are the result); at most 64\n"
+    "  --range DMIN,DMAX,K  K monodisperse sizes log-spaced from DMIN to DMAX\n"
+    "  --lower, --upper X1,X2,...  bounds on the shares, one per component in\n"
+    "                     order (default 0 and 1)\n"
+    "  -n N               rods per phi_RP evaluation (default 16000)\n"
+    "\n"
+    "viscosity: Krieger-Dougherty relative viscosity (Eq. 1)\n"
+    "eta_r = (1 - phi/phi_max)^(-ETA phi_max) at each volume fraction PHI.\n"
+    "  --phi PHI[,PHI...] volume fractions, 0 <= PHI < phi_max\n"
+    "  --phi-max PHI_MAX  the maximum packing fraction, or else phi_RP of the\n"
+    "                     components given as for phi (with -n, --tol)\n"
+    "  --intrinsic ETA    intrinsic viscosity (default 2.5, hard spheres)\n"
+    "\n"
     "  -h, --help         this text;  --version  the library's version\n"
     "\n"
     "Options also take --opt=VALUE. Exit status: 0 success, 1 the computation\n"
-    "or writing failed, 2 bad arguments. A progress line is shown on stderr for\n"
-    "runs over a second when stderr is a terminal.\n";
+    "or writing failed (or --tol was not reached), 2 bad arguments. A progress\n"
+    "line is shown on stderr for runs over a second when stderr is a terminal.\n";
 
 /* Writes "fmt..." to err, one line: control characters become '?'. */
 static void fail(char err[CLI_ERROR_SIZE], const char *fmt, ...) {
@@ -84,11 +110,11 @@ static const char *const lognormal_fields[] = {"D43", "SIGMA", "VOLUME"};
 static const char *const mono_fields[] = {"D", "VOLUME"};
 
 /* "a,b,c" into k doubles. */
-static int parse_component(const char *opt, const char *value, int mono, struct cli_component *c,
+static int parse_component(const char *opt, const char *value, int mono, int with_volume, struct cli_component *c,
                            char err[CLI_ERROR_SIZE]) {
-    const int k = mono ? 2 : 3;
+    const int k = (mono ? 1 : 2) + (with_volume ? 1 : 0);
     const char *const *names = mono ? mono_fields : lognormal_fields;
-    const char *expect = mono ? "D,VOLUME" : "D43,SIGMA,VOLUME";
+    const char *expect = mono ? (with_volume ? "D,VOLUME" : "D") : (with_volume ? "D43,SIGMA,VOLUME" : "D43,SIGMA");
     double v[3];
     int count = 0;
     const char *p = value;
@@ -112,7 +138,8 @@ static int parse_component(const char *opt, const char *value, int mono, struct 
         p = comma + 1;
     }
     if (count != k) {
-        fail(err, "%s '%s': expected %d numbers %s, got %d", opt, quote(value).s, k, expect, count);
+        fail(err, "%s '%s': expected %d number%s %s, got %d%s", opt, quote(value).s, k, k == 1 ? "" : "s", expect,
+             count, !with_volume && count == k + 1 ? " (optimize takes no VOLUME: the shares are the result)" : "");
         return 0;
     }
     memset(c, 0, sizeof *c); /* every field, psd_path (NULL) included: realloc'd memory is not zeroed */
@@ -120,7 +147,7 @@ static int parse_component(const char *opt, const char *value, int mono, struct 
     c->text = value;
     c->d43 = v[0];
     c->sigma = mono ? 0.0 : v[1];
-    c->volume = mono ? v[1] : v[2];
+    c->volume = with_volume ? (mono ? v[1] : v[2]) : 0.0;
     if (!(c->d43 > 0.0)) {
         fail(err, "%s '%s': %s must be > 0", opt, quote(value).s, names[0]);
         return 0;
@@ -168,12 +195,128 @@ static int parse_n(const char *opt, const char *value, int64_t *out, char err[CL
 
 void cli_free(struct cli_options *opt) {
     free(opt->components);
+    free(opt->lower);
+    free(opt->upper);
+    free(opt->phis);
     memset(opt, 0, sizeof *opt);
 }
 
 static void clear(struct cli_options *opt) {
     memset(opt, 0, sizeof *opt);
     opt->n = CLI_DEFAULT_N;
+    opt->intrinsic = 2.5;
+}
+
+/* "x1,x2,..." (at most max finite numbers) into a malloc'd array. */
+static int parse_list(const char *opt, const char *value, size_t max, double **out, size_t *count,
+                      char err[CLI_ERROR_SIZE]) {
+    size_t k = 1;
+    for (const char *p = value; *p; ++p) k += *p == ',';
+    if (k > max) {
+        fail(err, "%s: more than %zu values", opt, max);
+        return 0;
+    }
+    double *v = malloc(k * sizeof *v);
+    if (!v) {
+        fail(err, "%s: out of memory", opt);
+        return 0;
+    }
+    const char *p = value;
+    for (size_t i = 0; i < k; ++i) {
+        const char *comma = strchr(p, ',');
+        const size_t len = comma ? (size_t)(comma - p) : strlen(p);
+        if (!parse_double(p, len, &v[i])) {
+            char field[48];
+            snprintf(field, sizeof field, "%.*s", (int)(len < 40 ? len : 40), p);
+            if (len == 0)
+                fail(err, "%s '%s': value %zu is missing", opt, quote(value).s, i + 1);
+            else
+                fail(err, "%s '%s': '%s' is not a finite number", opt, quote(value).s, field);
+            free(v);
+            return 0;
+        }
+        p = comma ? comma + 1 : p + len;
+    }
+    *out = v;
+    *count = k;
+    return 1;
+}
+
+/* One finite number. */
+static int parse_one(const char *opt, const char *value, double *out, char err[CLI_ERROR_SIZE]) {
+    if (!parse_double(value, strlen(value), out)) {
+        fail(err, "%s '%s': not a finite number", opt, quote(value).s);
+        return 0;
+    }
+    return 1;
+}
+
+/* Room for k more components. */
+static int reserve(struct cli_options *opt, size_t *cap, size_t k, const char *name, char err[CLI_ERROR_SIZE]) {
+    if (opt->n_components + k <= *cap) return 1;
+    size_t ncap = *cap ? 2 * *cap : 4;
+    while (ncap < opt->n_components + k) ncap *= 2;
+    struct cli_component *c = realloc(opt->components, ncap * sizeof *c);
+    if (!c) {
+        fail(err, "%s: out of memory", name);
+        return 0;
+    }
+    opt->components = c;
+    *cap = ncap;
+    return 1;
+}
+
+/* --range DMIN,DMAX,K: K monodisperse components log-spaced in [DMIN, DMAX]. */
+static int parse_range(const char *value, struct cli_options *opt, size_t *cap, char err[CLI_ERROR_SIZE]) {
+    double *v = NULL;
+    size_t k = 0;
+    if (!parse_list("--range", value, 3, &v, &k, err)) return 0;
+    const double dmin = v[0], dmax = k > 1 ? v[1] : 0.0, kk = k > 2 ? v[2] : 0.0;
+    free(v);
+    if (k != 3) {
+        fail(err, "--range '%s': expected DMIN,DMAX,K", quote(value).s);
+        return 0;
+    }
+    if (!(dmin > 0.0) || !(dmax >= dmin)) {
+        fail(err, "--range '%s': need 0 < DMIN <= DMAX", quote(value).s);
+        return 0;
+    }
+    if (kk != floor(kk) || kk < 1 || kk > RCPACK_OPT_MAX_COMPONENTS || (kk > 1 && !(dmax > dmin))) {
+        fail(err, "--range '%s': K must be a whole number from 1 to %d (and DMAX > DMIN if K > 1)",
+             quote(value).s, RCPACK_OPT_MAX_COMPONENTS);
+        return 0;
+    }
+    const int n = (int)kk;
+    if (!reserve(opt, cap, (size_t)n, "--range", err)) return 0;
+    for (int i = 0; i < n; ++i) {
+        struct cli_component *c = &opt->components[opt->n_components++];
+        memset(c, 0, sizeof *c);
+        c->mono = 1;
+        c->text = value;
+        c->d43 = n == 1 ? dmin : (i == n - 1 ? dmax : dmin * pow(dmax / dmin, (double)i / (n - 1)));
+    }
+    return 1;
+}
+
+/* Which command takes which option. */
+enum { FOR_PHI = 1, FOR_OPTIMIZE = 2, FOR_VISCOSITY = 4, FOR_ALL = 7 };
+struct option_spec {
+    const char *name;
+    int takes_value, commands;
+};
+static const struct option_spec options[] = {
+    {"--lognormal", 1, FOR_ALL},       {"--mono", 1, FOR_ALL},          {"--psd", 1, FOR_PHI | FOR_VISCOSITY},
+    {"-n", 1, FOR_ALL},                {"--tol", 1, FOR_PHI | FOR_VISCOSITY},
+    {"--rods", 1, FOR_PHI},            {"--positions", 1, FOR_PHI},     {"--range", 1, FOR_OPTIMIZE},
+    {"--lower", 1, FOR_OPTIMIZE},      {"--upper", 1, FOR_OPTIMIZE},    {"--phi", 1, FOR_VISCOSITY},
+    {"--phi-max", 1, FOR_VISCOSITY},   {"--intrinsic", 1, FOR_VISCOSITY},
+    {"--json", 0, FOR_ALL},            {"--help", 0, FOR_ALL},          {"-h", 0, FOR_ALL},
+};
+
+static const struct option_spec *find_option(const char *name) {
+    for (size_t i = 0; i < sizeof options / sizeof options[0]; ++i)
+        if (!strcmp(options[i].name, name)) return &options[i];
+    return NULL;
 }
 
 int cli_parse(int argc, char *const argv[], struct cli_options *opt, char err[CLI_ERROR_SIZE]) {
@@ -192,16 +335,27 @@ int cli_parse(int argc, char *const argv[], struct cli_options *opt, char err[CL
         opt->action = CLI_VERSION;
         return 0;
     }
-    if (strcmp(cmd, "phi") != 0) {
+    int command;
+    if (!strcmp(cmd, "phi")) {
+        opt->action = CLI_PHI;
+        command = FOR_PHI;
+    } else if (!strcmp(cmd, "optimize")) {
+        opt->action = CLI_OPTIMIZE;
+        command = FOR_OPTIMIZE;
+    } else if (!strcmp(cmd, "viscosity")) {
+        opt->action = CLI_VISCOSITY;
+        command = FOR_VISCOSITY;
+    } else {
         if (cmd[0] == '-')
-            fail(err, "'%s': expected the command 'phi' first (try 'rcpack --help')", quote(cmd).s);
+            fail(err, "'%s': expected a command first: phi, optimize or viscosity (try 'rcpack --help')",
+                 quote(cmd).s);
         else
-            fail(err, "unknown command '%s' (expected 'phi'; try 'rcpack --help')", quote(cmd).s);
+            fail(err, "unknown command '%s' (expected phi, optimize or viscosity; try 'rcpack --help')",
+                 quote(cmd).s);
         return 2;
     }
-    opt->action = CLI_PHI;
-    size_t cap = 0;
-    int have_n = 0;
+    size_t cap = 0, n_lower = 0, n_upper = 0;
+    int have_tol = 0, have_phi_max = 0, have_intrinsic = 0, help = 0;
     for (int i = 2; i < argc; ++i) {
         const char *arg = argv[i];
         if (!arg) break;
@@ -228,27 +382,27 @@ int cli_parse(int argc, char *const argv[], struct cli_options *opt, char err[CL
                 goto bad;
             }
         }
-        const int takes_value = !strcmp(name, "--lognormal") || !strcmp(name, "--mono") || !strcmp(name, "-n") ||
-                                !strcmp(name, "--psd") ||
-                                !strcmp(name, "--rods") || !strcmp(name, "--positions");
-        const int is_flag = !strcmp(name, "--json") || !strcmp(name, "--help") || !strcmp(name, "-h");
-        if (!takes_value && !is_flag) {
+        const struct option_spec *spec = find_option(name);
+        if (!spec) {
             if (arg[0] == '-' && arg[1] != '\0')
                 fail(err, "unknown option '%s' (try 'rcpack --help')", quote(arg).s);
             else
                 fail(err, "unexpected argument '%s' (try 'rcpack --help')", quote(arg).s);
             goto bad;
         }
-        if (is_flag) {
+        if (!(spec->commands & command)) {
+            fail(err, "%s is not an option of '%s' (try 'rcpack --help')", name, cmd);
+            goto bad;
+        }
+        if (!spec->takes_value) {
             if (value) {
                 fail(err, "%s takes no value (got '%s')", name, quote(value).s);
                 goto bad;
             }
-            if (!strcmp(name, "--json")) {
+            if (!strcmp(name, "--json"))
                 opt->json = 1;
-            } else {
-                opt->action = CLI_HELP;
-            }
+            else
+                help = 1;
             continue;
         }
         if (!value) {
@@ -259,16 +413,7 @@ int cli_parse(int argc, char *const argv[], struct cli_options *opt, char err[CL
             value = argv[++i];
         }
         if (!strcmp(name, "--lognormal") || !strcmp(name, "--mono") || !strcmp(name, "--psd")) {
-            if (opt->n_components == cap) {
-                const size_t ncap = cap ? 2 * cap : 4;
-                struct cli_component *c = realloc(opt->components, ncap * sizeof *c);
-                if (!c) {
-                    fail(err, "%s: out of memory", name);
-                    goto bad;
-                }
-                opt->components = c;
-                cap = ncap;
-            }
+            if (!reserve(opt, &cap, 1, name, err)) goto bad;
             if (!strcmp(name, "--psd")) { /* the file is read by main (psd_file.c) */
                 if (value[0] == '\0') {
                     fail(err, "--psd: empty file name");
@@ -278,17 +423,77 @@ int cli_parse(int argc, char *const argv[], struct cli_options *opt, char err[CL
                 memset(c, 0, sizeof *c);
                 c->volume = 1.0;
                 c->text = c->psd_path = value;
-            } else if (!parse_component(name, value, name[2] == 'm', &opt->components[opt->n_components], err)) {
+            } else if (!parse_component(name, value, name[2] == 'm', command != FOR_OPTIMIZE,
+                                        &opt->components[opt->n_components], err)) {
                 goto bad;
             }
             ++opt->n_components;
+        } else if (!strcmp(name, "--range")) {
+            if (!parse_range(value, opt, &cap, err)) goto bad;
         } else if (!strcmp(name, "-n")) {
-            if (have_n) {
+            if (opt->have_n) {
                 fail(err, "-n given twice");
                 goto bad;
             }
             if (!parse_n(name, value, &opt->n, err)) goto bad;
-            have_n = 1;
+            opt->have_n = 1;
+        } else if (!strcmp(name, "--tol")) {
+            if (have_tol) {
+                fail(err, "--tol given twice");
+                goto bad;
+            }
+            if (!parse_one(name, value, &opt->tol, err)) goto bad;
+            if (!(opt->tol > 0.0)) {
+                fail(err, "--tol '%s': must be > 0", quote(value).s);
+                goto bad;
+            }
+            have_tol = 1;
+        } else if (!strcmp(name, "--lower") || !strcmp(name, "--upper")) {
+            double **list = name[2] == 'l' ? &opt->lower : &opt->upper;
+            size_t *count = name[2] == 'l' ? &n_lower : &n_upper;
+            if (*list) {
+                fail(err, "%s given twice", name);
+                goto bad;
+            }
+            if (!parse_list(name, value, RCPACK_OPT_MAX_COMPONENTS, list, count, err)) goto bad;
+            for (size_t k = 0; k < *count; ++k)
+                if (!((*list)[k] >= 0.0 && (*list)[k] <= 1.0)) {
+                    fail(err, "%s '%s': value %zu is outside [0, 1]", name, quote(value).s, k + 1);
+                    goto bad;
+                }
+        } else if (!strcmp(name, "--phi")) {
+            if (opt->phis) {
+                fail(err, "--phi given twice (give a list: --phi 0.3,0.4,0.5)");
+                goto bad;
+            }
+            if (!parse_list(name, value, CLI_MAX_PHIS, &opt->phis, &opt->n_phis, err)) goto bad;
+            for (size_t k = 0; k < opt->n_phis; ++k)
+                if (!(opt->phis[k] >= 0.0 && opt->phis[k] < 1.0)) {
+                    fail(err, "--phi '%s': value %zu is outside [0, 1)", quote(value).s, k + 1);
+                    goto bad;
+                }
+        } else if (!strcmp(name, "--phi-max")) {
+            if (have_phi_max) {
+                fail(err, "--phi-max given twice");
+                goto bad;
+            }
+            if (!parse_one(name, value, &opt->phi_max, err)) goto bad;
+            if (!(opt->phi_max > 0.0 && opt->phi_max <= 1.0)) {
+                fail(err, "--phi-max '%s': must be in (0, 1]", quote(value).s);
+                goto bad;
+            }
+            have_phi_max = 1;
+        } else if (!strcmp(name, "--intrinsic")) {
+            if (have_intrinsic) {
+                fail(err, "--intrinsic given twice");
+                goto bad;
+            }
+            if (!parse_one(name, value, &opt->intrinsic, err)) goto bad;
+            if (!(opt->intrinsic >= 0.0)) {
+                fail(err, "--intrinsic '%s': must be >= 0", quote(value).s);
+                goto bad;
+            }
+            have_intrinsic = 1;
         } else {
             const char **path = !strcmp(name, "--rods") ? &opt->rods_path : &opt->positions_path;
             if (*path) {
@@ -302,14 +507,58 @@ int cli_parse(int argc, char *const argv[], struct cli_options *opt, char err[CL
             *path = value;
         }
     }
-    if (opt->action == CLI_PHI && opt->n_components == 0) {
-        fail(err, "phi: no component given (use --lognormal D43,SIGMA,VOLUME, --mono D,VOLUME or --psd FILE)");
-        goto bad;
+    if (help) {
+        cli_free(opt);
+        clear(opt);
+        opt->action = CLI_HELP;
+        return 0;
+    }
+    if (opt->action == CLI_PHI) {
+        if (opt->n_components == 0) {
+            fail(err, "phi: no component given (use --lognormal D43,SIGMA,VOLUME, --mono D,VOLUME or --psd FILE)");
+            goto bad;
+        }
+        if (have_tol && (opt->rods_path || opt->positions_path)) {
+            fail(err, "--tol cannot be combined with %s (the rods need one fixed -n)",
+                 opt->rods_path ? "--rods" : "--positions");
+            goto bad;
+        }
+    } else if (opt->action == CLI_OPTIMIZE) {
+        if (opt->n_components == 0) {
+            fail(err, "optimize: no component given (use --lognormal D43,SIGMA, --mono D or --range DMIN,DMAX,K)");
+            goto bad;
+        }
+        if (opt->n_components > RCPACK_OPT_MAX_COMPONENTS) {
+            fail(err, "optimize: %zu components, at most %d", opt->n_components, RCPACK_OPT_MAX_COMPONENTS);
+            goto bad;
+        }
+        if ((opt->lower && n_lower != opt->n_components) || (opt->upper && n_upper != opt->n_components)) {
+            fail(err, "%s: %zu values for %zu components (one per component, in order)",
+                 opt->lower && n_lower != opt->n_components ? "--lower" : "--upper",
+                 opt->lower && n_lower != opt->n_components ? n_lower : n_upper, opt->n_components);
+            goto bad;
+        }
+    } else { /* CLI_VISCOSITY */
+        if (!opt->phis) {
+            fail(err, "viscosity: --phi PHI[,PHI...] is required");
+            goto bad;
+        }
+        if (have_phi_max == (opt->n_components > 0)) {
+            fail(err, have_phi_max ? "viscosity: give --phi-max or components, not both"
+                                   : "viscosity: give --phi-max PHI_MAX, or components whose phi_RP is phi_max");
+            goto bad;
+        }
+        if (have_phi_max && (opt->have_n || have_tol)) {
+            fail(err, "%s: only with components (with --phi-max there is nothing to compute)",
+                 opt->have_n ? "-n" : "--tol");
+            goto bad;
+        }
     }
     if (opt->rods_path && opt->positions_path && !strcmp(opt->rods_path, opt->positions_path)) {
         fail(err, "--rods and --positions name the same file '%s'", quote(opt->rods_path).s);
         goto bad;
     }
+    if (have_tol && !opt->have_n) opt->n = CLI_DEFAULT_N_MAX;
     return 0;
 bad:
     cli_free(opt);

@@ -7,10 +7,10 @@
 #include <stddef.h>
 #include <stdint.h>
 
-enum cli_action { CLI_PHI = 0, CLI_HELP, CLI_VERSION };
+enum cli_action { CLI_PHI = 0, CLI_HELP, CLI_VERSION, CLI_OPTIMIZE, CLI_VISCOSITY };
 
 struct cli_component {
-    double d43, sigma, volume; /* --mono D,V is {D, 0, V} */
+    double d43, sigma, volume; /* --mono D,V is {D, 0, V}; optimize: --mono D is {D, 0, 0} */
     int mono;                  /* given as --mono */
     const char *text;          /* the option's value, for messages (points into argv) */
     const char *psd_path;      /* --psd FILE (issue 8): a measured table or sample, volume 1; else NULL */
@@ -24,9 +24,20 @@ struct cli_options {
     int json;
     const char *rods_path;      /* NULL if not given (points into argv) */
     const char *positions_path; /* NULL if not given (points into argv) */
+    int have_n;                 /* -n was given */
+    double tol;                 /* --tol (phi, viscosity): > 0, finite; 0 if not given */
+    double *lower, *upper;      /* optimize --lower/--upper: n_components values each, or NULL (malloc'd) */
+    double *phis;               /* viscosity --phi LIST (malloc'd) */
+    size_t n_phis;
+    double phi_max;             /* viscosity --phi-max, in (0, 1]; 0 if not given (then: the components') */
+    double intrinsic;           /* viscosity --intrinsic, >= 0; default 2.5 (spheres) */
 };
 
 #define CLI_DEFAULT_N 16000
+/* --tol without -n: the largest N the converged estimate may use (2^26). */
+#define CLI_DEFAULT_N_MAX ((int64_t)1 << 26)
+/* Most values a --phi list takes. */
+#define CLI_MAX_PHIS 1000
 
 /* Length of the message buffers given to cli_parse. */
 #define CLI_ERROR_SIZE 256

@@ -1,127 +1,18 @@
 /* rcpack: the command line of librcpack. Uses only include/rcpack.h; the
- * argument parsing is cli_args.c. */
+ * argument parsing is cli_args.c, what the commands share cli_common.c, the
+ * commands optimize and viscosity cmd_design.c; phi is here. */
 #define _POSIX_C_SOURCE 200809L
 
 #include <errno.h>
-#include <pthread.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
-#include <unistd.h>
 
 #include "cli_args.h"
-#include "psd_file.h"
+#include "cli_common.h"
+#include "cmd_design.h"
 #include "rcpack.h"
-
-enum { EXIT_FAILED = 1, EXIT_USAGE = 2 };
-
-/* ---- Progress line: a thread that, once a run has taken a second, shows
- * the current stage and the elapsed time on stderr (a terminal only). ---- */
-
-struct progress {
-    pthread_t thread;
-    pthread_mutex_t lock;
-    pthread_cond_t wake;
-    int running, done, shown;
-    const char *stage;
-    struct timespec start;
-};
-
-static double seconds_since(const struct timespec *t0) {
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)(t.tv_sec - t0->tv_sec) + 1e-9 * (double)(t.tv_nsec - t0->tv_nsec);
-}
-
-static void *progress_main(void *arg) {
-    struct progress *p = arg;
-    pthread_mutex_lock(&p->lock);
-    while (!p->done) {
-        struct timespec until;
-        clock_gettime(CLOCK_REALTIME, &until);
-        until.tv_nsec += 250000000L;
-        if (until.tv_nsec >= 1000000000L) {
-            until.tv_sec += 1;
-            until.tv_nsec -= 1000000000L;
-        }
-        pthread_cond_timedwait(&p->wake, &p->lock, &until);
-        if (p->done) break;
-        const double s = seconds_since(&p->start);
-        if (s >= 1.0) {
-            fprintf(stderr, "\rrcpack: %s ... %.1f s\033[K", p->stage, s);
-            fflush(stderr);
-            p->shown = 1;
-        }
-    }
-    pthread_mutex_unlock(&p->lock);
-    return NULL;
-}
-
-static void progress_start(struct progress *p) {
-    memset(p, 0, sizeof *p);
-    p->stage = "starting";
-    clock_gettime(CLOCK_MONOTONIC, &p->start);
-    if (!isatty(STDERR_FILENO)) return;
-    pthread_mutex_init(&p->lock, NULL);
-    pthread_cond_init(&p->wake, NULL);
-    p->running = pthread_create(&p->thread, NULL, progress_main, p) == 0;
-}
-
-static void progress_stage(struct progress *p, const char *stage) {
-    if (!p->running) return;
-    pthread_mutex_lock(&p->lock);
-    p->stage = stage;
-    pthread_mutex_unlock(&p->lock);
-}
-
-static void progress_stop(struct progress *p) {
-    if (!p->running) return;
-    pthread_mutex_lock(&p->lock);
-    p->done = 1;
-    pthread_cond_signal(&p->wake);
-    pthread_mutex_unlock(&p->lock);
-    pthread_join(p->thread, NULL);
-    if (p->shown) {
-        fprintf(stderr, "\rrcpack: done in %.1f s\033[K\n", seconds_since(&p->start));
-        fflush(stderr);
-    }
-    p->running = 0;
-}
-
-/* ---- Output ---- */
-
-/* The shortest "%.Ng" that reads back as v (v finite): 0.7654, not
- * 0.76539999999999997. */
-struct num {
-    char s[32];
-};
-
-static struct num num(double v) {
-    struct num n;
-    for (int digits = 15; digits <= 17; ++digits) {
-        snprintf(n.s, sizeof n.s, "%.*g", digits, v);
-        if (strtod(n.s, NULL) == v) break;
-    }
-    return n;
-}
-
-static void json_string(FILE *out, const char *s) {
-    if (!s) {
-        fputs("null", out);
-        return;
-    }
-    fputc('"', out);
-    for (const unsigned char *p = (const unsigned char *)s; *p; ++p) {
-        if (*p == '"' || *p == '\\')
-            fprintf(out, "\\%c", *p);
-        else if (*p < 0x20)
-            fprintf(out, "\\u%04x", *p);
-        else
-            fputc(*p, out);
-    }
-    fputc('"', out);
-}
 
 struct output_file {
     const char *option, *path;
@@ -165,25 +56,6 @@ static int close_output(struct output_file *f, int discard) {
     return ok;
 }
 
-static const char *component_option(const struct cli_component *c) {
-    return c->psd_path ? "--psd" : c->mono ? "--mono" : "--lognormal";
-}
-
-/* --psd FILE: read and add (issue 8). 0 on success, else the exit status. */
-static int add_psd(rcp_dist *d, const struct cli_component *c) {
-    struct psd_data data;
-    char err[PSD_ERROR_SIZE];
-    if (psd_read(c->psd_path, &data, err) != 0) {
-        fprintf(stderr, "rcpack: --psd: %s\n", err);
-        return EXIT_USAGE;
-    }
-    const int s = psd_add(d, &data, c->volume);
-    psd_free(&data);
-    if (s == RCP_SUCCESS) return 0;
-    fprintf(stderr, "rcpack: --psd '%s': %s\n", c->psd_path, rcp_strerror(s));
-    return s == RCP_ENOMEM ? EXIT_FAILED : EXIT_USAGE;
-}
-
 int main(int argc, char **argv) {
     struct cli_options opt;
     char err[CLI_ERROR_SIZE];
@@ -203,6 +75,11 @@ int main(int argc, char **argv) {
         cli_free(&opt);
         return 0;
     }
+    if (opt.action == CLI_OPTIMIZE || opt.action == CLI_VISCOSITY) {
+        const int status = opt.action == CLI_OPTIMIZE ? cmd_optimize(&opt) : cmd_viscosity(&opt);
+        cli_free(&opt);
+        return status;
+    }
 
     int status = EXIT_FAILED;
     rcp_dist *d = NULL;
@@ -220,30 +97,22 @@ int main(int argc, char **argv) {
         status = EXIT_USAGE;
         goto done;
     }
-    if ((s = rcp_dist_create(&d)) != RCP_SUCCESS) {
-        fprintf(stderr, "rcpack: %s\n", rcp_strerror(s));
-        goto done;
-    }
-    for (size_t i = 0; i < opt.n_components; ++i) {
-        const struct cli_component *c = &opt.components[i];
-        if (c->psd_path) {
-            if ((status = add_psd(d, c)) != 0) goto done;
-            status = EXIT_FAILED;
-            continue;
-        }
-        s = rcp_dist_add_lognormal(d, c->d43, c->sigma, c->volume);
-        if (s != RCP_SUCCESS) {
-            fprintf(stderr, "rcpack: %s '%s': %s%s\n", component_option(c), c->text, rcp_strerror(s),
-                    s == RCP_ERANGE ? " (sigma <= 6, d43 ratios <= 1e12)" : "");
-            status = s == RCP_ERANGE || s == RCP_EINVAL ? EXIT_USAGE : EXIT_FAILED;
-            goto done;
-        }
-    }
+    if ((status = build_distribution(&opt, &d)) != 0) goto done;
+    status = EXIT_FAILED;
 
     progress_start(&progress);
     const int need_rods = opt.rods_path || opt.positions_path;
-    double phi = 0.0, line_length = 0.0;
-    if (need_rods) {
+    double phi = 0.0, line_length = 0.0, phi_err = 0.0;
+    int64_t n_used = 0;
+    int converged = 1;
+    if (opt.tol > 0.0) {
+        progress_stage(&progress, "extrapolating phi to N -> infinity");
+        s = rcp_phi_converged(d, opt.tol, opt.n, &phi, &phi_err, &n_used);
+        if (s == RCP_ENOTCONV) {
+            converged = 0;
+            s = RCP_SUCCESS;
+        }
+    } else if (need_rods) {
         rods = malloc((size_t)opt.n * sizeof *rods);
         if (opt.positions_path) left = malloc((size_t)opt.n * sizeof *left);
         if (!rods || (opt.positions_path && !left)) {
@@ -294,32 +163,35 @@ int main(int argc, char **argv) {
     if (!files_ok) goto done;
 
     if (opt.json) {
-        printf("{\"phi\": %s, \"n\": %lld, \"f\": %s, \"components\": [", num(phi).s, (long long)opt.n,
-               num(RCPACK_GAP_FRACTION).s);
-        for (size_t i = 0; i < opt.n_components; ++i) {
-            const struct cli_component *c = &opt.components[i];
-            if (c->psd_path) {
-                printf("%s{\"kind\": \"psd\", \"file\": ", i ? ", " : "");
-                json_string(stdout, c->psd_path);
-                printf(", \"volume\": %s}", num(c->volume).s);
-                continue;
-            }
-            printf("%s{\"kind\": \"%s\", \"d43\": %s, \"sigma\": %s, \"volume\": %s}", i ? ", " : "",
-                   c->mono ? "mono" : "lognormal", num(c->d43).s, num(c->sigma).s, num(c->volume).s);
-        }
-        printf("], \"rods_file\": ");
+        if (opt.tol > 0.0)
+            printf("{\"phi\": %s, \"err\": %s, \"tol\": %s, \"converged\": %s, \"n\": %lld, \"n_max\": %lld, ",
+                   num(phi).s, isinf(phi_err) ? "null" : num(phi_err).s, num(opt.tol).s, converged ? "true" : "false",
+                   (long long)n_used, (long long)opt.n);
+        else
+            printf("{\"phi\": %s, \"n\": %lld, ", num(phi).s, (long long)opt.n);
+        printf("\"f\": %s, \"components\": ", num(RCPACK_GAP_FRACTION).s);
+        json_components(stdout, &opt);
+        printf(", \"rods_file\": ");
         json_string(stdout, opt.rods_path);
         printf(", \"positions_file\": ");
         json_string(stdout, opt.positions_path);
         if (opt.positions_path) printf(", \"line_length\": %s", num(line_length).s);
-        int a = 0, b = 0, c = 0;
-        rcp_version(&a, &b, &c);
-        printf(", \"library_version\": \"%d.%d.%d\"}\n", a, b, c);
+        printf(", ");
+        json_version(stdout);
+        printf("}\n");
+    } else if (opt.tol > 0.0) {
+        printf("phi = %.12f +- %.2g  (N -> infinity estimate from N up to %lld rods, f = %g)\n", phi, phi_err,
+               (long long)n_used, RCPACK_GAP_FRACTION);
     } else {
         printf("phi = %.12f  (N = %lld rods, f = %g)\n", phi, (long long)opt.n, RCPACK_GAP_FRACTION);
     }
     if (fflush(stdout) != 0 || ferror(stdout)) {
         fprintf(stderr, "rcpack: writing to stdout failed: %s\n", strerror(errno));
+        goto done;
+    }
+    if (!converged) {
+        fprintf(stderr, "rcpack: --tol %g: not reached with N up to -n %lld (error estimate %.2g); the best estimate is printed\n",
+                opt.tol, (long long)opt.n, phi_err);
         goto done;
     }
     status = 0;

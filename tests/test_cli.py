@@ -4,6 +4,8 @@
   cli_values      real values (ALGORITHM.md), --json, --rods, --positions
   cli_bad_args    every bad invocation: exit status 2, one line on stderr
                   naming the argument, nothing on stdout, no crash, no file left
+  cli_tol         phi --tol: the converged estimate, its error and N
+  cli_design      rcpack optimize and rcpack viscosity
   cli_progress    the progress line: shown on a terminal (via script(1)) for a
                   run over a second, never when stderr is not a terminal
 
@@ -162,6 +164,55 @@ BAD = [
     (["phi", "--mono", "1," + "9" * 5000], "--mono"),
     (["phi", "--" + "x" * 5000], "unknown option"),
 ]
+BAD += [
+    # phi --tol
+    (["phi", "--mono", "1,1", "--tol", "0"], "--tol '0'"),
+    (["phi", "--mono", "1,1", "--tol", "-1e-6"], "--tol '-1e-6'"),
+    (["phi", "--mono", "1,1", "--tol", "nan"], "--tol 'nan'"),
+    (["phi", "--mono", "1,1", "--tol", "1e-6", "--tol", "1e-7"], "--tol given twice"),
+    (["phi", "--mono", "1,1", "--tol", "1e-6", "--rods", "r.txt"], "--tol cannot be combined with --rods"),
+    (["phi", "--mono", "1,1", "--tol"], "--tol: missing value"),
+    # optimize
+    (["optimise", "--mono", "1"], "unknown command 'optimise'"),
+    (["optimize"], "optimize: no component"),
+    (["optimize", "--mono", "1,0.5"], "optimize takes no VOLUME"),
+    (["optimize", "--lognormal", "1,0.5,1"], "--lognormal '1,0.5,1'"),
+    (["optimize", "--mono", "1", "--psd", "x.csv"], "--psd is not an option of 'optimize'"),
+    (["optimize", "--mono", "1", "--rods", "x"], "--rods is not an option of 'optimize'"),
+    (["optimize", "--mono", "1", "--tol", "1e-6"], "--tol is not an option of 'optimize'"),
+    (["optimize", "--mono", "1", "--mono", "2", "--lower", "0.1"], "--lower: 1 values for 2 components"),
+    (["optimize", "--mono", "1", "--mono", "2", "--upper", "1,1,1"], "--upper: 3 values for 2 components"),
+    (["optimize", "--mono", "1", "--mono", "2", "--lower", "0.1,1.5"], "--lower '0.1,1.5': value 2 is outside [0, 1]"),
+    (["optimize", "--mono", "1", "--mono", "2", "--lower", "0.1,x"], "--lower '0.1,x': 'x'"),
+    (["optimize", "--mono", "1", "--mono", "2", "--lower", "0.6,0.6"], "--lower/--upper"),  # sum lower > 1
+    (["optimize", "--mono", "1", "--mono", "2", "--lower", "0.5,0", "--upper", "0.4,1"], "--lower/--upper"),
+    (["optimize", "--range", "1,10,0"], "--range '1,10,0'"),
+    (["optimize", "--range", "1,10,65"], "--range '1,10,65'"),
+    (["optimize", "--range", "10,1,3"], "--range '10,1,3'"),
+    (["optimize", "--range", "1,10"], "--range '1,10'"),
+    (["optimize", "--range", "1,10,2.5"], "--range '1,10,2.5'"),
+    (["optimize", "--range", "1,10,40", "--range", "1,10,30"], "optimize: 70 components, at most 64"),
+    (["optimize", "--mono", "1", "--mono", "1e13"], "optimize"),                     # d43 ratio > 1e12
+    (["optimize", "--lognormal", "1,7"], "optimize"),                                # sigma > 6
+    # viscosity
+    (["viscosity", "--phi-max", "0.64"], "--phi PHI[,PHI...] is required"),
+    (["viscosity", "--phi", "0.5"], "give --phi-max PHI_MAX, or components"),
+    (["viscosity", "--phi", "0.5", "--phi-max", "0.64", "--mono", "1,1"], "not both"),
+    (["viscosity", "--phi", "0.5", "--phi-max", "0.64", "-n", "1000"], "-n: only with components"),
+    (["viscosity", "--phi", "0.5", "--phi-max", "0.64", "--tol", "1e-6"], "--tol: only with components"),
+    (["viscosity", "--phi", "1.2", "--phi-max", "0.64"], "--phi '1.2': value 1 is outside [0, 1)"),
+    (["viscosity", "--phi", "0.1,-0.2", "--phi-max", "0.64"], "--phi '0.1,-0.2': value 2"),
+    (["viscosity", "--phi", "0.1,", "--phi-max", "0.64"], "value 2 is missing"),
+    (["viscosity", "--phi", "0.5", "--phi-max", "0"], "--phi-max '0'"),
+    (["viscosity", "--phi", "0.5", "--phi-max", "1.5"], "--phi-max '1.5'"),
+    (["viscosity", "--phi", "0.5", "--phi-max", "0.64", "--intrinsic", "-1"], "--intrinsic '-1'"),
+    (["viscosity", "--phi", "0.5", "--phi", "0.6", "--phi-max", "0.64"], "--phi given twice"),
+    (["viscosity", "--phi", "0.7", "--phi-max", "0.64"], "--phi 0.7: at or above phi_max = 0.64"),
+    (["viscosity", "--phi", "0.3,0.71", "--mono", "1,1"], "--phi 0.71: at or above phi_max = 0.64"),
+    (["viscosity", "--phi", "0.6", "--phi-max", "0.64", "--intrinsic", "1e300"], "--phi 0.6"),  # eta_r overflows
+    (["viscosity", "--phi", ",".join(["0.1"] * 1001), "--phi-max", "0.64"], "--phi: more than 1000 values"),
+    (["viscosity", "--phi", "0.5", "--phi-max", "0.64", "--rods", "r"], "--rods is not an option of 'viscosity'"),
+]
 # A write error at once (ENOSPC): only where /dev/full is the real device
 # (some containers lack it, and writing would create a plain file).
 if os.path.exists("/dev/full") and stat.S_ISCHR(os.stat("/dev/full").st_mode):
@@ -195,6 +246,138 @@ class BadArguments(unittest.TestCase):
                            stderr=subprocess.PIPE)
         self.assertEqual(p.returncode, 2)
         self.assertEqual(p.stderr.count(b"\n"), 1)
+
+
+def limit(name):
+    """N -> infinity limit of phi_RP from tests/reference/convergence_limits.csv."""
+    here = os.path.dirname(os.path.abspath(__file__))
+    with open(os.path.join(here, "reference", "convergence_limits.csv")) as f:
+        for line in f:
+            if line.startswith(name + ","):
+                return float(line.split(",")[1])
+    raise KeyError(name)
+
+
+class Tolerance(unittest.TestCase):
+    """phi --tol: the converged estimate (rcp_phi_converged), its error and N."""
+
+    def json(self, args, code=0):
+        p = run(args + ["--json"])
+        self.assertEqual(p.returncode, code, p.stderr)
+        return json.loads(p.stdout), p.stderr.decode()
+
+    def test_estimate_within_its_error_of_the_limit(self):
+        for sigma, name, tol in ((0.5, "lognormal_s0.50", 1e-6), (1.0, "lognormal_s1.00", 1e-7)):
+            out, err = self.json(["phi", "--lognormal", "1,%g,1" % sigma, "--tol", "%g" % tol])
+            self.assertEqual(err, "")
+            self.assertTrue(out["converged"])
+            self.assertLessEqual(out["err"], tol)
+            self.assertEqual(out["tol"], tol)
+            self.assertEqual(out["n_max"], 2 ** 26)  # the default cap
+            self.assertLessEqual(out["n"], out["n_max"])
+            self.assertLessEqual(abs(out["phi"] - limit(name)), 3 * out["err"], (sigma, out))
+            # Closer to the limit than phi at the largest N used (the point of extrapolating).
+            fixed, _ = self.json(["phi", "--lognormal", "1,%g,1" % sigma, "-n", str(out["n"])])
+            self.assertLess(abs(out["phi"] - limit(name)), abs(fixed["phi"] - limit(name)))
+
+    def test_text_output(self):
+        p = run(["phi", "--lognormal", "1,0.5,1", "--tol", "1e-6"])
+        self.assertEqual(p.returncode, 0, p.stderr)
+        text = p.stdout.decode()
+        self.assertRegex(text, r"^phi = 0\.7072\d+ \+- [0-9.e+-]+  \(N -> infinity estimate from N up to \d+ rods, "
+                               r"f = 0\.7654\)\n$")
+
+    def test_not_reached_prints_the_best_estimate_and_fails(self):
+        out, err = self.json(["phi", "--lognormal", "1,1,1", "--tol", "1e-12", "-n", "50000"], code=1)
+        self.assertFalse(out["converged"])
+        self.assertEqual(out["n_max"], 50000)
+        self.assertLessEqual(out["n"], 50000)
+        self.assertGreater(out["err"], 1e-12)
+        self.assertLess(abs(out["phi"] - limit("lognormal_s1.00")), 1e-4)
+        self.assertIn("--tol 1e-12: not reached", err)
+        self.assertEqual(err.count("\n"), 1)
+        # -n below the ladder's 8 rungs: no error bar (JSON null), still phi.
+        out, err = self.json(["phi", "--lognormal", "1,1,1", "--tol", "1e-6", "-n", "2000"], code=1)
+        self.assertIsNone(out["err"])
+        self.assertGreater(out["phi"], 0.7)
+
+
+class Design(unittest.TestCase):
+    """rcpack optimize (rcp_optimize_shares) and rcpack viscosity (rcp_kd_viscosity)."""
+
+    def json(self, args):
+        p = run(args + ["--json"])
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertEqual(p.stderr, b"")
+        return json.loads(p.stdout)
+
+    def phi(self, args):
+        return self.json(["phi"] + args)["phi"]
+
+    def test_optimize_tridisperse(self):
+        out = self.json(["optimize", "--mono", "1", "--mono", "3", "--mono", "9", "-n", "4000"])
+        shares = [c["share"] for c in out["components"]]
+        self.assertEqual([c["d43"] for c in out["components"]], [1, 3, 9])
+        self.assertAlmostEqual(sum(shares), 1.0, delta=1e-12)
+        self.assertTrue(all(0.0 <= x <= 1.0 for x in shares))
+        self.assertGreater(out["evaluations"], 10)
+        self.assertGreater(out["simplex_size"], 0)
+        # The phi reported is phi_RP of the mixture at the shares printed.
+        again = self.phi(sum((["--mono", "%s,%r" % (d, x)] for d, x in zip((1, 3, 9), shares)), []) + ["-n", "4000"])
+        self.assertEqual(again, out["phi"])
+        # At least as good as every point of a coarse grid of the simplex (step 0.1).
+        best = 0.0
+        for i in range(11):
+            for j in range(11 - i):
+                x = (i / 10, j / 10, (10 - i - j) / 10)
+                comps = sum((["--mono", "%s,%r" % (d, v)] for d, v in zip((1, 3, 9), x) if v > 0), [])
+                best = max(best, self.phi(comps + ["-n", "4000"]))
+        self.assertGreaterEqual(out["phi"], best - 1e-12)
+        self.assertGreater(out["phi"], self.phi(["--mono", "9,1", "-n", "4000"]) + 0.05)
+
+    def test_optimize_bounds_range_and_text(self):
+        out = self.json(["optimize", "--range", "1,8,4", "--lower", "0.2,0.2,0.2,0", "--upper", "1,1,1,0.3",
+                         "-n", "2000"])
+        d = [c["d43"] for c in out["components"]]
+        self.assertEqual(len(d), 4)
+        for a, b in zip(d, [1, 2, 4, 8]):
+            self.assertAlmostEqual(a, b, delta=1e-12 * b)
+        shares = [c["share"] for c in out["components"]]
+        for x, lo, hi in zip(shares, (0.2, 0.2, 0.2, 0), (1, 1, 1, 0.3)):
+            self.assertGreaterEqual(x, lo)
+            self.assertLessEqual(x, hi)
+        self.assertEqual([c["lower"] for c in out["components"]], [0.2, 0.2, 0.2, 0])
+        p = run(["optimize", "--lognormal", "1,0.3", "--mono", "5", "-n", "2000"])
+        self.assertEqual(p.returncode, 0, p.stderr)
+        lines = p.stdout.decode().splitlines()
+        self.assertRegex(lines[0], r"^phi = 0\.\d{12}  \(best shares; N = 2000 rods, f = 0\.7654; \d+ evaluations")
+        self.assertEqual(lines[1].split(), ["kind", "d43", "sigma", "share"])
+        self.assertEqual(lines[2].split()[:3], ["lognormal", "1", "0.3"])
+        self.assertEqual(lines[3].split()[:3], ["mono", "5", "0"])
+        self.assertAlmostEqual(float(lines[2].split()[3]) + float(lines[3].split()[3]), 1.0, delta=2e-9)
+
+    def test_viscosity(self):
+        out = self.json(["viscosity", "--phi", "0,0.3,0.5,0.6", "--phi-max", "0.64"])
+        self.assertEqual(out["phi_max"], 0.64)
+        self.assertEqual(out["phi_max_source"], "given")
+        self.assertEqual(out["intrinsic_viscosity"], 2.5)
+        for pt in out["points"]:
+            want = (1 - pt["phi"] / 0.64) ** (-2.5 * 0.64)
+            self.assertAlmostEqual(pt["eta_r"], want, delta=1e-13 * want)
+        self.assertEqual(out["points"][0]["eta_r"], 1.0)
+        # phi_max from components is their phi_RP; --intrinsic changes the exponent.
+        out = self.json(["viscosity", "--phi", "0.55", "--lognormal", "1,0.5,1", "-n", "16000", "--intrinsic", "3"])
+        self.assertEqual(out["phi_max"], self.phi(["--lognormal", "1,0.5,1", "-n", "16000"]))
+        self.assertEqual(out["phi_max_source"], "rcp_phi")
+        want = (1 - 0.55 / out["phi_max"]) ** (-3 * out["phi_max"])
+        self.assertAlmostEqual(out["points"][0]["eta_r"], want, delta=1e-13 * want)
+        out = self.json(["viscosity", "--phi", "0.55", "--lognormal", "1,0.5,1", "--tol", "1e-6"])
+        self.assertEqual(out["phi_max_source"], "rcp_phi_converged")
+        self.assertLessEqual(out["phi_max_err"], 1e-6)
+        self.assertAlmostEqual(out["phi_max"], limit("lognormal_s0.50"), delta=3e-6)
+        p = run(["viscosity", "--phi", "0.5", "--phi-max", "0.64"])
+        self.assertEqual(p.stdout.decode().splitlines()[0], "phi_max = 0.64 (given), [eta] = 2.5")
+        self.assertEqual(p.stdout.decode().splitlines()[2].split()[0], "0.5")
 
 
 class Progress(unittest.TestCase):

@@ -34,8 +34,26 @@ static int parse_checked(int argc, char **argv, struct cli_options *opt) {
         CHECK(nul && len > 0, "message length %zu", len);
         CHECK(strchr(err, '\n') == NULL, "newline in '%s'", err);
         CHECK(opt->components == NULL && opt->n_components == 0, "options not cleared");
+    } else if (opt->action == CLI_OPTIMIZE) {
+        CHECK(opt->n_components > 0 && opt->n_components <= RCPACK_OPT_MAX_COMPONENTS, "optimize: %zu components",
+              opt->n_components);
+        for (size_t i = 0; i < opt->n_components; ++i) {
+            const struct cli_component *c = &opt->components[i];
+            CHECK(c->d43 > 0 && isfinite(c->d43) && c->sigma >= 0 && isfinite(c->sigma) && !c->psd_path,
+                  "optimize component %zu", i);
+            if (opt->lower) CHECK(opt->lower[i] >= 0 && opt->lower[i] <= 1, "lower %zu", i);
+            if (opt->upper) CHECK(opt->upper[i] >= 0 && opt->upper[i] <= 1, "upper %zu", i);
+        }
+        CHECK(opt->tol == 0 && !opt->rods_path && !opt->phis, "optimize: foreign options");
+    } else if (opt->action == CLI_VISCOSITY) {
+        CHECK(opt->phis && opt->n_phis >= 1 && opt->n_phis <= CLI_MAX_PHIS, "viscosity: phis");
+        for (size_t i = 0; i < opt->n_phis; ++i) CHECK(opt->phis[i] >= 0 && opt->phis[i] < 1, "phi %zu", i);
+        CHECK((opt->phi_max > 0) != (opt->n_components > 0), "viscosity: phi_max xor components");
+        CHECK(opt->intrinsic >= 0 && isfinite(opt->intrinsic), "intrinsic");
     } else if (opt->action == CLI_PHI) {
         CHECK(opt->n_components > 0, "no component");
+        CHECK(opt->tol == 0 || (opt->tol > 0 && isfinite(opt->tol) && !opt->rods_path && !opt->positions_path),
+              "tol %g", opt->tol);
         CHECK(opt->n >= 1 && opt->n <= RCPACK_MAX_RODS, "n %lld", (long long)opt->n);
         for (size_t i = 0; i < opt->n_components; ++i) {
             const struct cli_component *c = &opt->components[i];
@@ -91,7 +109,9 @@ static const char *const pool[] = {
     "inf", "-inf", "1,2,3,4", ",,", ",", "", "0x1p3,0,1", "1e-320,0,1", "9999999999999999999999",
     "1099511627776", "-9223372036854775808", " 1", "1 ", "=", "--=", "-", "--", "phi phi", "\xff\xfe",
     "1,nan,1", "1,0.5,inf", "out.txt", "-nnn", "-n-1", "--lognormal=1,0,0", "--mono=1,0", "--psd",
-    "--psd=in.csv",
+    "--psd=in.csv", "optimize", "viscosity", "--tol", "--tol=1e-6", "1e-6", "--range", "1,10,3", "--range=1,10,65",
+    "--lower", "--upper", "0.5,0.6", "0.1,0.2,0.3", "--phi", "--phi=0.5,0.6", "--phi-max", "0.64", "--intrinsic",
+    "2.5", "--mono=3", "--lognormal=1,0.5", "1,0.5", "--phi-max=0.64",
 };
 #define POOL (sizeof pool / sizeof pool[0])
 
@@ -133,7 +153,7 @@ int main(void) {
     }
     /* The mini-fuzzer. */
     char buf[8][96];
-    int accepted = 0, rejected = 0;
+    int accepted = 0, rejected = 0, by_action[8] = {0};
     for (int iter = 0; iter < 200000; ++iter) {
         char *argv[10] = {"rcpack"};
         const int argc = 1 + (int)(next_random() % 9);
@@ -158,14 +178,19 @@ int main(void) {
             }
             argv[i] = buf[i - 1];
         }
-        if (iter % 3 == 0 && argc > 1) argv[1] = "phi";
-        if (parse_checked(argc, argv, &opt) == 0)
+        if (iter % 3 == 0 && argc > 1) argv[1] = iter % 9 == 0 ? "phi" : iter % 9 == 3 ? "optimize" : "viscosity";
+        if (iter % 9 == 6 && argc > 2) argv[2] = "--phi=0.3,0.5"; /* viscosity needs it */
+        if (parse_checked(argc, argv, &opt) == 0) {
             ++accepted;
-        else
+            ++by_action[opt.action];
+        } else {
             ++rejected;
+        }
         cli_free(&opt);
     }
-    printf("table: %zu cases; fuzz: %d accepted, %d rejected\n", sizeof table / sizeof table[0], accepted, rejected);
+    printf("table: %zu cases; fuzz: %d accepted (%d optimize, %d viscosity), %d rejected\n",
+           sizeof table / sizeof table[0], accepted, by_action[CLI_OPTIMIZE], by_action[CLI_VISCOSITY], rejected);
     CHECK(accepted > 100 && rejected > 100, "the fuzzer should reach both outcomes");
+    CHECK(by_action[CLI_OPTIMIZE] > 10 && by_action[CLI_VISCOSITY] > 10, "the fuzzer should reach every command");
     return failures == 0 ? 0 : 1;
 }

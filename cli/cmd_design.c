@@ -1,0 +1,148 @@
+/* rcpack optimize and rcpack viscosity (issue 9): rcp_optimize_shares and
+ * rcp_kd_viscosity from the command line. */
+#define _POSIX_C_SOURCE 200809L
+
+#include "cmd_design.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli_common.h"
+#include "rcpack.h"
+
+static int flush_stdout(void) {
+    if (fflush(stdout) != 0 || ferror(stdout)) {
+        fprintf(stderr, "rcpack: writing to stdout failed: %s\n", strerror(errno));
+        return EXIT_FAILED;
+    }
+    return 0;
+}
+
+int cmd_optimize(const struct cli_options *opt) {
+    const int k = (int)opt->n_components; /* <= RCPACK_OPT_MAX_COMPONENTS (cli_parse) */
+    double d43[RCPACK_OPT_MAX_COMPONENTS], sigma[RCPACK_OPT_MAX_COMPONENTS], shares[RCPACK_OPT_MAX_COMPONENTS];
+    for (int i = 0; i < k; ++i) {
+        d43[i] = opt->components[i].d43;
+        sigma[i] = opt->components[i].sigma;
+    }
+    double phi = 0.0, simplex = 0.0;
+    int64_t evaluations = 0;
+    struct progress progress;
+    progress_start(&progress);
+    progress_stage(&progress, "optimizing the shares");
+    const int s = rcp_optimize_shares(k, d43, sigma, opt->lower, opt->upper, opt->n, shares, &phi, &evaluations,
+                                      &simplex);
+    progress_stop(&progress);
+    if (s != RCP_SUCCESS) {
+        if (s == RCP_EINVAL && (opt->lower || opt->upper))
+            fprintf(stderr, "rcpack: --lower/--upper: %s (lower <= upper for each component, sum of lower <= 1 <= "
+                            "sum of upper)\n", rcp_strerror(s));
+        else if (s == RCP_ERANGE)
+            fprintf(stderr, "rcpack: optimize: %s (sigma <= 6, d43 ratios <= 1e12)\n", rcp_strerror(s));
+        else
+            fprintf(stderr, "rcpack: optimize with -n %lld: %s\n", (long long)opt->n, rcp_strerror(s));
+        return s == RCP_EUNSUPPORTED ? EXIT_FAILED : exit_status_of(s);
+    }
+    if (opt->json) {
+        printf("{\"phi\": %s, \"n\": %lld, \"f\": %s, \"evaluations\": %lld, \"simplex_size\": %s, \"components\": [",
+               num(phi).s, (long long)opt->n, num(RCPACK_GAP_FRACTION).s, (long long)evaluations, num(simplex).s);
+        for (int i = 0; i < k; ++i)
+            printf("%s{\"kind\": \"%s\", \"d43\": %s, \"sigma\": %s, \"share\": %s, \"lower\": %s, \"upper\": %s}",
+                   i ? ", " : "", sigma[i] == 0.0 ? "mono" : "lognormal", num(d43[i]).s, num(sigma[i]).s,
+                   num(shares[i]).s, num(opt->lower ? opt->lower[i] : 0.0).s,
+                   num(opt->upper ? opt->upper[i] : 1.0).s);
+        printf("], ");
+        json_version(stdout);
+        printf("}\n");
+    } else {
+        printf("phi = %.12f  (best shares; N = %lld rods, f = %g; %lld evaluations, final simplex size %.2g)\n", phi,
+               (long long)opt->n, RCPACK_GAP_FRACTION, (long long)evaluations, simplex);
+        printf("%-10s %-14s %-8s %s\n", "kind", "d43", "sigma", "share");
+        for (int i = 0; i < k; ++i)
+            printf("%-10s %-14.10g %-8.6g %.9f\n", sigma[i] == 0.0 ? "mono" : "lognormal", d43[i], sigma[i],
+                   shares[i]);
+    }
+    return flush_stdout();
+}
+
+int cmd_viscosity(const struct cli_options *opt) {
+    double phi_max = opt->phi_max, err = 0.0;
+    int64_t n_used = opt->n;
+    const char *source = "given";
+    if (opt->n_components > 0) {
+        rcp_dist *d = NULL;
+        int status = build_distribution(opt, &d);
+        if (status != 0) return status;
+        struct progress progress;
+        progress_start(&progress);
+        progress_stage(&progress, "computing phi_max");
+        int s;
+        if (opt->tol > 0.0) {
+            source = "rcp_phi_converged";
+            s = rcp_phi_converged(d, opt->tol, opt->n, &phi_max, &err, &n_used);
+        } else {
+            source = "rcp_phi";
+            s = rcp_phi(d, opt->n, &phi_max);
+        }
+        progress_stop(&progress);
+        rcp_dist_destroy(d);
+        if (s == RCP_ENOTCONV) {
+            fprintf(stderr, "rcpack: --tol %g: not reached with N up to -n %lld (error estimate %.2g)\n", opt->tol,
+                    (long long)opt->n, err);
+            return EXIT_FAILED;
+        }
+        if (s != RCP_SUCCESS) {
+            fprintf(stderr, "rcpack: phi_max with -n %lld: %s\n", (long long)opt->n, rcp_strerror(s));
+            return exit_status_of(s);
+        }
+    }
+    double *eta = malloc(opt->n_phis * sizeof *eta);
+    if (!eta) {
+        fprintf(stderr, "rcpack: out of memory\n");
+        return EXIT_FAILED;
+    }
+    for (size_t i = 0; i < opt->n_phis; ++i) {
+        const int s = rcp_kd_viscosity(opt->phis[i], phi_max, opt->intrinsic, &eta[i]);
+        if (s != RCP_SUCCESS) {
+            if (opt->phis[i] >= phi_max)
+                fprintf(stderr, "rcpack: --phi %s: at or above phi_max = %s, where the viscosity diverges\n",
+                        num(opt->phis[i]).s, num(phi_max).s);
+            else
+                fprintf(stderr, "rcpack: --phi %s: %s (eta_r overflows a double: lower --intrinsic)\n",
+                        num(opt->phis[i]).s, rcp_strerror(s));
+            free(eta);
+            return EXIT_USAGE;
+        }
+    }
+    if (opt->json) {
+        printf("{\"phi_max\": %s, \"phi_max_source\": \"%s\", ", num(phi_max).s, source);
+        if (opt->tol > 0.0) printf("\"phi_max_err\": %s, \"tol\": %s, ", num(err).s, num(opt->tol).s);
+        if (opt->n_components > 0) {
+            printf("\"n\": %lld, \"components\": ", (long long)n_used);
+            json_components(stdout, opt);
+            printf(", ");
+        }
+        printf("\"intrinsic_viscosity\": %s, \"points\": [", num(opt->intrinsic).s);
+        for (size_t i = 0; i < opt->n_phis; ++i)
+            printf("%s{\"phi\": %s, \"eta_r\": %s}", i ? ", " : "", num(opt->phis[i]).s, num(eta[i]).s);
+        printf("], ");
+        json_version(stdout);
+        printf("}\n");
+    } else {
+        if (opt->n_components == 0)
+            printf("phi_max = %s (given), [eta] = %s\n", num(phi_max).s, num(opt->intrinsic).s);
+        else if (opt->tol > 0.0)
+            printf("phi_max = %.12f +- %.2g (N -> infinity estimate from N up to %lld rods), [eta] = %s\n", phi_max,
+                   err, (long long)n_used, num(opt->intrinsic).s);
+        else
+            printf("phi_max = %.12f (phi_RP, N = %lld rods), [eta] = %s\n", phi_max, (long long)n_used,
+                   num(opt->intrinsic).s);
+        printf("%-10s %s\n", "phi", "eta_r");
+        for (size_t i = 0; i < opt->n_phis; ++i) printf("%-10s %.10g\n", num(opt->phis[i]).s, eta[i]);
+    }
+    free(eta);
+    return flush_stdout();
+}
