@@ -90,6 +90,21 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
                 const int s = rcp_phi(d, n, &phi);
                 check_phi(s, phi);
                 if (s != RCP_SUCCESS) check(phi == -7.0);
+                // The caller-owned workspace variant: the same status and phi
+                // with enough workspace, RCP_EWORKSPACE with one double less.
+                int64_t lwork = 0;
+                if (n >= 1 && n <= 20000 && rcp_workspace_size(n, &lwork) == RCP_SUCCESS) {
+                    const int64_t lw = in.byte() % 4 == 0 ? lwork - 1 : lwork;
+                    std::vector<double> work(static_cast<size_t>(lwork), std::nan(""));
+                    double phi_ws = -7.0;
+                    const int s_ws = rcp_phi_ws(d, n, &phi_ws, work.data(), lw);
+                    if (!d)
+                        check(s_ws == RCP_ENULL);
+                    else if (lw < lwork)
+                        check(s_ws == RCP_EWORKSPACE && phi_ws == -7.0);
+                    else
+                        check(s_ws == s && (s != RCP_SUCCESS || phi_ws == phi));
+                }
                 break;
             }
             case 5: {
@@ -119,6 +134,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
                 const double f = in.byte() % 2 ? RCPACK_GAP_FRACTION : in.real();
                 const int s = rcp_pack(n, r.data(), f, &phi);
                 check_phi(s, phi);
+                std::vector<double> work(64);  // >= rcp_workspace_size(32) = 38
+                double phi_ws = -7.0;
+                check(rcp_pack_ws(n, r.data(), f, &phi_ws, work.data(), 64) == s && (s != RCP_SUCCESS || phi_ws == phi));
                 break;
             }
             case 7: {  // positions of the rods last made
