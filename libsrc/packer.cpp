@@ -135,13 +135,19 @@ void Packer::place(const double* rods, std::int64_t count) {
     }
 }
 
-Status pack_rods(std::int64_t n, const double* rods, double f, double& phi, double* work) noexcept {
+Status validate_rods(std::int64_t n, const double* rods, double f) noexcept {
+    if (n < 1) return Status::n_out_of_range;
     if (!std::isfinite(f) || !(f >= 0.0)) return Status::invalid_value;
     for (std::int64_t i = 0; i < n; ++i)
         if (!std::isfinite(rods[i]) || !(rods[i] >= 0.0)) return Status::bad_rod;
     for (std::int64_t i = 1; i < n; ++i)
         if (rods[i] > rods[i - 1]) return Status::unsorted_rods;
     if (!(rods[0] > 0.0)) return Status::zero_rods;
+    return Status::ok;
+}
+
+Status pack_rods(std::int64_t n, const double* rods, double f, double& phi, double* work) noexcept {
+    if (const Status s = validate_rods(n, rods, f); s != Status::ok) return s;
     Packer p;
     if (const Status s = p.init(f, n, work); s != Status::ok) return s;
     p.add(rods, n);

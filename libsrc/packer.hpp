@@ -61,8 +61,12 @@ private:
     std::int64_t n_ = 0, placed_ = 0, live_ = 0;  // rods in all, rods placed, gaps held
 };
 
-// Validates caller rods (bad_rod, unsorted_rods, zero_rods, invalid f) and
-// packs them; work as in Packer::init.
+// Checks caller rods as every packing entry point does: n >= 1
+// (n_out_of_range), f finite and >= 0 (invalid_value), rods finite and >= 0
+// (bad_rod), non-increasing (unsorted_rods), not all zero (zero_rods).
+Status validate_rods(std::int64_t n, const double* rods, double f) noexcept;
+
+// validate_rods, then packs them; work as in Packer::init.
 Status pack_rods(std::int64_t n, const double* rods, double f, double& phi, double* work = nullptr) noexcept;
 
 }  // namespace rcpack

@@ -1,5 +1,8 @@
 #include "packer_positions.hpp"
 
+#include "packer.hpp"     // validate_rods
+#include "summation.hpp"  // NeumaierSum
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -13,36 +16,6 @@ namespace {
 
 using Index = OrderList::Index;
 constexpr Index kNone = OrderList::kNone;
-
-// Compensated (Neumaier) running sum, so that positions along a line of
-// millions of rods stay accurate to a few ulps.
-class CompensatedSum {
-public:
-    void add(double x) {
-        const double t = sum_ + x;
-        if (std::fabs(sum_) >= std::fabs(x))
-            comp_ += (sum_ - t) + x;
-        else
-            comp_ += (x - t) + sum_;
-        sum_ = t;
-    }
-    double value() const { return sum_ + comp_; }
-
-private:
-    double sum_ = 0.0;
-    double comp_ = 0.0;
-};
-
-Status validate(std::int64_t n, const double* rods, double f) {
-    if (n < 1) return Status::n_out_of_range;
-    if (!std::isfinite(f) || !(f >= 0.0)) return Status::invalid_value;
-    for (std::int64_t i = 0; i < n; ++i)
-        if (!std::isfinite(rods[i]) || !(rods[i] >= 0.0)) return Status::bad_rod;
-    for (std::int64_t i = 1; i < n; ++i)
-        if (rods[i] > rods[i - 1]) return Status::unsorted_rods;
-    if (!(rods[0] > 0.0)) return Status::zero_rods;
-    return Status::ok;
-}
 
 Status pack_positions_impl(std::int64_t n, const double* rods, double f, double* left_ends,
                            double& line_length, double& phi) {
@@ -92,7 +65,7 @@ Status pack_positions_impl(std::int64_t n, const double* rods, double f, double*
 
     // Walk the line from rod 0: line length first (checked before anything
     // is written), then the positions.
-    CompensatedSum total_rods, line;
+    NeumaierSum total_rods, line;
     for (Index p = 0; p != kNone; p = order.next(p)) {
         total_rods.add(rod(p));
         line.add(rod(p));
@@ -111,7 +84,7 @@ Status pack_positions_impl(std::int64_t n, const double* rods, double f, double*
     if (!std::isfinite(line_out)) return Status::out_of_range;
 
     // rods[p] is read before left_ends[p] is written: left_ends may be rods.
-    CompensatedSum x;
+    NeumaierSum x;
     for (Index p = 0; p != kNone; p = order.next(p)) {
         const double L = rod(p);
         left_ends[p] = std::ldexp(x.value(), exponent);
@@ -179,7 +152,7 @@ void OrderList::relabel_around(Index a, Index b) {
 
 Status pack_positions(std::int64_t n, const double* rods, double f, double* left_ends,
                       double& line_length, double& phi) noexcept {
-    if (const Status s = validate(n, rods, f); s != Status::ok) return s;
+    if (const Status s = validate_rods(n, rods, f); s != Status::ok) return s;
     try {
         return pack_positions_impl(n, rods, f, left_ends, line_length, phi);
     } catch (const std::bad_alloc&) {
