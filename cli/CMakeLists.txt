@@ -1,4 +1,5 @@
-# The rcpack command line: C99, sees only include/rcpack.h, links the shared
+# The rcpack command line: C11 (for the lifetime of temporaries: num(x).s is
+# passed to printf), sees only include/rcpack.h, links the shared
 # library. The argument parser is its own library so tests (and, later, a
 # fuzzer) can drive cli_parse() directly.
 find_package(Threads REQUIRED)
@@ -8,11 +9,11 @@ add_library(rcpack_cli_args STATIC cli_args.c psd_file.c)  # psd_file.c: --psd F
 target_include_directories(rcpack_cli_args PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rcpack_cli_args PUBLIC rcpack m)
 target_compile_options(rcpack_cli_args PRIVATE -Wall -Wextra -pedantic)
-set_target_properties(rcpack_cli_args PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+set_target_properties(rcpack_cli_args PROPERTIES C_STANDARD 11 C_EXTENSIONS OFF)
 
 add_executable(rcpack_cli main.c cli_common.c cmd_design.c)
 target_link_libraries(rcpack_cli PRIVATE rcpack_cli_args rcpack Threads::Threads)
 target_compile_options(rcpack_cli PRIVATE -Wall -Wextra -pedantic)
 set_target_properties(rcpack_cli PROPERTIES
-  OUTPUT_NAME rcpack C_STANDARD 99 C_EXTENSIONS OFF
+  OUTPUT_NAME rcpack C_STANDARD 11 C_EXTENSIONS OFF
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

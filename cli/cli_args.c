@@ -3,6 +3,7 @@
 
 #include <ctype.h>
 #include <errno.h>
+#include <float.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -281,8 +282,8 @@ static int parse_range(const char *value, struct cli_options *opt, size_t *cap, 
         fail(err, "--range '%s': need 0 < DMIN <= DMAX", quote(value).s);
         return 0;
     }
-    if (kk != floor(kk) || kk < 1 || kk > RCPACK_OPT_MAX_COMPONENTS || (kk > 1 && !(dmax > dmin))) {
-        fail(err, "--range '%s': K must be a whole number from 1 to %d (and DMAX > DMIN if K > 1)",
+    if (kk != floor(kk) || kk < 1 || kk > RCPACK_OPT_MAX_COMPONENTS || (kk > 1) != (dmax > dmin)) {
+        fail(err, "--range '%s': K must be a whole number from 1 to %d, and DMAX > DMIN exactly when K > 1",
              quote(value).s, RCPACK_OPT_MAX_COMPONENTS);
         return 0;
     }
@@ -292,6 +293,7 @@ static int parse_range(const char *value, struct cli_options *opt, size_t *cap, 
         struct cli_component *c = &opt->components[opt->n_components++];
         memset(c, 0, sizeof *c);
         c->mono = 1;
+        c->from_range = 1;
         c->text = value;
         c->d43 = n == 1 ? dmin : (i == n - 1 ? dmax : dmin * pow(dmax / dmin, (double)i / (n - 1)));
     }
@@ -355,7 +357,7 @@ int cli_parse(int argc, char *const argv[], struct cli_options *opt, char err[CL
         return 2;
     }
     size_t cap = 0, n_lower = 0, n_upper = 0;
-    int have_tol = 0, have_phi_max = 0, have_intrinsic = 0, help = 0;
+    int have_tol = 0, have_phi_max = 0, have_intrinsic = 0;
     for (int i = 2; i < argc; ++i) {
         const char *arg = argv[i];
         if (!arg) break;
@@ -373,8 +375,8 @@ int cli_parse(int argc, char *const argv[], struct cli_options *opt, char err[CL
             name[len] = '\0';
             value = eq + 1;
         } else if (strncmp(arg, "-n", 2) == 0 && arg[2] != '\0' && arg[1] != '-') {
-            strcpy(name, "-n"); /* -nVALUE */
-            value = arg + 2;
+            strcpy(name, "-n"); /* -nVALUE or -n=VALUE */
+            value = arg + (arg[2] == '=' ? 3 : 2);
         } else {
             snprintf(name, sizeof name, "%s", strlen(arg) < sizeof name ? arg : "?");
             if (strlen(arg) >= sizeof name) {
@@ -399,11 +401,15 @@ int cli_parse(int argc, char *const argv[], struct cli_options *opt, char err[CL
                 fail(err, "%s takes no value (got '%s')", name, quote(value).s);
                 goto bad;
             }
-            if (!strcmp(name, "--json"))
+            if (!strcmp(name, "--json")) {
                 opt->json = 1;
-            else
-                help = 1;
-            continue;
+                continue;
+            }
+            /* --help: the usage text, whatever follows. */
+            cli_free(opt);
+            clear(opt);
+            opt->action = CLI_HELP;
+            return 0;
         }
         if (!value) {
             if (i + 1 >= argc || !argv[i + 1]) {
@@ -507,12 +513,6 @@ int cli_parse(int argc, char *const argv[], struct cli_options *opt, char err[CL
             *path = value;
         }
     }
-    if (help) {
-        cli_free(opt);
-        clear(opt);
-        opt->action = CLI_HELP;
-        return 0;
-    }
     if (opt->action == CLI_PHI) {
         if (opt->n_components == 0) {
             fail(err, "phi: no component given (use --lognormal D43,SIGMA,VOLUME, --mono D,VOLUME or --psd FILE)");
@@ -536,6 +536,26 @@ int cli_parse(int argc, char *const argv[], struct cli_options *opt, char err[CL
             fail(err, "%s: %zu values for %zu components (one per component, in order)",
                  opt->lower && n_lower != opt->n_components ? "--lower" : "--upper",
                  opt->lower && n_lower != opt->n_components ? n_lower : n_upper, opt->n_components);
+            goto bad;
+        }
+        /* Bounds that admit no shares (the library allows k ulps of rounding). */
+        double sum_lower = 0.0, sum_upper = 0.0;
+        const double slack = (double)opt->n_components * DBL_EPSILON; /* as rcp_optimize_shares */
+        for (size_t i = 0; i < opt->n_components; ++i) {
+            const double lo = opt->lower ? opt->lower[i] : 0.0, hi = opt->upper ? opt->upper[i] : 1.0;
+            if (lo > hi) {
+                fail(err, "--lower/--upper: component %zu has lower %g > upper %g", i + 1, lo, hi);
+                goto bad;
+            }
+            sum_lower += lo;
+            sum_upper += hi;
+        }
+        if (sum_lower > 1.0 + slack) {
+            fail(err, "--lower: the lower bounds sum to %g > 1: no shares satisfy them", sum_lower);
+            goto bad;
+        }
+        if (sum_upper < 1.0 - slack) {
+            fail(err, "--upper: the upper bounds sum to %g < 1: no shares satisfy them", sum_upper);
             goto bad;
         }
     } else { /* CLI_VISCOSITY */

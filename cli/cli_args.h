@@ -11,7 +11,8 @@ enum cli_action { CLI_PHI = 0, CLI_HELP, CLI_VERSION, CLI_OPTIMIZE, CLI_VISCOSIT
 
 struct cli_component {
     double d43, sigma, volume; /* --mono D,V is {D, 0, V}; optimize: --mono D is {D, 0, 0} */
-    int mono;                  /* given as --mono */
+    int mono;                  /* given as --mono (or made by --range) */
+    int from_range;            /* made by optimize --range (text: its value) */
     const char *text;          /* the option's value, for messages (points into argv) */
     const char *psd_path;      /* --psd FILE (issue 8): a measured table or sample, volume 1; else NULL */
 };

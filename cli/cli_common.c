@@ -3,6 +3,7 @@
 
 #include "cli_common.h"
 
+#include <ctype.h>
 #include <errno.h>
 #include <stdlib.h>
 #include <string.h>
@@ -102,6 +103,17 @@ void json_string(FILE *out, const char *s) {
     fputc('"', out);
 }
 
+const char *printable(const char *text, char buf[CLI_SHOWN_SIZE]) {
+    size_t i = 0;
+    for (; text[i] && i < CLI_SHOWN_SIZE - 4; ++i) buf[i] = iscntrl((unsigned char)text[i]) ? '?' : text[i];
+    if (text[i]) {
+        memcpy(buf + i, "...", 3);
+        i += 3;
+    }
+    buf[i] = '\0';
+    return buf;
+}
+
 void json_components(FILE *out, const struct cli_options *opt) {
     fputc('[', out);
     for (size_t i = 0; i < opt->n_components; ++i) {
@@ -129,7 +141,7 @@ int exit_status_of(int s) {
 }
 
 const char *component_option(const struct cli_component *c) {
-    return c->psd_path ? "--psd" : c->mono ? "--mono" : "--lognormal";
+    return c->psd_path ? "--psd" : c->from_range ? "--range" : c->mono ? "--mono" : "--lognormal";
 }
 
 /* --psd FILE: read and add (issue 8). 0 on success, else the exit status. */
@@ -143,7 +155,8 @@ static int add_psd(rcp_dist *d, const struct cli_component *c) {
     const int s = psd_add(d, &data, c->volume);
     psd_free(&data);
     if (s == RCP_SUCCESS) return 0;
-    fprintf(stderr, "rcpack: --psd '%s': %s\n", c->psd_path, rcp_strerror(s));
+    char shown[CLI_SHOWN_SIZE];
+    fprintf(stderr, "rcpack: --psd '%s': %s\n", printable(c->psd_path, shown), rcp_strerror(s));
     return s == RCP_ENOMEM ? EXIT_FAILED : EXIT_USAGE;
 }
 

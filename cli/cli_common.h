@@ -1,6 +1,6 @@
 /* What the commands of the rcpack command line share (cli_common.c): exit
  * statuses, the progress line, number and JSON output, and building a
- * distribution from the parsed components. C99 + POSIX threads; only
+ * distribution from the parsed components. C11 + POSIX threads; only
  * include/rcpack.h of the library. */
 #ifndef RCPACK_CLI_COMMON_H
 #define RCPACK_CLI_COMMON_H
@@ -41,6 +41,11 @@ void json_string(FILE *out, const char *s);
 void json_components(FILE *out, const struct cli_options *opt);
 /* "\"library_version\": \"a.b.c\"" */
 void json_version(FILE *out);
+
+/* path (or any user text) for a message: control characters as '?', at
+ * most CLI_SHOWN_SIZE - 4 bytes then "...". Returns buf. */
+#define CLI_SHOWN_SIZE 208
+const char *printable(const char *text, char buf[CLI_SHOWN_SIZE]);
 
 /* The option a component came from: "--lognormal", "--mono" or "--psd". */
 const char *component_option(const struct cli_component *c);

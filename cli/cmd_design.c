@@ -23,6 +23,13 @@ static int flush_stdout(void) {
 
 int cmd_optimize(const struct cli_options *opt) {
     const int k = (int)opt->n_components; /* <= RCPACK_OPT_MAX_COMPONENTS (cli_parse) */
+    {   /* The components at equal volume, so that a value out of range is
+         * reported with the option that gave it. */
+        rcp_dist *d = NULL;
+        const int status = build_distribution(opt, &d);
+        if (status != 0) return status;
+        rcp_dist_destroy(d);
+    }
     double d43[RCPACK_OPT_MAX_COMPONENTS], sigma[RCPACK_OPT_MAX_COMPONENTS], shares[RCPACK_OPT_MAX_COMPONENTS];
     for (int i = 0; i < k; ++i) {
         d43[i] = opt->components[i].d43;
@@ -51,7 +58,7 @@ int cmd_optimize(const struct cli_options *opt) {
                num(phi).s, (long long)opt->n, num(RCPACK_GAP_FRACTION).s, (long long)evaluations, num(simplex).s);
         for (int i = 0; i < k; ++i)
             printf("%s{\"kind\": \"%s\", \"d43\": %s, \"sigma\": %s, \"share\": %s, \"lower\": %s, \"upper\": %s}",
-                   i ? ", " : "", sigma[i] == 0.0 ? "mono" : "lognormal", num(d43[i]).s, num(sigma[i]).s,
+                   i ? ", " : "", opt->components[i].mono ? "mono" : "lognormal", num(d43[i]).s, num(sigma[i]).s,
                    num(shares[i]).s, num(opt->lower ? opt->lower[i] : 0.0).s,
                    num(opt->upper ? opt->upper[i] : 1.0).s);
         printf("], ");
@@ -62,7 +69,7 @@ int cmd_optimize(const struct cli_options *opt) {
                (long long)opt->n, RCPACK_GAP_FRACTION, (long long)evaluations, simplex);
         printf("%-10s %-14s %-8s %s\n", "kind", "d43", "sigma", "share");
         for (int i = 0; i < k; ++i)
-            printf("%-10s %-14.10g %-8.6g %.9f\n", sigma[i] == 0.0 ? "mono" : "lognormal", d43[i], sigma[i],
+            printf("%-10s %-14.10g %-8.6g %.9f\n", opt->components[i].mono ? "mono" : "lognormal", d43[i], sigma[i],
                    shares[i]);
     }
     return flush_stdout();
@@ -72,6 +79,7 @@ int cmd_viscosity(const struct cli_options *opt) {
     double phi_max = opt->phi_max, err = 0.0;
     int64_t n_used = opt->n;
     const char *source = "given";
+    int converged = 1;
     if (opt->n_components > 0) {
         rcp_dist *d = NULL;
         int status = build_distribution(opt, &d);
@@ -90,11 +98,11 @@ int cmd_viscosity(const struct cli_options *opt) {
         progress_stop(&progress);
         rcp_dist_destroy(d);
         if (s == RCP_ENOTCONV) {
-            fprintf(stderr, "rcpack: --tol %g: not reached with N up to -n %lld (error estimate %.2g)\n", opt->tol,
-                    (long long)opt->n, err);
-            return EXIT_FAILED;
-        }
-        if (s != RCP_SUCCESS) {
+            converged = 0;
+        } else if (s == RCP_EEMPTY) {
+            fprintf(stderr, "rcpack: --lognormal/--mono: %s (every VOLUME is 0)\n", rcp_strerror(s));
+            return EXIT_USAGE;
+        } else if (s != RCP_SUCCESS) {
             fprintf(stderr, "rcpack: phi_max with -n %lld: %s\n", (long long)opt->n, rcp_strerror(s));
             return exit_status_of(s);
         }
@@ -119,7 +127,9 @@ int cmd_viscosity(const struct cli_options *opt) {
     }
     if (opt->json) {
         printf("{\"phi_max\": %s, \"phi_max_source\": \"%s\", ", num(phi_max).s, source);
-        if (opt->tol > 0.0) printf("\"phi_max_err\": %s, \"tol\": %s, ", num(err).s, num(opt->tol).s);
+        if (opt->tol > 0.0)
+            printf("\"phi_max_err\": %s, \"tol\": %s, \"converged\": %s, ", isinf(err) ? "null" : num(err).s,
+                   num(opt->tol).s, converged ? "true" : "false");
         if (opt->n_components > 0) {
             printf("\"n\": %lld, \"components\": ", (long long)n_used);
             json_components(stdout, opt);
@@ -144,5 +154,12 @@ int cmd_viscosity(const struct cli_options *opt) {
         for (size_t i = 0; i < opt->n_phis; ++i) printf("%-10s %.10g\n", num(opt->phis[i]).s, eta[i]);
     }
     free(eta);
-    return flush_stdout();
+    const int status = flush_stdout();
+    if (status != 0) return status;
+    if (!converged) {
+        fprintf(stderr, "rcpack: --tol %g: not reached with N up to -n %lld (error estimate %.2g); eta_r from the "
+                        "best estimate of phi_max is printed\n", opt->tol, (long long)opt->n, err);
+        return EXIT_FAILED;
+    }
+    return 0;
 }

@@ -1,36 +1,114 @@
 /* rcpack: the command line of librcpack. Uses only include/rcpack.h; the
  * argument parsing is cli_args.c, what the commands share cli_common.c, the
  * commands optimize and viscosity cmd_design.c; phi is here. */
-#define _POSIX_C_SOURCE 200809L
+#define _XOPEN_SOURCE 700 /* realpath, mkstemp, fchmod */
 
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "cli_args.h"
 #include "cli_common.h"
 #include "cmd_design.h"
 #include "rcpack.h"
 
+/* An output file (--rods, --positions). A regular file (or a new one) is
+ * written to a temporary next to it and renamed over it only when the run
+ * succeeds, so that a failed run leaves whatever was there before; a device
+ * or FIFO, or a path under /dev or /proc (/dev/stdout), is written in place. */
 struct output_file {
     const char *option, *path;
+    char *dest; /* where the file lands: the resolved path (malloc'd) */
+    char *tmp;  /* the temporary written, renamed onto dest on success; NULL: in place */
     FILE *fp;
 };
+
+/* The resolved destination of path: realpath of the file if it exists (a
+ * symlink's target), else of its directory joined with its name. NULL if
+ * the directory does not resolve. */
+static char *destination(const char *path) {
+    char *real = realpath(path, NULL);
+    if (real) return real;
+    const char *slash = strrchr(path, '/');
+    const char *base = slash ? slash + 1 : path;
+    char *dir;
+    if (!slash) {
+        dir = realpath(".", NULL);
+    } else {
+        const size_t len = slash == path ? 1 : (size_t)(slash - path);
+        char *d = malloc(len + 1);
+        if (!d) return NULL;
+        memcpy(d, path, len);
+        d[len] = '\0';
+        dir = realpath(d, NULL);
+        free(d);
+    }
+    if (!dir) return NULL;
+    char *out = malloc(strlen(dir) + strlen(base) + 2);
+    if (out) sprintf(out, "%s%s%s", dir, strcmp(dir, "/") ? "/" : "", base);
+    free(dir);
+    return out;
+}
 
 /* Opens the file and writes its first line at once, so that a file that
  * cannot be written (a directory, /dev/full, /proc/version) is reported as a
  * bad argument before any computation. */
 static int open_output(struct output_file *f, const char *option, const char *path, const char *first_line,
                        int64_t n) {
+    char shown[CLI_SHOWN_SIZE];
+    memset(f, 0, sizeof *f);
     f->option = option;
     f->path = path;
-    f->fp = NULL;
     if (!path) return 1;
-    f->fp = fopen(path, "w");
+    printable(path, shown);
+    struct stat st;
+    const int exists = stat(path, &st) == 0;
+    if (exists && S_ISDIR(st.st_mode)) {
+        fprintf(stderr, "rcpack: %s '%s': is a directory\n", option, shown);
+        return 0;
+    }
+    /* In place, appending: devices and FIFOs, and anything named under /dev
+     * or /proc (/dev/stdout of a shell redirected to a file resolves to that
+     * regular file, which must be written through at its end, neither
+     * replaced nor truncated under the shell's feet). */
+    if ((exists && !S_ISREG(st.st_mode)) || !strncmp(path, "/dev/", 5) || !strncmp(path, "/proc/", 6)) {
+        f->fp = fopen(path, "a");
+    } else {
+        f->dest = destination(path);
+        f->tmp = f->dest ? malloc(strlen(f->dest) + sizeof ".rcpack-XXXXXX") : NULL;
+        int fd = -1;
+        if (f->tmp) {
+            sprintf(f->tmp, "%s.rcpack-XXXXXX", f->dest);
+            fd = mkstemp(f->tmp);
+        } else {
+            errno = f->dest ? ENOMEM : errno;
+        }
+        if (fd >= 0) {
+            mode_t mask = umask(0);
+            umask(mask);
+            if (fchmod(fd, exists ? (st.st_mode & 07777) : (0666 & ~mask)) != 0) { /* mkstemp made it 0600 */
+            }
+            f->fp = fdopen(fd, "w");
+            if (!f->fp) {
+                const int e = errno;
+                close(fd);
+                remove(f->tmp);
+                errno = e;
+            }
+        }
+        if (!f->fp) {
+            free(f->tmp);
+            f->tmp = NULL;
+        }
+    }
     if (!f->fp) {
-        fprintf(stderr, "rcpack: %s '%s': cannot open for writing: %s\n", option, path, strerror(errno));
+        fprintf(stderr, "rcpack: %s '%s': cannot open for writing: %s\n", option, shown, strerror(errno));
+        free(f->dest);
+        f->dest = NULL;
         return 0;
     }
     errno = 0;
@@ -38,21 +116,34 @@ static int open_output(struct output_file *f, const char *option, const char *pa
         const int e = errno;
         fclose(f->fp);
         f->fp = NULL;
-        remove(path);
-        fprintf(stderr, "rcpack: %s '%s': cannot write: %s\n", option, path, strerror(e ? e : EIO));
+        if (f->tmp) remove(f->tmp);
+        free(f->tmp);
+        free(f->dest);
+        f->tmp = f->dest = NULL;
+        fprintf(stderr, "rcpack: %s '%s': cannot write: %s\n", option, shown, strerror(e ? e : EIO));
         return 0;
     }
     return 1;
 }
 
-/* Closes; on failure (or if discard) removes the file. */
+/* Closes; unless discard (or the writing failed), moves the temporary onto
+ * the destination. A file written in place (a device) is never removed. */
 static int close_output(struct output_file *f, int discard) {
     if (!f->fp) return 1;
+    char shown[CLI_SHOWN_SIZE];
+    printable(f->path, shown);
     int ok = !ferror(f->fp);
     ok = (fclose(f->fp) == 0) && ok;
     f->fp = NULL;
-    if (!ok && !discard) fprintf(stderr, "rcpack: %s '%s': write failed: %s\n", f->option, f->path, strerror(errno));
-    if (!ok || discard) remove(f->path);
+    const int e = errno;
+    if (f->tmp) {
+        if (ok && !discard && rename(f->tmp, f->dest) != 0) ok = 0;
+        if (!ok || discard) remove(f->tmp);
+    }
+    if (!ok && !discard) fprintf(stderr, "rcpack: %s '%s': write failed: %s\n", f->option, shown, strerror(errno ? errno : e));
+    free(f->tmp);
+    free(f->dest);
+    f->tmp = f->dest = NULL;
     return ok;
 }
 
@@ -66,6 +157,10 @@ int main(int argc, char **argv) {
     if (opt.action == CLI_HELP) {
         fputs(cli_usage, stdout);
         cli_free(&opt);
+        if (fflush(stdout) != 0 || ferror(stdout)) {
+            fprintf(stderr, "rcpack: writing to stdout failed: %s\n", strerror(errno));
+            return EXIT_FAILED;
+        }
         return 0;
     }
     if (opt.action == CLI_VERSION) {
@@ -73,6 +168,10 @@ int main(int argc, char **argv) {
         rcp_version(&a, &b, &c);
         printf("rcpack %d.%d.%d\n", a, b, c);
         cli_free(&opt);
+        if (fflush(stdout) != 0 || ferror(stdout)) {
+            fprintf(stderr, "rcpack: writing to stdout failed: %s\n", strerror(errno));
+            return EXIT_FAILED;
+        }
         return 0;
     }
     if (opt.action == CLI_OPTIMIZE || opt.action == CLI_VISCOSITY) {
@@ -89,6 +188,20 @@ int main(int argc, char **argv) {
     progress.running = 0;
     int s;
 
+    /* --rods and --positions landing on one file (./x and x, a symlink). */
+    if (opt.rods_path && opt.positions_path) {
+        char *a = destination(opt.rods_path), *b = destination(opt.positions_path);
+        const int same = a && b && !strcmp(a, b);
+        free(a);
+        free(b);
+        if (same) {
+            char shown[CLI_SHOWN_SIZE];
+            fprintf(stderr, "rcpack: --rods and --positions name the same file '%s'\n",
+                    printable(opt.positions_path, shown));
+            cli_free(&opt);
+            return EXIT_USAGE;
+        }
+    }
     /* Unwritable files are bad arguments: found before any computation. */
     if (!open_output(&rods_file, "--rods", opt.rods_path, "# rcpack rods (Eq. 24): N = %lld, longest first\n",
                      opt.n) ||

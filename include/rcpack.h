@@ -137,8 +137,9 @@ int rcp_pack_positions(int64_t n, const double *rods, double f, double *left_end
  * mmap; tests/test_workspace.cpp counts them). rcp_phi_ws allocates only the
  * distribution's rod CDF and quantile tables, which grow with the
  * distribution and like log n, never in proportion to n: measured 288 bytes
- * for two monodisperse components, 15 KB for one lognormal at n = 1e4 and
- * 38 KB at n = 8e6 (its workspace: 40 MB), none of it mapped.
+ * for two monodisperse components; one lognormal, sigma = 1: 15 KB at
+ * n = 1e4, 29 KB at n = 8e6 (whose workspace is 40 MB); sigma = 3: 17 KB and
+ * 38 KB; none of it mapped.
  * Statuses are those of rcp_pack and rcp_phi, plus RCP_ENULL for a NULL
  * work and RCP_EWORKSPACE. */
 int rcp_workspace_size(int64_t n, int64_t *lwork);

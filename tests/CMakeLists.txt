@@ -79,7 +79,7 @@ add_test(NAME julia_abi_via_ctypes
 add_executable(test_cli_parse test_cli_parse.c ${PROJECT_SOURCE_DIR}/cli/cli_args.c)
 target_include_directories(test_cli_parse PRIVATE ${PROJECT_SOURCE_DIR}/cli)
 target_link_libraries(test_cli_parse PRIVATE rcpack m)
-set_target_properties(test_cli_parse PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+set_target_properties(test_cli_parse PROPERTIES C_STANDARD 11 C_EXTENSIONS OFF)
 target_compile_options(test_cli_parse PRIVATE -Wall -Wextra -pedantic)
 include(CheckCSourceCompiles)
 set(CMAKE_REQUIRED_FLAGS "-fsanitize=address,undefined")

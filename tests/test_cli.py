@@ -157,6 +157,8 @@ BAD = [
     (["phi", "--mono", "1,1", "--rods", ""], "--rods"),
     (["phi", "--mono", "1,1", "--rods", "a", "--rods", "b"], "--rods given twice"),
     (["phi", "--mono", "1,1", "--rods", "same", "--positions", "same"], "same"),
+    (["phi", "--mono", "1,1", "--rods", "./same2", "--positions", "same2"], "name the same file"),
+    (["phi", "--mono", "1,1", "--rods", "/nonexistent-dir/a\nb"], "--rods '/nonexistent-dir/a?b'"),
     (["phi", "--mono", "1,1", "--rods", "/nonexistent-dir/rods.txt"], "--rods '/nonexistent-dir/rods.txt'"),
     (["phi", "--mono", "1,1", "--positions", "/"], "--positions '/'"),
     (["phi", "--mono", "1,1", "--rods", "/proc/version"], "--rods '/proc/version'"),
@@ -184,16 +186,21 @@ BAD += [
     (["optimize", "--mono", "1", "--mono", "2", "--upper", "1,1,1"], "--upper: 3 values for 2 components"),
     (["optimize", "--mono", "1", "--mono", "2", "--lower", "0.1,1.5"], "--lower '0.1,1.5': value 2 is outside [0, 1]"),
     (["optimize", "--mono", "1", "--mono", "2", "--lower", "0.1,x"], "--lower '0.1,x': 'x'"),
-    (["optimize", "--mono", "1", "--mono", "2", "--lower", "0.6,0.6"], "--lower/--upper"),  # sum lower > 1
-    (["optimize", "--mono", "1", "--mono", "2", "--lower", "0.5,0", "--upper", "0.4,1"], "--lower/--upper"),
+    (["optimize", "--mono", "1", "--mono", "2", "--lower", "0.6,0.6"], "--lower: the lower bounds sum to 1.2 > 1"),
+    (["optimize", "--mono", "1", "--mono", "2", "--upper", "0.4,0.5"], "--upper: the upper bounds sum to 0.9 < 1"),
+    (["optimize", "--mono", "1", "--mono", "2", "--lower", "0.5,0", "--upper", "0.4,1"],
+     "--lower/--upper: component 1 has lower 0.5 > upper 0.4"),
     (["optimize", "--range", "1,10,0"], "--range '1,10,0'"),
     (["optimize", "--range", "1,10,65"], "--range '1,10,65'"),
     (["optimize", "--range", "10,1,3"], "--range '10,1,3'"),
     (["optimize", "--range", "1,10"], "--range '1,10'"),
     (["optimize", "--range", "1,10,2.5"], "--range '1,10,2.5'"),
     (["optimize", "--range", "1,10,40", "--range", "1,10,30"], "optimize: 70 components, at most 64"),
-    (["optimize", "--mono", "1", "--mono", "1e13"], "optimize"),                     # d43 ratio > 1e12
-    (["optimize", "--lognormal", "1,7"], "optimize"),                                # sigma > 6
+    (["optimize", "--mono", "1", "--mono", "1e13"], "--mono '1e13'"),                # d43 ratio > 1e12
+    (["optimize", "--lognormal", "1,7"], "--lognormal '1,7'"),                       # sigma > 6
+    (["optimize", "--range", "1,1e13,2"], "--range '1,1e13,2'"),
+    (["optimize", "--range", "1,100,1"], "--range '1,100,1'"),
+    (["viscosity", "--phi", "0.5", "--mono", "1,0"], "--lognormal/--mono"),         # every volume 0
     # viscosity
     (["viscosity", "--phi-max", "0.64"], "--phi PHI[,PHI...] is required"),
     (["viscosity", "--phi", "0.5"], "give --phi-max PHI_MAX, or components"),
@@ -240,6 +247,33 @@ class BadArguments(unittest.TestCase):
             p = run(["phi"] + args + ["--rods", target])
             self.assertEqual(p.returncode, 2, args)
             self.assertFalse(os.path.exists(target), args)
+
+    def test_existing_files_survive_a_failed_run(self):
+        target = path("precious.txt")
+        for args in (["--psd", path("missing.csv")], ["--lognormal", "1,7,1"], ["--mono", "1e13,1"], ["-n", "0"]):
+            with open(target, "w") as f:
+                f.write("precious\n")
+            os.chmod(target, 0o640)
+            p = run(["phi", "--mono", "1,1"] + args + ["--rods", target])
+            self.assertEqual(p.returncode, 2, (args, p.stderr))
+            with open(target) as f:
+                self.assertEqual(f.read(), "precious\n", args)
+        self.assertEqual([n for n in os.listdir(WORK) if "rcpack-" in n], [])  # no temporary left
+        # A run that succeeds replaces it and keeps its permissions.
+        self.assertEqual(run(["phi", "--mono", "1,1", "-n", "3", "--rods", target]).returncode, 0)
+        with open(target) as f:
+            self.assertEqual(len(f.read().splitlines()), 4)
+        self.assertEqual(stat.S_IMODE(os.stat(target).st_mode), 0o640)
+        self.assertEqual([n for n in os.listdir(WORK) if "rcpack-" in n], [])
+
+    def test_help_wins_and_write_errors_count(self):
+        p = run(["phi", "--mono", "1,1", "--help", "--bogus"])
+        self.assertEqual(p.returncode, 0)
+        self.assertTrue(p.stdout.startswith(b"usage: rcpack phi"))
+        for args in (["--help"], ["--version"]):  # stdout closed: exit 1 with a message
+            p = subprocess.run(["sh", "-c", '"$0" "$@" >&-', EXE] + args, stderr=subprocess.PIPE)
+            self.assertEqual(p.returncode, 1, args)
+            self.assertIn(b"writing to stdout failed", p.stderr)
 
     def test_non_utf8_and_huge_values(self):
         p = subprocess.run([EXE.encode(), b"phi", b"--mono", b"\xff\xfe,1"], stdout=subprocess.PIPE,
@@ -355,6 +389,22 @@ class Design(unittest.TestCase):
         self.assertEqual(lines[2].split()[:3], ["lognormal", "1", "0.3"])
         self.assertEqual(lines[3].split()[:3], ["mono", "5", "0"])
         self.assertAlmostEqual(float(lines[2].split()[3]) + float(lines[3].split()[3]), 1.0, delta=2e-9)
+
+    def test_kinds_and_spellings(self):
+        out = self.json(["optimize", "--lognormal", "1,0", "--mono", "2", "-n=300"])
+        self.assertEqual([c["kind"] for c in out["components"]], ["lognormal", "mono"])
+        self.assertEqual(out["n"], 300)
+
+    def test_viscosity_not_converged_prints_and_fails(self):
+        p = run(["viscosity", "--phi", "0.3", "--lognormal", "1,1,1", "-n", "50000", "--tol", "1e-12", "--json"])
+        self.assertEqual(p.returncode, 1)
+        out = json.loads(p.stdout)
+        self.assertFalse(out["converged"])
+        self.assertAlmostEqual(out["phi_max"], limit("lognormal_s1.00"), delta=1e-4)
+        self.assertEqual(len(out["points"]), 1)
+        err = p.stderr.decode()
+        self.assertIn("--tol 1e-12: not reached", err)
+        self.assertEqual(err.count("\n"), 1)
 
     def test_viscosity(self):
         out = self.json(["viscosity", "--phi", "0,0.3,0.5,0.6", "--phi-max", "0.64"])
