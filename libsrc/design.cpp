@@ -256,6 +256,47 @@ Status run_nm(Objective& o, const std::vector<double>& z0, double step, const De
     return Status::ok;
 }
 
+// Pairwise transfers of share from the best point (see DesignOptions).
+Status transfer_polish(Objective& o, const ShareMap& map, const DesignOptions& opt) {
+    const int nf = map.free_count();
+    std::vector<double> x = o.best_x;
+    double best = o.best_phi;
+    // t0 = transfer_step, halving, and transfer_min exactly as the last step.
+    for (double t0 = std::max(opt.transfer_step, opt.transfer_min);; t0 = std::max(0.5 * t0, opt.transfer_min)) {
+        for (int sweep = 0; sweep < opt.transfer_sweeps; ++sweep) {
+            bool improved = false;
+            for (int a = 0; a < nf; ++a) {
+                for (int b = 0; b < nf; ++b) {
+                    const int i = map.free_index(a), j = map.free_index(b);
+                    if (i == j) continue;
+                    const double t = std::min(t0, std::min(x[i] - map.lower(i), map.upper(j) - x[j]));
+                    if (!(t > 0.0)) continue;
+                    const double xi = x[i], xj = x[j];
+                    // Exactly at a bound when the transfer reaches it.
+                    x[i] = t == xi - map.lower(i) ? map.lower(i) : xi - t;
+                    x[j] = t == map.upper(j) - xj ? map.upper(j) : xj + t;
+                    double phi = 0.0;
+                    if (const Status s = o.phi_at(x.data(), phi); s != Status::ok) return s;
+                    if (phi > best + opt.stall_ftol) {
+                        best = phi;
+                        improved = true;
+                    } else {
+                        x[i] = xi;
+                        x[j] = xj;
+                    }
+                }
+            }
+            if (!improved) break;
+        }
+        if (t0 == opt.transfer_min) break;
+    }
+    if (best > o.best_phi) {
+        o.best_phi = best;
+        o.best_x = x;
+    }
+    return Status::ok;
+}
+
 }  // namespace
 
 Status optimize_shares(const std::vector<Component>& components, const ShareMap& map, std::int64_t n,
@@ -327,8 +368,9 @@ Status optimize_shares(const std::vector<Component>& components, const ShareMap&
         // neighbours (all |c_j - c'_j| <= 1) of a site already used.
         std::vector<const Site*> used;
         double size = 0.0;
+        const int starts = std::max(opt.nm_starts, nf);
         for (const Site& st : sites) {
-            if (static_cast<int>(used.size()) >= opt.nm_starts) break;
+            if (static_cast<int>(used.size()) >= starts) break;
             bool near = false;
             for (const Site* u : used) {
                 int dmax = 0;
@@ -347,6 +389,8 @@ Status optimize_shares(const std::vector<Component>& components, const ShareMap&
             if (const Status s = run_nm(o, zb, step, opt, size); s != Status::ok) return s;
             ++res.runs;
         }
+        if (nf > 3)
+            if (const Status s = transfer_polish(o, map, opt); s != Status::ok) return s;
         res.shares = o.best_x;
         res.phi = o.best_phi;
         res.evaluations = o.evaluations;

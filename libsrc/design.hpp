@@ -53,6 +53,9 @@ public:
     static Status create(int k, const double* lower, const double* upper, ShareMap& out);
 
     int k() const { return static_cast<int>(lo_.size()); }
+    double lower(int i) const { return lo_[i]; }
+    double upper(int i) const { return up_[i]; }
+    int free_index(int j) const { return free_[j]; }  // the j-th component with upper > lower
     int free_count() const { return static_cast<int>(free_.size()); }
     int dims() const { return free_.empty() ? 0 : free_count() - 1; }
 
@@ -89,11 +92,20 @@ struct DesignOptions {
     double size_tol = 1e-4;       // a run stops when the simplex size (in z) is below this
     double step = 0.3;            // initial simplex step in z (radians), per coordinate
     int lattice_points = 60;      // global phase: at most this many lattice points (or the corners)
-    int nm_starts = 3;            // local phase: Nelder-Mead runs from the best distinct lattice points
+    int nm_starts = 3;            // local phase: Nelder-Mead runs from the best distinct lattice points,
+                                  // at least one per component with a free share (k > 3: rugged)
     int max_iter_per_dim = 300;   // a run stops after this many iterations per dimension
     int stall_iter_per_dim = 25;  // ... or after (m + 1) times this many iterations without
     double stall_ftol = 1e-13;    //     an improvement of the best phi by more than stall_ftol
     int polish_runs = 2;          // restarts from the best point, step halved each time
+    // Then, with more than 3 free components: pairwise transfers of share,
+    // t from component i to j, kept while phi improves, for t from
+    // transfer_step halving down to transfer_min (at each t sweeps over
+    // all ordered pairs until none improves, at most transfer_sweeps; the
+    // last t is transfer_min exactly).
+    double transfer_step = 0.05;
+    double transfer_min = 1e-5;
+    int transfer_sweeps = 20;
 };
 
 // Maximises phi_RP(n rods, gap fraction f) of the mixture of components
@@ -107,12 +119,20 @@ struct DesignOptions {
 //     lattice_points points (k = 3: r = 9, 55 points; k = 8: r = 2, 36;
 //     never below r = 1, the corners);
 //   - local phase: Nelder-Mead (to size_tol, the iteration budget or the
-//     stall test) from the nm_starts best lattice points, skipping any
+//     stall test) from the max(nm_starts, free components) best lattice
+//     points (more components, more separate maxima), skipping any
 //     lattice neighbour of a point already used (phi_RP has separate local
 //     maxima: e.g. d = 1, 1.58, 10 has one at 0.8275 beside the global
 //     0.8306);
 //   - then polish_runs restarts from the best point found, with a fresh
-//     simplex of half the previous step each.
+//     simplex of half the previous step each;
+//   - with more than 3 free components, pairwise transfers (DesignOptions):
+//     Nelder-Mead in the angles stalls on the ridges of a rugged landscape
+//     where moving share between two components still gains (8 sizes
+//     log-spaced in [1, 100], N = 16000: 0.93626 -> 0.93659 together with
+//     the extra starts). The result then admits no improving transfer
+//     of transfer_min between any two components (unless a sweep cap ends
+//     the last step).
 // With dims() == 0 the set is one point: one evaluation, simplex_size 0.
 //
 // Statuses: those of Distribution::add and phi_of (invalid_value,

@@ -141,6 +141,32 @@ TEST(Design, ResultIsConsistentWithRcpPhi) {
     }
 }
 
+// More than 3 components (the practical dmin..dmax problem): Nelder-Mead in
+// the angles alone stalls where moving share between two components still
+// gains; the result must admit no improving transfer of 1e-5 (the final
+// transfer step) between any two components, within the bounds.
+TEST(Design, ManySizesAdmitNoImprovingPairwiseTransfer) {
+    std::vector<double> d43;
+    for (int i = 0; i < 6; ++i) d43.push_back(std::pow(100.0, i / 5.0));
+    const std::int64_t n = 4000;
+    const Opt o = optimize(d43, {}, nullptr, nullptr, n);
+    ASSERT_EQ(o.status, RCP_SUCCESS);
+    EXPECT_EQ(phi_at(d43, {}, o.x, n), o.phi);
+    int tried = 0;
+    for (int i = 0; i < 6; ++i)
+        for (int j = 0; j < 6; ++j) {
+            if (i == j) continue;
+            std::vector<double> x = o.x;
+            const double t = std::min(1e-5, std::min(x[i], 1.0 - x[j]));
+            if (!(t > 0.0)) continue;
+            x[i] = t == x[i] ? 0.0 : x[i] - t;
+            x[j] += t;
+            EXPECT_LE(phi_at(d43, {}, x, n), o.phi + 1e-13) << "moving 1e-5 from " << i << " to " << j;
+            ++tried;
+        }
+    EXPECT_GE(tried, 25);
+}
+
 TEST(Design, BoundsAreRespectedAndActiveBoundsBind) {
     const std::int64_t n = 3000;
     const std::vector<double> d43 = {1.0, 3.0, 10.0};

@@ -278,13 +278,18 @@ module rcpack
     ! sum x = 1), so that zero shares are reached exactly. Deterministic: phi
     ! at every point of a lattice on the weights (the finest with at most 60
     ! points, or the k corners: k = 3 gives steps of 1/9), then Nelder-Mead from
-    ! the 3 best lattice points that are not lattice neighbours of one another,
-    ! each run to a simplex size of 1e-4, 300 iterations per dimension or
-    ! 25 (dimension + 1) iterations without improvement, then two restarts from
-    ! the best point with half the step. The best point of all runs is
+    ! the max(3, k') best lattice points that are not lattice neighbours of one
+    ! another (k' components with upper > lower), each run to a simplex size of
+    ! 1e-4, 300 iterations per dimension or 25 (dimension + 1) iterations
+    ! without improvement, then two restarts from the best point with half the
+    ! step. For k' > 3 the landscape is rugged and Nelder-Mead stalls on its
+    ! ridges, so the best point is then polished by pairwise transfers of
+    ! share between components (0.05 halving to 1e-5), after which no transfer
+    ! of 1e-5 between two components improves phi. The best point of all is
     ! returned: phi_RP can have several local maxima in the shares; the global
     ! one is likely, not guaranteed. Cost for k = 3 (measured over the 20 x 20
-    ! grid of bench/fig6): 387 evaluations of rcp_phi per call on average.
+    ! grid of bench/fig6): 387 evaluations of rcp_phi per call on average; 8
+    ! log-spaced sizes in [1, 100]: 16469 (bench/practical).
     !
     ! Statuses: RCP_ENULL (d43, shares_out or phi_out NULL); RCP_EINVAL (k < 1, a
     ! component value as in rcp_dist_add_lognormal, a bound NaN, infinite,
