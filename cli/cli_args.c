@@ -10,6 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "cli_text.h"
 #include "rcpack.h"
 
 const char cli_usage[] =
@@ -68,10 +69,8 @@ const char cli_usage[] =
 static void fail(char err[CLI_ERROR_SIZE], const char *fmt, ...) {
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(err, CLI_ERROR_SIZE, fmt, ap);
+    cli_vformat(err, CLI_ERROR_SIZE, fmt, ap);
     va_end(ap);
-    for (char *p = err; *p; ++p)
-        if (iscntrl((unsigned char)*p)) *p = '?';
 }
 
 /* A user value quoted for a message: at most 40 bytes, then "...". */
@@ -81,13 +80,7 @@ struct quoted {
 
 static struct quoted quote(const char *v) {
     struct quoted q;
-    size_t n = strlen(v);
-    if (n <= 40) {
-        snprintf(q.s, sizeof q.s, "%s", v);
-    } else {
-        memcpy(q.s, v, 37);
-        memcpy(q.s + 37, "...", 4);
-    }
+    cli_printable(v, q.s, 41);
     return q;
 }
 

@@ -3,7 +3,6 @@
 
 #include "cli_common.h"
 
-#include <ctype.h>
 #include <errno.h>
 #include <stdlib.h>
 #include <string.h>
@@ -103,17 +102,6 @@ void json_string(FILE *out, const char *s) {
     fputc('"', out);
 }
 
-const char *printable(const char *text, char buf[CLI_SHOWN_SIZE]) {
-    size_t i = 0;
-    for (; text[i] && i < CLI_SHOWN_SIZE - 4; ++i) buf[i] = iscntrl((unsigned char)text[i]) ? '?' : text[i];
-    if (text[i]) {
-        memcpy(buf + i, "...", 3);
-        i += 3;
-    }
-    buf[i] = '\0';
-    return buf;
-}
-
 void json_components(FILE *out, const struct cli_options *opt) {
     fputc('[', out);
     for (size_t i = 0; i < opt->n_components; ++i) {
@@ -136,6 +124,28 @@ void json_version(FILE *out) {
     fprintf(out, "\"library_version\": \"%d.%d.%d\"", a, b, c);
 }
 
+int flush_stdout(void) {
+    if (fflush(stdout) != 0 || ferror(stdout)) {
+        fprintf(stderr, "rcpack: writing to stdout failed: %s\n", strerror(errno));
+        return EXIT_FAILED;
+    }
+    return 0;
+}
+
+int phi_failed(int s, const char *what, int64_t n, int otherwise) {
+    if (s == RCP_EEMPTY) {
+        fprintf(stderr, "rcpack: --lognormal/--mono: %s (every VOLUME is 0)\n", rcp_strerror(s));
+        return EXIT_USAGE;
+    }
+    fprintf(stderr, "rcpack: %s with -n %lld: %s\n", what, (long long)n, rcp_strerror(s));
+    return otherwise;
+}
+
+void tol_not_reached(double tol, int64_t n, double err, const char *printed) {
+    fprintf(stderr, "rcpack: --tol %g: not reached with N up to -n %lld (error estimate %.2g); %s\n", tol,
+            (long long)n, err, printed);
+}
+
 int exit_status_of(int s) {
     return s == RCP_ERANGE || s == RCP_EINVAL || s == RCP_EEMPTY || s == RCP_EN_RANGE ? EXIT_USAGE : EXIT_FAILED;
 }
@@ -156,7 +166,7 @@ static int add_psd(rcp_dist *d, const struct cli_component *c) {
     psd_free(&data);
     if (s == RCP_SUCCESS) return 0;
     char shown[CLI_SHOWN_SIZE];
-    fprintf(stderr, "rcpack: --psd '%s': %s\n", printable(c->psd_path, shown), rcp_strerror(s));
+    fprintf(stderr, "rcpack: --psd '%s': %s\n", cli_printable(c->psd_path, shown, sizeof shown), rcp_strerror(s));
     return s == RCP_ENOMEM ? EXIT_FAILED : EXIT_USAGE;
 }
 
@@ -182,7 +192,7 @@ int build_distribution(const struct cli_options *opt, rcp_dist **out) {
             fprintf(stderr, "rcpack: %s '%s': %s%s\n", component_option(c), c->text, rcp_strerror(s),
                     s == RCP_ERANGE ? " (sigma <= 6, d43 ratios <= 1e12)" : "");
             rcp_dist_destroy(d);
-            return s == RCP_ERANGE || s == RCP_EINVAL ? EXIT_USAGE : EXIT_FAILED;
+            return exit_status_of(s);
         }
     }
     *out = d;

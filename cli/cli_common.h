@@ -10,6 +10,7 @@
 #include <time.h>
 
 #include "cli_args.h"
+#include "cli_text.h"
 #include "rcpack.h"
 
 enum { EXIT_FAILED = 1, EXIT_USAGE = 2 };
@@ -42,10 +43,8 @@ void json_components(FILE *out, const struct cli_options *opt);
 /* "\"library_version\": \"a.b.c\"" */
 void json_version(FILE *out);
 
-/* path (or any user text) for a message: control characters as '?', at
- * most CLI_SHOWN_SIZE - 4 bytes then "...". Returns buf. */
+/* Room for a path shown in a message (cli_printable of cli_text.h). */
 #define CLI_SHOWN_SIZE 208
-const char *printable(const char *text, char buf[CLI_SHOWN_SIZE]);
 
 /* The option a component came from: "--lognormal", "--mono" or "--psd". */
 const char *component_option(const struct cli_component *c);
@@ -57,5 +56,17 @@ int build_distribution(const struct cli_options *opt, rcp_dist **out);
 
 /* The exit status for a library status: 2 for what the arguments caused. */
 int exit_status_of(int rcp_status);
+
+/* Flushes stdout: 0, or EXIT_FAILED after a message if writing failed. */
+int flush_stdout(void);
+
+/* phi_RP (of what: "phi", "phi_max") failed with status s at -n n: the
+ * message, and the exit status: EXIT_USAGE for an empty distribution (every
+ * VOLUME 0), else otherwise. */
+int phi_failed(int s, const char *what, int64_t n, int otherwise);
+
+/* --tol not reached within -n n (error estimate err); printed: what stdout
+ * shows instead. */
+void tol_not_reached(double tol, int64_t n, double err, const char *printed);
 
 #endif

@@ -4,32 +4,15 @@
 
 #include "cmd_design.h"
 
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
-#include <string.h>
 
 #include "cli_common.h"
 #include "rcpack.h"
 
-static int flush_stdout(void) {
-    if (fflush(stdout) != 0 || ferror(stdout)) {
-        fprintf(stderr, "rcpack: writing to stdout failed: %s\n", strerror(errno));
-        return EXIT_FAILED;
-    }
-    return 0;
-}
-
 int cmd_optimize(const struct cli_options *opt) {
     const int k = (int)opt->n_components; /* <= RCPACK_OPT_MAX_COMPONENTS (cli_parse) */
-    {   /* The components at equal volume, so that a value out of range is
-         * reported with the option that gave it. */
-        rcp_dist *d = NULL;
-        const int status = build_distribution(opt, &d);
-        if (status != 0) return status;
-        rcp_dist_destroy(d);
-    }
     double d43[RCPACK_OPT_MAX_COMPONENTS], sigma[RCPACK_OPT_MAX_COMPONENTS], shares[RCPACK_OPT_MAX_COMPONENTS];
     for (int i = 0; i < k; ++i) {
         d43[i] = opt->components[i].d43;
@@ -44,6 +27,14 @@ int cmd_optimize(const struct cli_options *opt) {
                                       &simplex);
     progress_stop(&progress);
     if (s != RCP_SUCCESS) {
+        if (s == RCP_ERANGE || s == RCP_EINVAL) {
+            /* A component out of range: adding them as for phi names the
+             * option that gave it. */
+            rcp_dist *d = NULL;
+            const int status = build_distribution(opt, &d);
+            if (status != 0) return status;
+            rcp_dist_destroy(d);
+        }
         if (s == RCP_EINVAL && (opt->lower || opt->upper))
             fprintf(stderr, "rcpack: --lower/--upper: %s (lower <= upper for each component, sum of lower <= 1 <= "
                             "sum of upper)\n", rcp_strerror(s));
@@ -97,15 +88,10 @@ int cmd_viscosity(const struct cli_options *opt) {
         }
         progress_stop(&progress);
         rcp_dist_destroy(d);
-        if (s == RCP_ENOTCONV) {
+        if (s == RCP_ENOTCONV)
             converged = 0;
-        } else if (s == RCP_EEMPTY) {
-            fprintf(stderr, "rcpack: --lognormal/--mono: %s (every VOLUME is 0)\n", rcp_strerror(s));
-            return EXIT_USAGE;
-        } else if (s != RCP_SUCCESS) {
-            fprintf(stderr, "rcpack: phi_max with -n %lld: %s\n", (long long)opt->n, rcp_strerror(s));
-            return exit_status_of(s);
-        }
+        else if (s != RCP_SUCCESS)
+            return phi_failed(s, "phi_max", opt->n, exit_status_of(s));
     }
     double *eta = malloc(opt->n_phis * sizeof *eta);
     if (!eta) {
@@ -157,8 +143,7 @@ int cmd_viscosity(const struct cli_options *opt) {
     const int status = flush_stdout();
     if (status != 0) return status;
     if (!converged) {
-        fprintf(stderr, "rcpack: --tol %g: not reached with N up to -n %lld (error estimate %.2g); eta_r from the "
-                        "best estimate of phi_max is printed\n", opt->tol, (long long)opt->n, err);
+        tol_not_reached(opt->tol, opt->n, err, "eta_r from the best estimate of phi_max is printed");
         return EXIT_FAILED;
     }
     return 0;

@@ -64,7 +64,7 @@ static int open_output(struct output_file *f, const char *option, const char *pa
     f->option = option;
     f->path = path;
     if (!path) return 1;
-    printable(path, shown);
+    cli_printable(path, shown, sizeof shown);
     struct stat st;
     const int exists = stat(path, &st) == 0;
     if (exists && S_ISDIR(st.st_mode)) {
@@ -131,7 +131,7 @@ static int open_output(struct output_file *f, const char *option, const char *pa
 static int close_output(struct output_file *f, int discard) {
     if (!f->fp) return 1;
     char shown[CLI_SHOWN_SIZE];
-    printable(f->path, shown);
+    cli_printable(f->path, shown, sizeof shown);
     int ok = !ferror(f->fp);
     ok = (fclose(f->fp) == 0) && ok;
     f->fp = NULL;
@@ -157,22 +157,14 @@ int main(int argc, char **argv) {
     if (opt.action == CLI_HELP) {
         fputs(cli_usage, stdout);
         cli_free(&opt);
-        if (fflush(stdout) != 0 || ferror(stdout)) {
-            fprintf(stderr, "rcpack: writing to stdout failed: %s\n", strerror(errno));
-            return EXIT_FAILED;
-        }
-        return 0;
+        return flush_stdout();
     }
     if (opt.action == CLI_VERSION) {
         int a = 0, b = 0, c = 0;
         rcp_version(&a, &b, &c);
         printf("rcpack %d.%d.%d\n", a, b, c);
         cli_free(&opt);
-        if (fflush(stdout) != 0 || ferror(stdout)) {
-            fprintf(stderr, "rcpack: writing to stdout failed: %s\n", strerror(errno));
-            return EXIT_FAILED;
-        }
-        return 0;
+        return flush_stdout();
     }
     if (opt.action == CLI_OPTIMIZE || opt.action == CLI_VISCOSITY) {
         const int status = opt.action == CLI_OPTIMIZE ? cmd_optimize(&opt) : cmd_viscosity(&opt);
@@ -197,7 +189,7 @@ int main(int argc, char **argv) {
         if (same) {
             char shown[CLI_SHOWN_SIZE];
             fprintf(stderr, "rcpack: --rods and --positions name the same file '%s'\n",
-                    printable(opt.positions_path, shown));
+                    cli_printable(opt.positions_path, shown, sizeof shown));
             cli_free(&opt);
             return EXIT_USAGE;
         }
@@ -250,12 +242,7 @@ int main(int argc, char **argv) {
     }
     if (s != RCP_SUCCESS) {
         progress_stop(&progress);
-        if (s == RCP_EEMPTY) {
-            fprintf(stderr, "rcpack: --lognormal/--mono: %s (every VOLUME is 0)\n", rcp_strerror(s));
-            status = EXIT_USAGE;
-        } else {
-            fprintf(stderr, "rcpack: phi with -n %lld: %s\n", (long long)opt.n, rcp_strerror(s));
-        }
+        status = phi_failed(s, "phi", opt.n, EXIT_FAILED);
         goto done;
     }
 
@@ -298,13 +285,9 @@ int main(int argc, char **argv) {
     } else {
         printf("phi = %.12f  (N = %lld rods, f = %g)\n", phi, (long long)opt.n, RCPACK_GAP_FRACTION);
     }
-    if (fflush(stdout) != 0 || ferror(stdout)) {
-        fprintf(stderr, "rcpack: writing to stdout failed: %s\n", strerror(errno));
-        goto done;
-    }
+    if (flush_stdout() != 0) goto done;
     if (!converged) {
-        fprintf(stderr, "rcpack: --tol %g: not reached with N up to -n %lld (error estimate %.2g); the best estimate is printed\n",
-                opt.tol, (long long)opt.n, phi_err);
+        tol_not_reached(opt.tol, opt.n, phi_err, "the best estimate is printed");
         goto done;
     }
     status = 0;

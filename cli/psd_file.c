@@ -1,7 +1,6 @@
 /* Reading a particle-size distribution file (see psd_file.h). */
 #include "psd_file.h"
 
-#include <ctype.h>
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
@@ -9,13 +8,13 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "cli_text.h"
+
 static void fail(char err[PSD_ERROR_SIZE], const char *fmt, ...) {
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(err, PSD_ERROR_SIZE, fmt, ap);
+    cli_vformat(err, PSD_ERROR_SIZE, fmt, ap);
     va_end(ap);
-    for (char *p = err; *p; ++p)
-        if (iscntrl((unsigned char)*p)) *p = '?';
 }
 
 /* A growable array of doubles. */

@@ -76,7 +76,7 @@ add_test(NAME julia_abi_via_ctypes
 # The command line: the argument parser driven directly (a table and
 # 200,000 fuzzed argument vectors, under ASan and UBSan where the compiler
 # has them), then the executable.
-add_executable(test_cli_parse test_cli_parse.c ${PROJECT_SOURCE_DIR}/cli/cli_args.c)
+add_executable(test_cli_parse test_cli_parse.c ${PROJECT_SOURCE_DIR}/cli/cli_args.c ${PROJECT_SOURCE_DIR}/cli/cli_text.c)
 target_include_directories(test_cli_parse PRIVATE ${PROJECT_SOURCE_DIR}/cli)
 target_link_libraries(test_cli_parse PRIVATE rcpack m)
 set_target_properties(test_cli_parse PROPERTIES C_STANDARD 11 C_EXTENSIONS OFF)
@@ -212,7 +212,7 @@ target_link_libraries(rcpack_psd_kernel_tests PRIVATE rcpack_core GTest::gtest_m
 gtest_discover_tests(rcpack_psd_kernel_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 # The public API, and the file parser (cli/psd_file.c, compiled in) on the
 # example files of tests/data.
-add_executable(rcpack_psd_tests test_psd_api.cpp ${PROJECT_SOURCE_DIR}/cli/psd_file.c)
+add_executable(rcpack_psd_tests test_psd_api.cpp ${PROJECT_SOURCE_DIR}/cli/psd_file.c ${PROJECT_SOURCE_DIR}/cli/cli_text.c)
 target_include_directories(rcpack_psd_tests PRIVATE ${PROJECT_SOURCE_DIR}/cli)
 target_compile_definitions(rcpack_psd_tests PRIVATE RCPACK_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_link_libraries(rcpack_psd_tests PRIVATE rcpack GTest::gtest_main)

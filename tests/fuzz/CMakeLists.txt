@@ -21,7 +21,7 @@ target_link_libraries(fuzz_capi PRIVATE Boost::headers GSL::gsl)
 
 # The command line's argument parser (cli/, issue 6).
 if(EXISTS ${TOP}/cli/cli_args.c)
-  add_executable(fuzz_cli fuzz_cli.cpp ${TOP}/cli/cli_args.c ${LIB_SOURCES})
+  add_executable(fuzz_cli fuzz_cli.cpp ${TOP}/cli/cli_args.c ${TOP}/cli/cli_text.c ${LIB_SOURCES})
   target_include_directories(fuzz_cli PRIVATE ${TOP}/include ${TOP}/libsrc ${TOP}/capi ${TOP}/cli ${GSL_INCLUDE_DIRS})
   target_compile_definitions(fuzz_cli PRIVATE RCPACK_HAVE_GSL=1)
   target_compile_options(fuzz_cli PRIVATE ${FUZZ_FLAGS})
@@ -31,7 +31,7 @@ endif()
 
 # The PSD file parser (cli/psd_file.c, issue 8).
 if(EXISTS ${TOP}/cli/psd_file.c)
-  add_executable(fuzz_psd fuzz_psd.cpp ${TOP}/cli/psd_file.c ${LIB_SOURCES})
+  add_executable(fuzz_psd fuzz_psd.cpp ${TOP}/cli/psd_file.c ${TOP}/cli/cli_text.c ${LIB_SOURCES})
   target_include_directories(fuzz_psd PRIVATE ${TOP}/include ${TOP}/libsrc ${TOP}/capi ${TOP}/cli ${GSL_INCLUDE_DIRS})
   target_compile_definitions(fuzz_psd PRIVATE RCPACK_HAVE_GSL=1)
   target_compile_options(fuzz_psd PRIVATE ${FUZZ_FLAGS})

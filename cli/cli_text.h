@@ -1,0 +1,17 @@
+/* Text of the command line's messages, shared by the argument parser, the
+ * PSD file reader and the commands: one line each, whatever the user typed
+ * (cli_text.c; no I/O). */
+#ifndef RCPACK_CLI_TEXT_H
+#define RCPACK_CLI_TEXT_H
+
+#include <stdarg.h>
+#include <stddef.h>
+
+/* vsnprintf into out (size bytes), control characters then turned into '?'. */
+void cli_vformat(char *out, size_t size, const char *fmt, va_list ap);
+
+/* text for a message into buf (size >= 4 bytes): control characters as '?';
+ * if it does not fit, its first size - 4 bytes and "...". Returns buf. */
+const char *cli_printable(const char *text, char *buf, size_t size);
+
+#endif
