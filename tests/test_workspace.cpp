@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "rcpack.h"
+#include "test_util.hpp"
 
 #if defined(RCPACK_NO_INTERPOSE) || defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
 #define COUNTING 0
@@ -103,12 +104,6 @@ void* mmap(void* addr, std::size_t len, int prot, int flags, int fd, off_t off) 
 
 namespace {
 
-struct Dist {
-    rcp_dist* d = nullptr;
-    Dist() { EXPECT_EQ(rcp_dist_create(&d), RCP_SUCCESS); }
-    ~Dist() { rcp_dist_destroy(d); }
-};
-
 std::int64_t lwork_of(std::int64_t n) {
     std::int64_t l = -1;
     EXPECT_EQ(rcp_workspace_size(n, &l), RCP_SUCCESS);
@@ -132,21 +127,21 @@ TEST(Workspace, SizeQuery) {
 }
 
 TEST(Workspace, StatusesAndUntouchedOutputs) {
-    Dist d;
-    ASSERT_EQ(rcp_dist_add_lognormal(d.d, 1.0, 0.5, 1.0), RCP_SUCCESS);
+    DistPtr d = make_dist({});
+    ASSERT_EQ(rcp_dist_add_lognormal(d.get(), 1.0, 0.5, 1.0), RCP_SUCCESS);
     const std::int64_t n = 1000, l = lwork_of(n);
     std::vector<double> work(l), rods(n);
-    ASSERT_EQ(rcp_rods(d.d, n, rods.data()), RCP_SUCCESS);
+    ASSERT_EQ(rcp_rods(d.get(), n, rods.data()), RCP_SUCCESS);
     double phi = -1.0;
-    EXPECT_EQ(rcp_phi_ws(d.d, n, &phi, nullptr, l), RCP_ENULL);
+    EXPECT_EQ(rcp_phi_ws(d.get(), n, &phi, nullptr, l), RCP_ENULL);
     EXPECT_EQ(rcp_phi_ws(nullptr, n, &phi, work.data(), l), RCP_ENULL);
-    EXPECT_EQ(rcp_phi_ws(d.d, n, nullptr, work.data(), l), RCP_ENULL);
-    EXPECT_EQ(rcp_phi_ws(d.d, 0, &phi, work.data(), l), RCP_EN_RANGE);
-    EXPECT_EQ(rcp_phi_ws(d.d, RCPACK_MAX_RODS + 1, &phi, work.data(), l), RCP_EN_RANGE);
-    EXPECT_EQ(rcp_phi_ws(d.d, n, &phi, work.data(), l - 1), RCP_EWORKSPACE);
-    EXPECT_EQ(rcp_phi_ws(d.d, n, &phi, work.data(), -1), RCP_EWORKSPACE);
+    EXPECT_EQ(rcp_phi_ws(d.get(), n, nullptr, work.data(), l), RCP_ENULL);
+    EXPECT_EQ(rcp_phi_ws(d.get(), 0, &phi, work.data(), l), RCP_EN_RANGE);
+    EXPECT_EQ(rcp_phi_ws(d.get(), RCPACK_MAX_RODS + 1, &phi, work.data(), l), RCP_EN_RANGE);
+    EXPECT_EQ(rcp_phi_ws(d.get(), n, &phi, work.data(), l - 1), RCP_EWORKSPACE);
+    EXPECT_EQ(rcp_phi_ws(d.get(), n, &phi, work.data(), -1), RCP_EWORKSPACE);
     // A workspace big enough for n rods is not big enough for 2n.
-    EXPECT_EQ(rcp_phi_ws(d.d, 2 * n, &phi, work.data(), l), RCP_EWORKSPACE);
+    EXPECT_EQ(rcp_phi_ws(d.get(), 2 * n, &phi, work.data(), l), RCP_EWORKSPACE);
     EXPECT_EQ(rcp_pack_ws(n, rods.data(), RCPACK_GAP_FRACTION, &phi, nullptr, l), RCP_ENULL);
     EXPECT_EQ(rcp_pack_ws(n, nullptr, RCPACK_GAP_FRACTION, &phi, work.data(), l), RCP_ENULL);
     EXPECT_EQ(rcp_pack_ws(n, rods.data(), RCPACK_GAP_FRACTION, nullptr, work.data(), l), RCP_ENULL);
@@ -162,8 +157,8 @@ TEST(Workspace, StatusesAndUntouchedOutputs) {
     EXPECT_EQ(rcp_pack_ws(n, bad.data(), RCPACK_GAP_FRACTION, &phi, work.data(), l), RCP_EBADROD);
     std::vector<double> zeros(n, 0.0);
     EXPECT_EQ(rcp_pack_ws(n, zeros.data(), RCPACK_GAP_FRACTION, &phi, work.data(), l), RCP_EZERORODS);
-    Dist empty;
-    EXPECT_EQ(rcp_phi_ws(empty.d, n, &phi, work.data(), l), RCP_EEMPTY);
+    DistPtr empty = make_dist({});
+    EXPECT_EQ(rcp_phi_ws(empty.get(), n, &phi, work.data(), l), RCP_EEMPTY);
     EXPECT_EQ(phi, -1.0);  // never written by a failed call
     // The same checks as rcp_pack where both apply.
     EXPECT_EQ(rcp_pack(n, bad.data(), RCPACK_GAP_FRACTION, &phi), RCP_EBADROD);
@@ -176,27 +171,28 @@ TEST(Workspace, StatusesAndUntouchedOutputs) {
 // Bit-identical to the allocating calls, with a workspace reused across
 // calls and sizes and filled with garbage (NaN, huge values) beforehand.
 TEST(Workspace, BitIdenticalToAllocatingCalls) {
-    std::vector<Dist> dists(5);
-    ASSERT_EQ(rcp_dist_add_lognormal(dists[0].d, 1.0, 1.0, 1.0), RCP_SUCCESS);
-    ASSERT_EQ(rcp_dist_add_mono(dists[1].d, 1.0, 1.0), RCP_SUCCESS);
-    ASSERT_EQ(rcp_dist_add_mono(dists[1].d, 7.0, 2.0), RCP_SUCCESS);
-    ASSERT_EQ(rcp_dist_add_lognormal(dists[2].d, 3.0, 3.0, 1.0), RCP_SUCCESS);
-    ASSERT_EQ(rcp_dist_add_lognormal(dists[3].d, 1.0, 0.3, 0.5), RCP_SUCCESS);
-    ASSERT_EQ(rcp_dist_add_lognormal(dists[3].d, 1000.0, 0.6, 0.5), RCP_SUCCESS);
+    std::vector<DistPtr> dists;
+    for (int i = 0; i < 5; ++i) dists.push_back(make_dist({}));
+    ASSERT_EQ(rcp_dist_add_lognormal(dists[0].get(), 1.0, 1.0, 1.0), RCP_SUCCESS);
+    ASSERT_EQ(rcp_dist_add_mono(dists[1].get(), 1.0, 1.0), RCP_SUCCESS);
+    ASSERT_EQ(rcp_dist_add_mono(dists[1].get(), 7.0, 2.0), RCP_SUCCESS);
+    ASSERT_EQ(rcp_dist_add_lognormal(dists[2].get(), 3.0, 3.0, 1.0), RCP_SUCCESS);
+    ASSERT_EQ(rcp_dist_add_lognormal(dists[3].get(), 1.0, 0.3, 0.5), RCP_SUCCESS);
+    ASSERT_EQ(rcp_dist_add_lognormal(dists[3].get(), 1000.0, 0.6, 0.5), RCP_SUCCESS);
     const double D[] = {0.5, 1.0, 1.0, 2.5, 3.0};
-    ASSERT_EQ(rcp_dist_add_sample(dists[4].d, 5, D, nullptr, 1.0), RCP_SUCCESS);
+    ASSERT_EQ(rcp_dist_add_sample(dists[4].get(), 5, D, nullptr, 1.0), RCP_SUCCESS);
     std::vector<double> work(lwork_of(3000000));
     int round = 0;
     for (std::int64_t n : {std::int64_t(1), std::int64_t(2), std::int64_t(3), std::int64_t(17),
                            std::int64_t(1023), std::int64_t(1024), std::int64_t(64000), std::int64_t(3000000)}) {
-        for (const Dist& d : dists) {
+        for (const DistPtr& d : dists) {
             for (double& w : work) w = (++round % 2) ? NAN : 1e308;
             double a = -1, b = -2, c = -3, e = -4;
-            ASSERT_EQ(rcp_phi(d.d, n, &a), RCP_SUCCESS);
-            ASSERT_EQ(rcp_phi_ws(d.d, n, &b, work.data(), lwork_of(n)), RCP_SUCCESS);
+            ASSERT_EQ(rcp_phi(d.get(), n, &a), RCP_SUCCESS);
+            ASSERT_EQ(rcp_phi_ws(d.get(), n, &b, work.data(), lwork_of(n)), RCP_SUCCESS);
             EXPECT_EQ(a, b) << "n = " << n;
             std::vector<double> rods(n);
-            ASSERT_EQ(rcp_rods(d.d, n, rods.data()), RCP_SUCCESS);
+            ASSERT_EQ(rcp_rods(d.get(), n, rods.data()), RCP_SUCCESS);
             ASSERT_EQ(rcp_pack(n, rods.data(), 0.3, &c), RCP_SUCCESS);
             ASSERT_EQ(rcp_pack_ws(n, rods.data(), 0.3, &e, work.data(), std::int64_t(work.size())), RCP_SUCCESS);
             EXPECT_EQ(c, e) << "n = " << n;
@@ -209,25 +205,25 @@ TEST(Workspace, BitIdenticalToAllocatingCalls) {
 TEST(Workspace, CounterSeesTheAllocatingCalls) {
     const std::int64_t n = 2000000;  // a 10 MB gap structure: mapped
     std::vector<double> rods(n);
-    Dist d;
-    ASSERT_EQ(rcp_dist_add_lognormal(d.d, 1.0, 1.0, 1.0), RCP_SUCCESS);
-    ASSERT_EQ(rcp_rods(d.d, n, rods.data()), RCP_SUCCESS);
+    DistPtr d = make_dist({});
+    ASSERT_EQ(rcp_dist_add_lognormal(d.get(), 1.0, 1.0, 1.0), RCP_SUCCESS);
+    ASSERT_EQ(rcp_rods(d.get(), n, rods.data()), RCP_SUCCESS);
     double phi = 0;
     const Counts big = count([&] { ASSERT_EQ(rcp_pack(n, rods.data(), RCPACK_GAP_FRACTION, &phi), RCP_SUCCESS); });
     EXPECT_GE(big.largest, std::size_t(lwork_of(n)) * sizeof(double));
     EXPECT_GE(big.maps, 1);
     const Counts small = count([&] { ASSERT_EQ(rcp_pack(1000, rods.data(), RCPACK_GAP_FRACTION, &phi), RCP_SUCCESS); });
     EXPECT_GE(small.calls, 1);  // malloc'd below 2 MiB
-    const Counts full = count([&] { ASSERT_EQ(rcp_phi(d.d, n, &phi), RCP_SUCCESS); });
+    const Counts full = count([&] { ASSERT_EQ(rcp_phi(d.get(), n, &phi), RCP_SUCCESS); });
     EXPECT_GE(full.largest, std::size_t(lwork_of(n)) * sizeof(double));
 }
 
 TEST(Workspace, PackWsAllocatesNothing) {
     for (std::int64_t n : {std::int64_t(1), std::int64_t(1000), std::int64_t(2000000)}) {
-        Dist d;
-        ASSERT_EQ(rcp_dist_add_lognormal(d.d, 1.0, 2.0, 1.0), RCP_SUCCESS);
+        DistPtr d = make_dist({});
+        ASSERT_EQ(rcp_dist_add_lognormal(d.get(), 1.0, 2.0, 1.0), RCP_SUCCESS);
         std::vector<double> rods(n), work(lwork_of(n));
-        ASSERT_EQ(rcp_rods(d.d, n, rods.data()), RCP_SUCCESS);
+        ASSERT_EQ(rcp_rods(d.get(), n, rods.data()), RCP_SUCCESS);
         double phi = 0;
         const Counts c = count([&] {
             ASSERT_EQ(rcp_pack_ws(n, rods.data(), RCPACK_GAP_FRACTION, &phi, work.data(), lwork_of(n)),
@@ -253,15 +249,15 @@ TEST(Workspace, PhiWsAllocatesOnlyPerDistribution) {
         {"two lognormals", [](rcp_dist* d) { rcp_dist_add_lognormal(d, 1.0, 0.5, 1.0), rcp_dist_add_lognormal(d, 8.0, 0.5, 1.0); }},
     };
     for (const Case& k : cases) {
-        Dist d;
-        k.add(d.d);
+        DistPtr d = make_dist({});
+        k.add(d.get());
         Counts at[3];
         const std::int64_t ns[3] = {10000, 1000000, 8000000};
         std::vector<double> work(lwork_of(ns[2]));
         for (int i = 0; i < 3; ++i) {
             double phi = 0;
             at[i] = count([&] {
-                ASSERT_EQ(rcp_phi_ws(d.d, ns[i], &phi, work.data(), lwork_of(ns[i])), RCP_SUCCESS);
+                ASSERT_EQ(rcp_phi_ws(d.get(), ns[i], &phi, work.data(), lwork_of(ns[i])), RCP_SUCCESS);
             });
             EXPECT_EQ(at[i].maps, 0) << k.name << ", n = " << ns[i];
             EXPECT_LT(at[i].largest, std::size_t(64) << 10) << k.name << ", n = " << ns[i];
