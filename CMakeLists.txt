@@ -112,8 +112,8 @@ endif()
 # ---- Issue 8: measured and parametric distributions -------------------------
 # Tables, samples, power law, Rosin-Rammler, truncated Gaussian (libsrc/shape.*,
 # special functions libsrc/special.*) and their extern "C" layer.
-target_sources(rcpack_core PRIVATE libsrc/shape.cpp libsrc/special.cpp)
-target_sources(rcpack PRIVATE capi/rcpack_psd.cpp)
+target_sources(rcpack_core PRIVATE libsrc/shape.cpp libsrc/special.cpp libsrc/psd_text.cpp)
+target_sources(rcpack PRIVATE capi/rcpack_psd.cpp capi/rcpack_psd_file.cpp)
 # ---- end of issue 8 section --------------------------------------------------
 
 # ---- Issue 5: error control (rcp_phi_converged, component rods, Eq. 27) ----

@@ -10,9 +10,7 @@
 #include "rod_packing.hpp"
 #include "status.hpp"
 
-struct rcp_dist {
-    rcpack::Distribution dist;
-};
+#include "dist_handle.hpp"  // struct rcp_dist
 
 namespace {
 
@@ -131,6 +129,9 @@ const char* rcp_strerror(int status) {
         case RCP_ESAMPLE: return "a sample diameter is not finite and positive, or a weight is negative, not finite, or all are 0";
         case RCP_EWORKSPACE: return "workspace too small (lwork < rcp_workspace_size(n))";
         case RCP_ECOUNT: return "number of size classes or sample diameters out of range (1 .. RCPACK_MAX_POINTS)";
+        case RCP_EFORMAT: return "the size-distribution text has a malformed row, column or value";
+        case RCP_EAMBIGUOUS: return "what the size-distribution text holds is not decided by it: give its format or unit";
+        case RCP_EIO: return "the file could not be opened or read";
         default: return "unknown status code";
     }
 }

@@ -8,10 +8,7 @@
 #include "convergence.hpp"
 #include "distribution.hpp"
 
-// The opaque handle is defined in rcpack_capi.cpp; this layout must match.
-struct rcp_dist {
-    rcpack::Distribution dist;
-};
+#include "dist_handle.hpp"  // struct rcp_dist
 
 using rcpack_capi::guarded;
 

@@ -9,10 +9,7 @@
 #include "distribution.hpp"
 #include "shape.hpp"
 
-// The opaque handle is defined in rcpack_capi.cpp; this layout must match.
-struct rcp_dist {
-    rcpack::Distribution dist;
-};
+#include "dist_handle.hpp"  // struct rcp_dist
 
 namespace {
 

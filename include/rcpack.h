@@ -303,6 +303,102 @@ int rcp_dist_add_rosin_rammler(rcp_dist *d, double d63, double uniformity, doubl
  * infinite surface.) */
 int rcp_dist_add_gaussian(rcp_dist *d, double mean, double sd, double volume);
 
+/* ---- Size-distribution files (laser diffraction, sieving, image analysis) */
+/*
+ * One reader for the text exports of particle-sizing software, used by the
+ * command line and every binding. What it reads without being told, and
+ * what it refuses, is tabulated in docs/psd-files.md. In short: per-class
+ * tables (lower, upper, value), one size column with a cumulative undersize
+ * ("passing", "Q3") or oversize ("retained", "R3") column, or with a
+ * per-class value when the header names the edge ("lower", "upper"), and
+ * diameter samples when the header says "diameter" (and "count"); values in
+ * percent or fractions; separators tab, ';', ',' or blanks; decimal commas
+ * where the separator is not a comma; a UTF-8 BOM, CRLF, quoted fields,
+ * metadata lines above the header; rows ascending or descending; sizes in
+ * nm, um or mm when the header says so (converted to micrometres). A text
+ * whose meaning it does not decide is refused with RCP_EAMBIGUOUS and a
+ * message naming what would decide it: never guessed.
+ */
+
+/* Status codes of the size-distribution reader (they continue the enums above). */
+enum {
+    RCP_EFORMAT    = -18, /* a size-distribution text has a malformed row, column
+                             or value: info->message names its line and column */
+    RCP_EAMBIGUOUS = -19, /* what a size-distribution text holds is not decided by
+                             it: give its format (RCP_PSD_*) or unit (RCP_UNIT_*) */
+    RCP_EIO        = -20  /* a file could not be opened or read */
+};
+
+/* Kinds of size-distribution table: the format argument (RCP_PSD_AUTO:
+ * detect it) and rcp_psd_info.kind. */
+enum {
+    RCP_PSD_AUTO        = 0,
+    RCP_PSD_CLASSES     = 1, /* lower edge, upper edge, value of the class */
+    RCP_PSD_LOWER_EDGES = 2, /* size, value of the class from it to the next larger size */
+    RCP_PSD_UPPER_EDGES = 3, /* size, value of the class from the next smaller size to it */
+    RCP_PSD_UNDERSIZE   = 4, /* size, cumulative share below it (passing, Q3) */
+    RCP_PSD_OVERSIZE    = 5, /* size, cumulative share above it (retained, R3) */
+    RCP_PSD_SAMPLE      = 6  /* particle diameters, optionally a number weight each */
+};
+
+/* Units of size: the unit argument (the unit when the header states none;
+ * RCP_UNIT_NONE: take sizes as they are) and rcp_psd_info.unit. Sizes with
+ * a known unit are converted to micrometres, so that files in different
+ * units mix correctly with each other and with components in micrometres. */
+enum { RCP_UNIT_NONE = 0, RCP_UNIT_NM = 1, RCP_UNIT_UM = 2, RCP_UNIT_MM = 3 };
+
+#define RCPACK_PSD_MESSAGE_SIZE 256
+
+/* What the reader found. The caller sets struct_size = sizeof(rcp_psd_info)
+ * (fields may be added at the end in later versions; the library writes
+ * only what struct_size holds). Written on every return once struct_size
+ * is valid, failures included: message is then the reason, one line, with
+ * the 1-based line and column (field) of the text where one applies (0
+ * where none does); on success message is empty. */
+typedef struct rcp_psd_info {
+    int64_t struct_size; /* in: sizeof(rcp_psd_info) */
+    int kind;            /* RCP_PSD_* read */
+    int unit;            /* RCP_UNIT_* of the sizes: stated by the header, else the one given */
+    int64_t rows;        /* data rows read */
+    int64_t line;        /* failure: the line of the text, else 0 */
+    int column;          /* failure: the column (field, 1-based), else 0 */
+    int reserved;        /* 0 */
+    double size_min;     /* smallest and largest size (edge or diameter), in micrometres */
+    double size_max;     /*   when unit is known, else in the text's own numbers */
+    double value_sum;    /* the values' sum before normalisation: the classes' sum, the
+                            cumulative column's span, or the sample's total weight */
+    double full_scale;   /* 100 (percent) or 1 (fractions); 0 for a sample */
+    char message[RCPACK_PSD_MESSAGE_SIZE];
+} rcp_psd_info;
+
+/* Reads the size distribution in text[0..len-1] (bytes; need not be
+ * NUL-terminated) and adds it to d as one component of occluded volume
+ * `volume` (>= 0, finite), as rcp_dist_add_table or rcp_dist_add_sample
+ * would. format: RCP_PSD_AUTO or the kind the caller asserts; unit: as
+ * above. info may be NULL; else info->struct_size must be at least the
+ * size of this version of the struct (RCP_EINVAL otherwise, nothing
+ * written). Statuses: RCP_ENULL (d or text NULL); RCP_EINVAL (len < 0, a
+ * format or unit out of range, volume invalid, struct_size too small);
+ * RCP_EFORMAT; RCP_EAMBIGUOUS; RCP_ESHARES (the values do not sum to 100 or
+ * 1 within 0.5%: the message gives the sum); the statuses of
+ * rcp_dist_add_table and rcp_dist_add_sample (RCP_ERANGE beyond
+ * RCPACK_DIAMETER_RATIO_MAX, ...); RCP_ENOMEM. A refused call leaves d
+ * unchanged. No I/O. Thread-safe for different d. */
+int rcp_dist_add_psd(rcp_dist *d, const char *text, int64_t len, int format, int unit, double volume,
+                     rcp_psd_info *info);
+
+/* rcp_dist_add_psd of the whole file at path (a NUL-terminated name).
+ * Also RCP_EIO when the file cannot be opened or read (the message says
+ * why). */
+int rcp_dist_add_psd_file(rcp_dist *d, const char *path, int format, int unit, double volume,
+                          rcp_psd_info *info);
+
+/* The name of a format ("auto", "classes", "lower-edges", "upper-edges",
+ * "undersize", "oversize", "sample") or unit ("none", "nm", "um", "mm");
+ * NULL for a value out of range. */
+const char *rcp_psd_kind_name(int kind);
+const char *rcp_unit_name(int unit);
+
 /* ---- Error control: phi_RP in the limit N -> infinity (issue 5) ------ */
 
 /* The N -> infinity limit of phi_RP (f = RCPACK_GAP_FRACTION) with an

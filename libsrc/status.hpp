@@ -23,6 +23,10 @@ enum class Status : int {
     bad_shares = -14,  // volume shares not finite and >= 0, or not summing to 1 within 0.5%
     bad_sample = -15,  // a sample diameter not finite and > 0, or a weight not finite and >= 0, or all 0
     bad_count = -16,   // number of classes or of sample diameters < 1 (or > 2^40)
+    bad_workspace = -17,  // caller workspace too small
+    bad_format = -18,  // a size-distribution text: a malformed row, column or value
+    ambiguous = -19,   // a size-distribution text whose meaning the text does not decide
+    io_error = -20,    // a file could not be opened or read
 };
 
 }  // namespace rcpack

@@ -210,10 +210,9 @@ add_test(NAME readme_bad_input_table
 add_executable(rcpack_psd_kernel_tests test_psd_kernels.cpp)
 target_link_libraries(rcpack_psd_kernel_tests PRIVATE rcpack_core GTest::gtest_main)
 gtest_discover_tests(rcpack_psd_kernel_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
-# The public API, and the file parser (cli/psd_file.c, compiled in) on the
-# example files of tests/data.
-add_executable(rcpack_psd_tests test_psd_api.cpp ${PROJECT_SOURCE_DIR}/cli/psd_file.c ${PROJECT_SOURCE_DIR}/cli/cli_text.c)
-target_include_directories(rcpack_psd_tests PRIVATE ${PROJECT_SOURCE_DIR}/cli)
+# The public API; the size-distribution reader on the export corpus of
+# tests/data/psd.
+add_executable(rcpack_psd_tests test_psd_api.cpp test_psd_text.cpp)
 target_compile_definitions(rcpack_psd_tests PRIVATE RCPACK_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_link_libraries(rcpack_psd_tests PRIVATE rcpack GTest::gtest_main)
 gtest_discover_tests(rcpack_psd_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -1,8 +1,8 @@
-// Issue 8 through the public API: statuses of bad tables, samples and
-// parameters (and that a rejected call changes nothing), the tabulated
-// lognormal, a narrow class, a sample of 1e6 diameters, mixtures of every
-// kind, a randomized sweep, and the example files of tests/data read by the
-// file parser of cli/psd_file.c.
+// Measured and parametric components through the public API: statuses of
+// bad tables, samples and parameters (and that a rejected call changes
+// nothing), the tabulated lognormal, a narrow class, a sample of 1e6
+// diameters, mixtures of every kind, a randomized sweep. The file reader is
+// tests/test_psd_text.cpp.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,7 +15,6 @@
 #include <string>
 #include <vector>
 
-#include "psd_file.h"
 #include "rcpack.h"
 
 #ifndef RCPACK_TEST_DATA_DIR
@@ -366,132 +365,6 @@ TEST(PsdApi, RandomizedSweepNeverReturnsGarbage) {
         }
     }
     EXPECT_GT(ok, 750);
-}
-
-// ---- The example files and the parser ----------------------------------------------
-
-std::string data_path(const char* name) { return std::string(RCPACK_TEST_DATA_DIR) + "/" + name; }
-
-TEST(PsdFile, LaserDiffractionExample) {
-    psd_data t;
-    char err[PSD_ERROR_SIZE];
-    ASSERT_EQ(psd_read(data_path("laser_diffraction.csv").c_str(), &t, err), 0) << err;
-    ASSERT_EQ(t.kind, PSD_TABLE);
-    ASSERT_EQ(t.n, 40);
-    EXPECT_DOUBLE_EQ(t.edges[0], 0.5);
-    EXPECT_DOUBLE_EQ(t.edges[40], 500.0);
-    double sum = 0;
-    for (int k = 0; k < 40; ++k) sum += t.shares[k];
-    EXPECT_NEAR(sum, 1.0, 0.005);
-    Dist d;
-    ASSERT_EQ(psd_add(d.d, &t, 1.0), RCP_SUCCESS);
-    // The file is a bimodal powder (30% lognormal about 8 um, sigma 0.45; 70%
-    // about 60 um, sigma 0.55; volume medians): binned into 40 classes and
-    // rounded to 0.01%, its phi stays near that of the two lognormals.
-    Dist ref;
-    ASSERT_EQ(rcp_dist_add_lognormal(ref.d, 8.0 * std::exp(0.5 * 0.45 * 0.45), 0.45, 0.3), RCP_SUCCESS);
-    ASSERT_EQ(rcp_dist_add_lognormal(ref.d, 60.0 * std::exp(0.5 * 0.55 * 0.55), 0.55, 0.7), RCP_SUCCESS);
-    const double a = d.phi(16000), b = ref.phi(16000);
-    std::printf("laser_diffraction.csv: phi %.6f, the two lognormals %.6f, diff %+.2e\n", a, b, a - b);
-    EXPECT_NEAR(a, b, 2e-3);
-    psd_free(&t);
-}
-
-TEST(PsdFile, SampleExample) {
-    psd_data s;
-    char err[PSD_ERROR_SIZE];
-    ASSERT_EQ(psd_read(data_path("sample_diameters.txt").c_str(), &s, err), 0) << err;
-    ASSERT_EQ(s.kind, PSD_SAMPLE);
-    ASSERT_EQ(s.n, 2000);
-    EXPECT_EQ(s.weights, nullptr);
-    Dist d;
-    ASSERT_EQ(psd_add(d.d, &s, 1.0), RCP_SUCCESS);
-    // 2000 diameters drawn from a Gaussian by number (mean 45, sd 8).
-    Dist ref;
-    ASSERT_EQ(rcp_dist_add_gaussian(ref.d, 45.0, 8.0, 1.0), RCP_SUCCESS);
-    const double a = d.phi(16000), b = ref.phi(16000);
-    std::printf("sample_diameters.txt: phi %.6f, Gaussian(45, 8) %.6f, diff %+.2e\n", a, b, a - b);
-    EXPECT_NEAR(a, b, 3e-3);
-    psd_free(&s);
-}
-
-struct Parsed {
-    int status;
-    psd_data data;
-    std::string err;
-};
-Parsed parse(const std::string& text) {
-    Parsed p;
-    char err[PSD_ERROR_SIZE] = "";
-    p.status = psd_parse(text.data(), text.size(), "f.csv", &p.data, err);
-    p.err = err;
-    return p;
-}
-
-TEST(PsdFile, ParsesBothFormats) {
-    Parsed t = parse("# comment\nlower,upper,percent\n\n1, 2, 40\n2;4;60\r\n");
-    ASSERT_EQ(t.status, 0) << t.err;
-    ASSERT_EQ(t.data.kind, PSD_TABLE);
-    ASSERT_EQ(t.data.n, 2);
-    EXPECT_EQ(t.data.edges[2], 4.0);
-    EXPECT_EQ(t.data.shares[0], 0.4);
-    psd_free(&t.data);
-    Parsed s = parse("diameter\n3\n1.5e0\n\t2\n");
-    ASSERT_EQ(s.status, 0) << s.err;
-    ASSERT_EQ(s.data.kind, PSD_SAMPLE);
-    ASSERT_EQ(s.data.n, 3);
-    EXPECT_EQ(s.data.weights, nullptr);
-    EXPECT_EQ(s.data.diameters[1], 1.5);
-    psd_free(&s.data);
-    Parsed w = parse("3 10\n1 20\n");
-    ASSERT_EQ(w.status, 0) << w.err;
-    ASSERT_NE(w.data.weights, nullptr);
-    EXPECT_EQ(w.data.weights[1], 20.0);
-    psd_free(&w.data);
-}
-
-TEST(PsdFile, MalformedRowsNameTheirLine) {
-    const struct {
-        const char* text;
-        const char* expect;  // substring of the message
-    } cases[] = {
-        {"1,2,50\n2,3\n", "f.csv:2: expected 3 fields"},
-        {"1,2,50\n2,x,50\n", "f.csv:2: field 2 'x' is not a finite number"},
-        {"# c\n1,2,50\n3,4,50\n", "f.csv:3: class starts at 3 but the previous one ended at 2"},
-        {"1,2,50\n2,1.5,50\n", "f.csv:2: class edges must satisfy 0 < lower < upper"},
-        {"0,2,50\n2,3,50\n", "f.csv:1: class edges"},
-        {"1,2,-5\n", "f.csv:1: volume percent must be >= 0"},
-        {"1\n2\n-3\n", "f.csv:3: a diameter must be > 0"},
-        {"1\n2\n3 4\n", "f.csv:3: expected 1 field (a diameter), got 2"},
-        {"1 2\n2 -1\n", "f.csv:2: a number weight must be >= 0"},
-        {"1\n2\nnan\n", "f.csv:3: field 1 'nan' is not a finite number"},
-        {"1\n1e999\n", "f.csv:2: field 1 '1e999' is not a finite number"},
-        {"1,2,3,4,5\n", "f.csv:1: expected 3 fields"},
-        {"1,,2\n", "f.csv:1: field 2 '' is not a finite number"},
-        {"# only comments\n\n", "f.csv: no data rows"},
-        {"header\n", "f.csv: no data rows"},
-        {"a,b\nc,d\n", "f.csv:2: field 1 'c' is not a finite number"},
-    };
-    for (const auto& c : cases) {
-        Parsed p = parse(c.text);
-        EXPECT_EQ(p.status, -1) << c.text;
-        EXPECT_NE(p.err.find(c.expect), std::string::npos) << "'" << p.err << "' lacks '" << c.expect << "'";
-        EXPECT_EQ(p.data.n, 0);
-        EXPECT_EQ(p.data.edges, nullptr);
-    }
-    char err[PSD_ERROR_SIZE];
-    psd_data d;
-    EXPECT_EQ(psd_read("/nonexistent/psd.csv", &d, err), -1);
-    EXPECT_NE(std::string(err).find("cannot open"), std::string::npos) << err;
-}
-
-// The parser leaves the sum of percents to the library, which names it.
-TEST(PsdFile, BadShareSumIsTheLibrarysStatus) {
-    Parsed t = parse("1,2,40\n2,4,50\n");
-    ASSERT_EQ(t.status, 0);
-    Dist d;
-    EXPECT_EQ(psd_add(d.d, &t.data, 1.0), RCP_ESHARES);
-    psd_free(&t.data);
 }
 
 }  // namespace
