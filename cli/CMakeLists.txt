@@ -5,7 +5,7 @@
 find_package(Threads REQUIRED)
 include(GNUInstallDirs)
 
-add_library(rcpack_cli_args STATIC cli_args.c psd_file.c cli_text.c)  # psd_file.c: --psd FILE (issue 8)
+add_library(rcpack_cli_args STATIC cli_args.c cli_text.c)
 target_include_directories(rcpack_cli_args PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rcpack_cli_args PUBLIC rcpack m)
 target_compile_options(rcpack_cli_args PRIVATE -Wall -Wextra -pedantic)

@@ -14,8 +14,9 @@
 #include "rcpack.h"
 
 const char cli_usage[] =
-    "usage: rcpack phi [--lognormal D43,SIGMA,VOLUME]... [--mono D,VOLUME]... [--psd FILE]...\n"
-    "                  [-n N] [--tol TOL] [--json] [--rods FILE] [--positions FILE]\n"
+    "usage: rcpack phi [--lognormal D43,SIGMA,VOLUME]... [--mono D,VOLUME]... [--psd FILE[,VOLUME]]...\n"
+    "                  [--psd-format KIND] [--psd-unit UNIT] [-n N] [--tol TOL] [--json]\n"
+    "                  [--rods FILE] [--positions FILE]\n"
     "       rcpack optimize [--lognormal D43,SIGMA]... [--mono D]... [--range DMIN,DMAX,K]\n"
     "                  [--lower X1,X2,...] [--upper X1,X2,...] [-n N] [--json]\n"
     "       rcpack viscosity --phi PHI[,PHI...] (--phi-max PHI_MAX | COMPONENTS [-n N] [--tol TOL])\n"
@@ -25,23 +26,34 @@ const char cli_usage[] =
     "Random close packing fraction phi_RP of a mixture of spheres by 1D rod\n"
     "packing (Farr & Groot 2009; Farr 2013), with f = RCPACK_GAP_FRACTION.\n"
     "\n"
-    "phi: phi_RP of a mixture.\n"
+    "phi: phi_RP of a mixture, by default its N -> infinity limit with an error\n"
+    "bar (to 1e-4; only the digits the error bar supports are printed).\n"
     "  --lognormal D43,SIGMA,VOLUME  a lognormal component: volume-weighted mean\n"
     "                     diameter D43 > 0, log-width SIGMA >= 0, volume >= 0\n"
     "  --mono D,VOLUME    a monodisperse component of diameter D > 0\n"
-    "  --psd FILE         a measured component of VOLUME 1: size classes (rows\n"
-    "                     'lower,upper,volume %') or a sample (one diameter per\n"
-    "                     row, optionally a number weight); see cli/psd_file.h\n"
+    "  --psd FILE[,VOLUME]  a measured size distribution (volume 1 if not given):\n"
+    "                     the export of a laser-diffraction, sieve or image-\n"
+    "                     analysis program; its format, separator, decimal mark,\n"
+    "                     unit and order of rows are read from the file, and a\n"
+    "                     file whose meaning is not decided by it is refused\n"
+    "  --psd-format KIND  for the --psd files after it: classes, lower-edges,\n"
+    "                     upper-edges, undersize, oversize, sample, or auto\n"
+    "  --psd-unit UNIT    for the --psd files after it whose header names no\n"
+    "                     unit: nm, um or mm. Sizes with a unit are converted to\n"
+    "                     um, so --lognormal and --mono sizes mixed with them are\n"
+    "                     in um\n"
     "                     (components repeat; only volume ratios matter)\n"
-    "  -n N               number of rods (default 16000; 1e6 is accepted)\n"
+    "  -n N               phi at a fixed number of rods N, as the paper reports\n"
+    "                     it (a warning names any component with too few rods)\n"
     "  --tol TOL          the N -> infinity limit to an absolute error TOL\n"
-    "                     (rcp_phi_converged): prints phi, its error and the\n"
-    "                     largest N used; -n is then the largest N allowed\n"
-    "                     (default 2^26); exit status 1 if TOL is not reached\n"
+    "                     (rcp_phi_converged; default 1e-4); with -n, N is the\n"
+    "                     largest N allowed, else the library chooses it from\n"
+    "                     the components and the memory; exit status 1 if TOL\n"
+    "                     is not reached (the message says what it would take)\n"
     "  --json             print a JSON object instead of text\n"
-    "  --rods FILE        write the N rods, one per line, longest first\n"
-    "  --positions FILE   write the packed periodic line: per rod its left end\n"
-    "                     and length (in --rods order), and the line length\n"
+    "  --rods FILE        write the N rods (needs -n), one per line, longest first\n"
+    "  --positions FILE   write the packed periodic line (needs -n): per rod its\n"
+    "                     left end and length (in --rods order), and the length\n"
     "\n"
     "optimize: the volume shares of components of fixed size that maximise\n"
     "phi_RP (rcp_optimize_shares: GSL Nelder-Mead with restarts).\n"
@@ -56,14 +68,16 @@ const char cli_usage[] =
     "eta_r = (1 - phi/phi_max)^(-ETA phi_max) at each volume fraction PHI.\n"
     "  --phi PHI[,PHI...] volume fractions, 0 <= PHI < phi_max\n"
     "  --phi-max PHI_MAX  the maximum packing fraction, or else phi_RP of the\n"
-    "                     components given as for phi (with -n, --tol)\n"
+    "                     components given as for phi (the limit by default,\n"
+    "                     or -n, --tol as for phi)\n"
     "  --intrinsic ETA    intrinsic viscosity (default 2.5, hard spheres)\n"
     "\n"
     "  -h, --help         this text;  --version  the library's version\n"
     "\n"
     "Options also take --opt=VALUE. Exit status: 0 success, 1 the computation\n"
-    "or writing failed (or --tol was not reached), 2 bad arguments. A progress\n"
-    "line is shown on stderr for runs over a second when stderr is a terminal.\n";
+    "or writing failed (or --tol was not reached), 2 bad arguments or a file\n"
+    "that cannot be read as a size distribution. A progress line is shown on\n"
+    "stderr for runs over a second when stderr is a terminal.\n";
 
 /* Writes "fmt..." to err, one line: control characters become '?'. */
 static void fail(char err[CLI_ERROR_SIZE], const char *fmt, ...) {
@@ -188,6 +202,7 @@ static int parse_n(const char *opt, const char *value, int64_t *out, char err[CL
 }
 
 void cli_free(struct cli_options *opt) {
+    for (size_t i = 0; i < opt->n_components; ++i) free((char *)opt->components[i].psd_path);
     free(opt->components);
     free(opt->lower);
     free(opt->upper);
@@ -293,6 +308,47 @@ static int parse_range(const char *value, struct cli_options *opt, size_t *cap, 
     return 1;
 }
 
+/* --psd FILE[,VOLUME]: a trailing ",NUMBER" is the volume (a file whose
+ * name ends so is written FILE,1). The file name is copied. */
+static int parse_psd(const char *value, struct cli_component *c, char err[CLI_ERROR_SIZE]) {
+    const char *comma = strrchr(value, ',');
+    double v = 1.0;
+    size_t len = strlen(value);
+    if (comma && parse_double(comma + 1, strlen(comma + 1), &v)) {
+        len = (size_t)(comma - value);
+        c->psd_split = 1;
+        if (!(v >= 0.0)) {
+            fail(err, "--psd '%s': VOLUME must be >= 0", quote(value).s);
+            return 0;
+        }
+    }
+    if (len == 0) {
+        fail(err, "--psd '%s': empty file name", quote(value).s);
+        return 0;
+    }
+    char *path = malloc(len + 1);
+    if (!path) {
+        fail(err, "--psd: out of memory");
+        return 0;
+    }
+    memcpy(path, value, len);
+    path[len] = '\0';
+    c->psd_path = path;
+    c->text = value;
+    c->volume = v;
+    return 1;
+}
+
+/* A --psd-format or --psd-unit name: its RCP_PSD_* or RCP_UNIT_* value, or -1. */
+static int parse_name(const char *value, int is_format) {
+    for (int k = 0; k < 16; ++k) {
+        const char *n = is_format ? rcp_psd_kind_name(k) : rcp_unit_name(k);
+        if (!n) break;
+        if (!strcmp(n, value)) return k;
+    }
+    return -1;
+}
+
 /* Which command takes which option. */
 enum { FOR_PHI = 1, FOR_OPTIMIZE = 2, FOR_VISCOSITY = 4, FOR_ALL = 7 };
 struct option_spec {
@@ -301,6 +357,7 @@ struct option_spec {
 };
 static const struct option_spec options[] = {
     {"--lognormal", 1, FOR_ALL},       {"--mono", 1, FOR_ALL},          {"--psd", 1, FOR_PHI | FOR_VISCOSITY},
+    {"--psd-format", 1, FOR_PHI | FOR_VISCOSITY},                       {"--psd-unit", 1, FOR_PHI | FOR_VISCOSITY},
     {"-n", 1, FOR_ALL},                {"--tol", 1, FOR_PHI | FOR_VISCOSITY},
     {"--rods", 1, FOR_PHI},            {"--positions", 1, FOR_PHI},     {"--range", 1, FOR_OPTIMIZE},
     {"--lower", 1, FOR_OPTIMIZE},      {"--upper", 1, FOR_OPTIMIZE},    {"--phi", 1, FOR_VISCOSITY},
@@ -351,6 +408,8 @@ int cli_parse(int argc, char *const argv[], struct cli_options *opt, char err[CL
     }
     size_t cap = 0, n_lower = 0, n_upper = 0;
     int have_tol = 0, have_phi_max = 0, have_intrinsic = 0;
+    int psd_format = RCP_PSD_AUTO, psd_unit = RCP_UNIT_NONE;
+    const char *pending_psd_option = NULL; /* a --psd-format/--psd-unit no --psd has followed yet */
     for (int i = 2; i < argc; ++i) {
         const char *arg = argv[i];
         if (!arg) break;
@@ -413,20 +472,29 @@ int cli_parse(int argc, char *const argv[], struct cli_options *opt, char err[CL
         }
         if (!strcmp(name, "--lognormal") || !strcmp(name, "--mono") || !strcmp(name, "--psd")) {
             if (!reserve(opt, &cap, 1, name, err)) goto bad;
-            if (!strcmp(name, "--psd")) { /* the file is read by main (psd_file.c) */
-                if (value[0] == '\0') {
-                    fail(err, "--psd: empty file name");
-                    goto bad;
-                }
+            if (!strcmp(name, "--psd")) { /* the file is read by build_distribution */
                 struct cli_component *c = &opt->components[opt->n_components];
                 memset(c, 0, sizeof *c);
-                c->volume = 1.0;
-                c->text = c->psd_path = value;
+                if (!parse_psd(value, c, err)) goto bad;
+                c->psd_format = psd_format;
+                c->psd_unit = psd_unit;
+                pending_psd_option = NULL;
             } else if (!parse_component(name, value, name[2] == 'm', command != FOR_OPTIMIZE,
                                         &opt->components[opt->n_components], err)) {
                 goto bad;
             }
             ++opt->n_components;
+        } else if (!strcmp(name, "--psd-format") || !strcmp(name, "--psd-unit")) {
+            const int is_format = name[6] == 'f';
+            const int k = parse_name(value, is_format);
+            if (k < 0) {
+                fail(err, "%s '%s': expected %s", name, quote(value).s,
+                     is_format ? "auto, classes, lower-edges, upper-edges, undersize, oversize or sample"
+                               : "nm, um, mm or none");
+                goto bad;
+            }
+            *(is_format ? &psd_format : &psd_unit) = k;
+            pending_psd_option = is_format ? "--psd-format" : "--psd-unit";
         } else if (!strcmp(name, "--range")) {
             if (!parse_range(value, opt, &cap, err)) goto bad;
         } else if (!strcmp(name, "-n")) {
@@ -506,14 +574,18 @@ int cli_parse(int argc, char *const argv[], struct cli_options *opt, char err[CL
             *path = value;
         }
     }
+    if (pending_psd_option) {
+        fail(err, "%s applies to the --psd files after it, and none follows", pending_psd_option);
+        goto bad;
+    }
     if (opt->action == CLI_PHI) {
         if (opt->n_components == 0) {
             fail(err, "phi: no component given (use --lognormal D43,SIGMA,VOLUME, --mono D,VOLUME or --psd FILE)");
             goto bad;
         }
-        if (have_tol && (opt->rods_path || opt->positions_path)) {
-            fail(err, "--tol cannot be combined with %s (the rods need one fixed -n)",
-                 opt->rods_path ? "--rods" : "--positions");
+        if ((have_tol || !opt->have_n) && (opt->rods_path || opt->positions_path)) {
+            fail(err, "%s needs one fixed -n N%s", opt->rods_path ? "--rods" : "--positions",
+                 have_tol ? " (not --tol)" : "");
             goto bad;
         }
     } else if (opt->action == CLI_OPTIMIZE) {
@@ -571,7 +643,12 @@ int cli_parse(int argc, char *const argv[], struct cli_options *opt, char err[CL
         fail(err, "--rods and --positions name the same file '%s'", quote(opt->rods_path).s);
         goto bad;
     }
-    if (have_tol && !opt->have_n) opt->n = CLI_DEFAULT_N_MAX;
+    /* phi and viscosity of components: the limit unless -n alone asks for a
+     * fixed N; without -n, the library chooses the largest N. */
+    if (opt->action != CLI_OPTIMIZE && opt->n_components > 0) {
+        if (!have_tol && !opt->have_n) opt->tol = CLI_DEFAULT_TOL;
+        if (!opt->have_n) opt->n = RCPACK_N_AUTO;
+    }
     return 0;
 bad:
     cli_free(opt);

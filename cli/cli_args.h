@@ -14,7 +14,9 @@ struct cli_component {
     int mono;                  /* given as --mono (or made by --range) */
     int from_range;            /* made by optimize --range (text: its value) */
     const char *text;          /* the option's value, for messages (points into argv) */
-    const char *psd_path;      /* --psd FILE (issue 8): a measured table or sample, volume 1; else NULL */
+    const char *psd_path;      /* --psd FILE[,VOLUME]: the file (malloc'd copy; volume 1 if not given); else NULL */
+    int psd_format, psd_unit;  /* --psd: RCP_PSD_* and RCP_UNIT_* from the --psd-format/--psd-unit before it */
+    int psd_split;             /* --psd: a ",VOLUME" was split off the value */
 };
 
 struct cli_options {
@@ -26,7 +28,8 @@ struct cli_options {
     const char *rods_path;      /* NULL if not given (points into argv) */
     const char *positions_path; /* NULL if not given (points into argv) */
     int have_n;                 /* -n was given */
-    double tol;                 /* --tol (phi, viscosity): > 0, finite; 0 if not given */
+    double tol;                 /* phi, viscosity: the tolerance of the N -> infinity limit (--tol, else
+                                   CLI_DEFAULT_TOL unless -n is given alone); 0: phi at fixed N = n */
     double *lower, *upper;      /* optimize --lower/--upper: n_components values each, or NULL (malloc'd) */
     double *phis;               /* viscosity --phi LIST (malloc'd) */
     size_t n_phis;
@@ -34,9 +37,11 @@ struct cli_options {
     double intrinsic;           /* viscosity --intrinsic, >= 0; default 2.5 (spheres) */
 };
 
+/* optimize: rods per phi_RP evaluation without -n. */
 #define CLI_DEFAULT_N 16000
-/* --tol without -n: the largest N the converged estimate may use (2^26). */
-#define CLI_DEFAULT_N_MAX ((int64_t)1 << 26)
+/* phi and viscosity without -n: the N -> infinity limit to this tolerance,
+ * with the library's automatic cap on N (n = RCPACK_N_AUTO). */
+#define CLI_DEFAULT_TOL 1e-4
 /* Most values a --phi list takes. */
 #define CLI_MAX_PHIS 1000
 

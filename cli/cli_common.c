@@ -8,7 +8,8 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "psd_file.h"
+#include <math.h>
+#include <stdarg.h>
 
 /* ---- Progress line: a thread that, once a run has taken a second, shows
  * the current stage and the elapsed time on stderr (a terminal only). ---- */
@@ -102,14 +103,23 @@ void json_string(FILE *out, const char *s) {
     fputc('"', out);
 }
 
-void json_components(FILE *out, const struct cli_options *opt) {
+void json_components(FILE *out, const struct cli_options *opt, const rcp_psd_info *infos) {
     fputc('[', out);
     for (size_t i = 0; i < opt->n_components; ++i) {
         const struct cli_component *c = &opt->components[i];
         if (c->psd_path) {
             fprintf(out, "%s{\"kind\": \"psd\", \"file\": ", i ? ", " : "");
             json_string(out, c->psd_path);
-            fprintf(out, ", \"volume\": %s}", num(c->volume).s);
+            fprintf(out, ", \"volume\": %s", num(c->volume).s);
+            if (infos) {
+                const rcp_psd_info *r = &infos[i];
+                fprintf(out,
+                        ", \"read\": {\"format\": \"%s\", \"rows\": %lld, \"unit\": \"%s\", \"size_min\": %s, "
+                        "\"size_max\": %s, \"value_sum\": %s, \"full_scale\": %s}",
+                        rcp_psd_kind_name(r->kind), (long long)r->rows, rcp_unit_name(r->unit), num(r->size_min).s,
+                        num(r->size_max).s, num(r->value_sum).s, num(r->full_scale).s);
+            }
+            fputc('}', out);
             continue;
         }
         fprintf(out, "%s{\"kind\": \"%s\", \"d43\": %s, \"sigma\": %s, \"volume\": %s}", i ? ", " : "",
@@ -141,11 +151,6 @@ int phi_failed(int s, const char *what, int64_t n, int otherwise) {
     return otherwise;
 }
 
-void tol_not_reached(double tol, int64_t n, double err, const char *printed) {
-    fprintf(stderr, "rcpack: --tol %g: not reached with N up to -n %lld (error estimate %.2g); %s\n", tol,
-            (long long)n, err, printed);
-}
-
 int exit_status_of(int s) {
     return s == RCP_ERANGE || s == RCP_EINVAL || s == RCP_EEMPTY || s == RCP_EN_RANGE ? EXIT_USAGE : EXIT_FAILED;
 }
@@ -154,37 +159,48 @@ const char *component_option(const struct cli_component *c) {
     return c->psd_path ? "--psd" : c->from_range ? "--range" : c->mono ? "--mono" : "--lognormal";
 }
 
-/* --psd FILE: read and add (issue 8). 0 on success, else the exit status. */
-static int add_psd(rcp_dist *d, const struct cli_component *c) {
-    struct psd_data data;
-    char err[PSD_ERROR_SIZE];
-    if (psd_read(c->psd_path, &data, err) != 0) {
-        fprintf(stderr, "rcpack: --psd: %s\n", err);
+/* --psd FILE[,VOLUME]: read and add through the library's reader. 0 on
+ * success, else the exit status after a one-line message. */
+static int add_psd(rcp_dist *d, const struct cli_component *c, rcp_psd_info *info) {
+    char shown[CLI_SHOWN_SIZE];
+    cli_printable(c->psd_path, shown, sizeof shown);
+    if (c->psd_split && access(c->text, F_OK) == 0) {
+        char whole[CLI_SHOWN_SIZE];
+        fprintf(stderr, "rcpack: --psd '%s': is the file '%s' (write '%s,1'), or '%s' with VOLUME %s?\n",
+                cli_printable(c->text, whole, sizeof whole), whole, whole, shown, strrchr(c->text, ',') + 1);
         return EXIT_USAGE;
     }
-    const int s = psd_add(d, &data, c->volume);
-    psd_free(&data);
+    info->struct_size = sizeof *info;
+    const int s = rcp_dist_add_psd_file(d, c->psd_path, c->psd_format, c->psd_unit, c->volume, info);
     if (s == RCP_SUCCESS) return 0;
-    char shown[CLI_SHOWN_SIZE];
-    fprintf(stderr, "rcpack: --psd '%s': %s\n", cli_printable(c->psd_path, shown, sizeof shown), rcp_strerror(s));
+    char msg[RCPACK_PSD_MESSAGE_SIZE + 8];
+    fprintf(stderr, "rcpack: --psd '%s': %s\n", shown, cli_printable(info->message, msg, sizeof msg));
     return s == RCP_ENOMEM ? EXIT_FAILED : EXIT_USAGE;
 }
 
-int build_distribution(const struct cli_options *opt, rcp_dist **out) {
+int build_distribution(const struct cli_options *opt, rcp_dist **out, rcp_psd_info *infos) {
     rcp_dist *d = NULL;
     int s = rcp_dist_create(&d);
     if (s != RCP_SUCCESS) {
         fprintf(stderr, "rcpack: %s\n", rcp_strerror(s));
         return EXIT_FAILED;
     }
+    /* A --psd in stated units mixed with one whose unit is unknown: the
+     * numbers of the second could be in any unit. Known only after reading,
+     * so checked after all are read. */
+    int unit_known = -1, unit_unknown = -1;
     for (size_t i = 0; i < opt->n_components; ++i) {
         const struct cli_component *c = &opt->components[i];
         if (c->psd_path) {
-            const int status = add_psd(d, c);
+            rcp_psd_info scratch;
+            rcp_psd_info *info = infos ? &infos[i] : &scratch;
+            const int status = add_psd(d, c, info);
             if (status != 0) {
                 rcp_dist_destroy(d);
                 return status;
             }
+            if (info->unit == RCP_UNIT_NONE) unit_unknown = (int)i;
+            else unit_known = (int)i;
             continue;
         }
         s = rcp_dist_add_lognormal(d, c->d43, c->sigma, c->volume);
@@ -195,6 +211,134 @@ int build_distribution(const struct cli_options *opt, rcp_dist **out) {
             return exit_status_of(s);
         }
     }
+    if (unit_known >= 0 && unit_unknown >= 0) {
+        char a[CLI_SHOWN_SIZE], b[CLI_SHOWN_SIZE];
+        fprintf(stderr,
+                "rcpack: --psd '%s' names no unit, but --psd '%s' does: give the unit of the first with "
+                "--psd-unit UNIT before it\n",
+                cli_printable(opt->components[unit_unknown].psd_path, a, sizeof a),
+                cli_printable(opt->components[unit_known].psd_path, b, sizeof b));
+        rcp_dist_destroy(d);
+        return EXIT_USAGE;
+    }
     *out = d;
     return 0;
+}
+
+/* ---- phi: fixed N or the limit ---- */
+
+static double now_seconds(void) {
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static void add_warning(struct phi_result *r, const char *fmt, ...) {
+    if (r->n_warnings == CLI_MAX_WARNINGS) return;
+    va_list ap;
+    va_start(ap, fmt);
+    cli_vformat(r->warnings[r->n_warnings], CLI_WARNING_SIZE, fmt, ap);
+    va_end(ap);
+    fprintf(stderr, "rcpack: warning: %s\n", r->warnings[r->n_warnings]);
+    ++r->n_warnings;
+}
+
+/* At fixed N: each component with at least 1e-3 of the volume and fewer
+ * than 100 rods, named with the N that would give it 100. */
+static void warn_under_resolved(const rcp_dist *d, const struct cli_options *opt, struct phi_result *r) {
+    const size_t k = opt->n_components;
+    int64_t *counts = malloc(2 * k * sizeof *counts);
+    if (!counts) return;
+    int64_t *fine = counts + k;
+    double vsum = 0.0;
+    for (size_t i = 0; i < k; ++i) vsum += opt->components[i].volume;
+    if (rcp_component_rods(d, opt->n, counts) == RCP_SUCCESS &&
+        rcp_component_rods(d, RCPACK_MAX_RODS, fine) == RCP_SUCCESS) {
+        for (size_t i = 0; i < k; ++i) {
+            const struct cli_component *c = &opt->components[i];
+            if (!(c->volume >= CLI_RESOLVED_VOLUME * vsum) || counts[i] >= CLI_RESOLVED_RODS) continue;
+            char need[64];
+            if (fine[i] > 0)
+                snprintf(need, sizeof need, "N >= %.2g", ceil(CLI_RESOLVED_RODS * (double)RCPACK_MAX_RODS / (double)fine[i]));
+            else
+                snprintf(need, sizeof need, "N > %.2g", (double)RCPACK_MAX_RODS * CLI_RESOLVED_RODS);
+            add_warning(r,
+                        "component %zu (%s '%s', %.3g of the volume) gets %lld of the %lld rods, fewer than %d: phi is "
+                        "under-resolved; %s would resolve it, or leave out -n for the N -> infinity limit",
+                        i + 1, component_option(c), c->psd_path ? c->psd_path : c->text, c->volume / vsum,
+                        (long long)counts[i], (long long)opt->n, CLI_RESOLVED_RODS, need);
+        }
+    }
+    free(counts);
+}
+
+int compute_phi(const rcp_dist *d, const struct cli_options *opt, struct progress *progress, double *rods,
+                struct phi_result *r) {
+    memset(r, 0, sizeof *r);
+    const double t0 = now_seconds();
+    int s;
+    if (opt->tol > 0.0) {
+        r->limit = 1;
+        progress_stage(progress, "extrapolating phi to N -> infinity");
+        if ((s = rcp_phi_converged_plan(d, opt->n, &r->n_start, &r->n_first_error, &r->n_cap)) == RCP_SUCCESS)
+            s = rcp_phi_converged(d, opt->tol, opt->n, &r->phi, &r->err, &r->n);
+        r->converged = s == RCP_SUCCESS;
+        if (s == RCP_ENOTCONV) s = RCP_SUCCESS;
+    } else if (rods) {
+        progress_stage(progress, "computing the rods");
+        s = rcp_rods(d, opt->n, rods);
+        if (s == RCP_SUCCESS) {
+            progress_stage(progress, "packing");
+            s = rcp_pack(opt->n, rods, RCPACK_GAP_FRACTION, &r->phi);
+        }
+        r->n = opt->n;
+        r->converged = 1;
+        if (s == RCP_SUCCESS) warn_under_resolved(d, opt, r);
+    } else {
+        progress_stage(progress, "computing phi");
+        s = rcp_phi(d, opt->n, &r->phi);
+        r->n = opt->n;
+        r->converged = 1;
+        if (s == RCP_SUCCESS) warn_under_resolved(d, opt, r);
+    }
+    r->seconds = now_seconds() - t0;
+    return s;
+}
+
+void print_estimate(FILE *out, double phi, double err) {
+    if (!(err > 0.0) || isinf(err)) {
+        fprintf(out, "%.6f (no error bar)", phi);
+        return;
+    }
+    int decimals = 1 - (int)floor(log10(err));
+    decimals = decimals < 1 ? 1 : decimals > 15 ? 15 : decimals;
+    fprintf(out, "%.*f +- %.*f", decimals, phi, decimals, err);
+}
+
+void tol_not_reached(const struct cli_options *opt, const struct phi_result *r, const char *printed) {
+    /* The N that would reach tol: with an error bar, as if the error fell like
+     * N^-0.5 (the slowest convergence seen, sigma = 3), so at most about
+     * this; without one, the first rung that has an error bar. */
+    double need = isinf(r->err) ? (double)r->n_first_error : (double)r->n * (r->err / opt->tol) * (r->err / opt->tol);
+    if (need < (double)r->n_first_error) need = (double)r->n_first_error;
+    int64_t lwork = 0;
+    const double bytes = need <= (double)RCPACK_MAX_RODS && rcp_workspace_size((int64_t)need, &lwork) == RCP_SUCCESS
+                             ? 8.0 * (double)lwork
+                             : 5.0 * need;
+    const double seconds = r->n > 0 ? r->seconds * need / (double)r->n : 0.0;
+    fprintf(stderr,
+            "rcpack: --tol %g: not reached with N up to %lld (%s; error estimate %.2g); reaching it would take %sN = "
+            "%.2g rods (%.2g GB of memory, about %.0f s at this run's speed)%s; %s\n",
+            opt->tol, (long long)r->n_cap, opt->have_n ? "the -n given" : "the automatic cap", r->err,
+            isinf(r->err) ? "" : "at most about ", need, bytes / 1e9, seconds,
+            need > (double)RCPACK_MAX_RODS ? ", beyond RCPACK_MAX_RODS" : ": raise the cap with -n", printed);
+}
+
+void json_warnings(FILE *out, const struct phi_result *r) {
+    fputs("\"warnings\": [", out);
+    for (int i = 0; i < r->n_warnings; ++i) {
+        if (i) fputs(", ", out);
+        json_string(out, r->warnings[i]);
+    }
+    fputc(']', out);
 }

@@ -38,8 +38,9 @@ struct num num(double v);
 
 /* A JSON string, or null for NULL. */
 void json_string(FILE *out, const char *s);
-/* "[{...}, ...]": the components as parsed (kind, sizes, volume). */
-void json_components(FILE *out, const struct cli_options *opt);
+/* "[{...}, ...]": the components as parsed (kind, sizes, volume), and for
+ * each --psd what was read (infos: one per component, or NULL). */
+void json_components(FILE *out, const struct cli_options *opt, const rcp_psd_info *infos);
 /* "\"library_version\": \"a.b.c\"" */
 void json_version(FILE *out);
 
@@ -49,10 +50,42 @@ void json_version(FILE *out);
 /* The option a component came from: "--lognormal", "--mono" or "--psd". */
 const char *component_option(const struct cli_component *c);
 
-/* A distribution of the parsed components (--psd files read here). Returns
- * 0 with *out set (destroy with rcp_dist_destroy), or an exit status after
- * a message on stderr naming the component. */
-int build_distribution(const struct cli_options *opt, rcp_dist **out);
+/* A distribution of the parsed components (--psd files read here, by
+ * rcp_dist_add_psd_file; infos, if not NULL, has one entry per component
+ * and receives what each --psd read). Returns 0 with *out set (destroy with
+ * rcp_dist_destroy), or an exit status after a message on stderr naming
+ * the component. */
+int build_distribution(const struct cli_options *opt, rcp_dist **out, rcp_psd_info *infos);
+
+/* phi of a distribution as the options ask: the N -> infinity limit
+ * (opt->tol > 0, opt->n the cap or RCPACK_N_AUTO) or phi at fixed N =
+ * opt->n, with a warning on stderr (and in warnings[]) for each component
+ * of at least CLI_RESOLVED_VOLUME of the volume that gets fewer than
+ * CLI_RESOLVED_RODS rods. */
+#define CLI_RESOLVED_VOLUME 1e-3
+#define CLI_RESOLVED_RODS 100
+#define CLI_MAX_WARNINGS 64
+#define CLI_WARNING_SIZE 320
+struct phi_result {
+    double phi, err;   /* err: the limit's error bar (+inf: none); 0 at fixed N */
+    int64_t n;         /* fixed N, or the largest N the ladder used */
+    int64_t n_start, n_first_error, n_cap; /* the limit's ladder (rcp_phi_converged_plan) */
+    int limit, converged;
+    double seconds;    /* wall time of the computation */
+    int n_warnings;
+    char warnings[CLI_MAX_WARNINGS][CLI_WARNING_SIZE];
+};
+/* rods: NULL, or at fixed N room for opt->n rods, which are then computed
+ * and packed (rcp_rods, rcp_pack) and kept. Returns the library status
+ * (RCP_ENOTCONV is success with converged = 0). */
+int compute_phi(const rcp_dist *d, const struct cli_options *opt, struct progress *progress, double *rods,
+                struct phi_result *r);
+
+/* "0.80138 +- 0.000031": phi to the digits its error bar supports. */
+void print_estimate(FILE *out, double phi, double err);
+
+/* "\"warnings\": [...]" */
+void json_warnings(FILE *out, const struct phi_result *r);
 
 /* The exit status for a library status: 2 for what the arguments caused. */
 int exit_status_of(int rcp_status);
@@ -65,8 +98,8 @@ int flush_stdout(void);
  * VOLUME 0), else otherwise. */
 int phi_failed(int s, const char *what, int64_t n, int otherwise);
 
-/* --tol not reached within -n n (error estimate err); printed: what stdout
- * shows instead. */
-void tol_not_reached(double tol, int64_t n, double err, const char *printed);
+/* The tolerance was not reached: which N, how much memory and roughly how
+ * long reaching it would take; printed: what stdout shows instead. */
+void tol_not_reached(const struct cli_options *opt, const struct phi_result *r, const char *printed);
 
 #endif

@@ -7,6 +7,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "cli_common.h"
 #include "rcpack.h"
@@ -31,7 +32,7 @@ int cmd_optimize(const struct cli_options *opt) {
             /* A component out of range: adding them as for phi names the
              * option that gave it. */
             rcp_dist *d = NULL;
-            const int status = build_distribution(opt, &d);
+            const int status = build_distribution(opt, &d, NULL);
             if (status != 0) return status;
             rcp_dist_destroy(d);
         }
@@ -66,40 +67,62 @@ int cmd_optimize(const struct cli_options *opt) {
     return flush_stdout();
 }
 
+/* eta_r at phi for phi_max and, where phi_max has an error bar err, half
+ * the spread of eta_r over phi_max +- err (0 if none; +inf where phi_max -
+ * err <= phi, so that the viscosity may diverge within the error bar). */
+static int viscosity_at(double phi, double phi_max, double err, double intrinsic, double *eta, double *eta_err) {
+    const int s = rcp_kd_viscosity(phi, phi_max, intrinsic, eta);
+    *eta_err = 0.0;
+    if (s != RCP_SUCCESS || !(err > 0.0) || isinf(err)) return s;
+    double lo, hi;
+    const double top = phi_max + err > 1.0 ? 1.0 : phi_max + err;
+    if (rcp_kd_viscosity(phi, top, intrinsic, &lo) != RCP_SUCCESS ||
+        rcp_kd_viscosity(phi, phi_max - err, intrinsic, &hi) != RCP_SUCCESS)
+        *eta_err = INFINITY;
+    else
+        *eta_err = 0.5 * (hi - lo);
+    return s;
+}
+
 int cmd_viscosity(const struct cli_options *opt) {
-    double phi_max = opt->phi_max, err = 0.0;
-    int64_t n_used = opt->n;
-    const char *source = "given";
-    int converged = 1;
+    struct phi_result res;
+    memset(&res, 0, sizeof res);
+    res.phi = opt->phi_max;
+    res.n = opt->n;
+    res.converged = 1;
+    rcp_psd_info *infos = NULL;
     if (opt->n_components > 0) {
         rcp_dist *d = NULL;
-        int status = build_distribution(opt, &d);
-        if (status != 0) return status;
+        infos = calloc(opt->n_components, sizeof *infos);
+        if (!infos) {
+            fprintf(stderr, "rcpack: out of memory\n");
+            return EXIT_FAILED;
+        }
+        int status = build_distribution(opt, &d, infos);
+        if (status != 0) {
+            free(infos);
+            return status;
+        }
         struct progress progress;
         progress_start(&progress);
-        progress_stage(&progress, "computing phi_max");
-        int s;
-        if (opt->tol > 0.0) {
-            source = "rcp_phi_converged";
-            s = rcp_phi_converged(d, opt->tol, opt->n, &phi_max, &err, &n_used);
-        } else {
-            source = "rcp_phi";
-            s = rcp_phi(d, opt->n, &phi_max);
-        }
+        const int s = compute_phi(d, opt, &progress, NULL, &res);
         progress_stop(&progress);
         rcp_dist_destroy(d);
-        if (s == RCP_ENOTCONV)
-            converged = 0;
-        else if (s != RCP_SUCCESS)
+        if (s != RCP_SUCCESS) {
+            free(infos);
             return phi_failed(s, "phi_max", opt->n, exit_status_of(s));
+        }
     }
-    double *eta = malloc(opt->n_phis * sizeof *eta);
+    const double phi_max = res.phi;
+    double *eta = malloc(2 * opt->n_phis * sizeof *eta);
     if (!eta) {
+        free(infos);
         fprintf(stderr, "rcpack: out of memory\n");
         return EXIT_FAILED;
     }
+    double *eta_err = eta + opt->n_phis;
     for (size_t i = 0; i < opt->n_phis; ++i) {
-        const int s = rcp_kd_viscosity(opt->phis[i], phi_max, opt->intrinsic, &eta[i]);
+        const int s = viscosity_at(opt->phis[i], phi_max, res.limit ? res.err : 0.0, opt->intrinsic, &eta[i], &eta_err[i]);
         if (s != RCP_SUCCESS) {
             if (opt->phis[i] >= phi_max)
                 fprintf(stderr, "rcpack: --phi %s: at or above phi_max = %s, where the viscosity diverges\n",
@@ -108,43 +131,65 @@ int cmd_viscosity(const struct cli_options *opt) {
                 fprintf(stderr, "rcpack: --phi %s: %s (eta_r overflows a double: lower --intrinsic)\n",
                         num(opt->phis[i]).s, rcp_strerror(s));
             free(eta);
+            free(infos);
             return EXIT_USAGE;
         }
     }
+    const char *source = opt->n_components == 0 ? "given" : res.limit ? "rcp_phi_converged" : "rcp_phi";
     if (opt->json) {
         printf("{\"phi_max\": %s, \"phi_max_source\": \"%s\", ", num(phi_max).s, source);
-        if (opt->tol > 0.0)
-            printf("\"phi_max_err\": %s, \"tol\": %s, \"converged\": %s, ", isinf(err) ? "null" : num(err).s,
-                   num(opt->tol).s, converged ? "true" : "false");
+        if (res.limit)
+            printf("\"phi_max_err\": %s, \"tol\": %s, \"converged\": %s, ", isinf(res.err) ? "null" : num(res.err).s,
+                   num(opt->tol).s, res.converged ? "true" : "false");
         if (opt->n_components > 0) {
-            printf("\"n\": %lld, \"components\": ", (long long)n_used);
-            json_components(stdout, opt);
+            printf("\"n\": %lld, \"components\": ", (long long)res.n);
+            json_components(stdout, opt, infos);
+            printf(", ");
+            json_warnings(stdout, &res);
             printf(", ");
         }
         printf("\"intrinsic_viscosity\": %s, \"points\": [", num(opt->intrinsic).s);
-        for (size_t i = 0; i < opt->n_phis; ++i)
-            printf("%s{\"phi\": %s, \"eta_r\": %s}", i ? ", " : "", num(opt->phis[i]).s, num(eta[i]).s);
+        for (size_t i = 0; i < opt->n_phis; ++i) {
+            printf("%s{\"phi\": %s, \"eta_r\": %s", i ? ", " : "", num(opt->phis[i]).s, num(eta[i]).s);
+            if (res.limit) printf(", \"eta_r_err\": %s", isinf(eta_err[i]) ? "null" : num(eta_err[i]).s);
+            printf("}");
+        }
         printf("], ");
         json_version(stdout);
         printf("}\n");
     } else {
-        if (opt->n_components == 0)
+        if (opt->n_components == 0) {
             printf("phi_max = %s (given), [eta] = %s\n", num(phi_max).s, num(opt->intrinsic).s);
-        else if (opt->tol > 0.0)
-            printf("phi_max = %.12f +- %.2g (N -> infinity estimate from N up to %lld rods), [eta] = %s\n", phi_max,
-                   err, (long long)n_used, num(opt->intrinsic).s);
-        else
-            printf("phi_max = %.12f (phi_RP, N = %lld rods), [eta] = %s\n", phi_max, (long long)n_used,
+        } else if (res.limit) {
+            printf("phi_max = ");
+            print_estimate(stdout, phi_max, res.err);
+            printf(" (N -> infinity limit, from N up to %lld rods), [eta] = %s\n", (long long)res.n,
                    num(opt->intrinsic).s);
+        } else {
+            printf("phi_max = %.12f (phi_RP, N = %lld rods), [eta] = %s\n", phi_max, (long long)res.n,
+                   num(opt->intrinsic).s);
+        }
         printf("%-10s %s\n", "phi", "eta_r");
-        for (size_t i = 0; i < opt->n_phis; ++i) printf("%-10s %.10g\n", num(opt->phis[i]).s, eta[i]);
+        for (size_t i = 0; i < opt->n_phis; ++i) {
+            printf("%-10s ", num(opt->phis[i]).s);
+            if (res.limit && eta_err[i] > 0.0)
+                print_estimate(stdout, eta[i], eta_err[i]);
+            else
+                printf("%.10g", eta[i]);
+            printf("\n");
+        }
     }
     free(eta);
     const int status = flush_stdout();
-    if (status != 0) return status;
-    if (!converged) {
-        tol_not_reached(opt->tol, opt->n, err, "eta_r from the best estimate of phi_max is printed");
+    if (status != 0) {
+        free(infos);
+        return status;
+    }
+    if (!res.converged) {
+        tol_not_reached(opt, &res, "eta_r from the best estimate of phi_max is printed");
+        free(infos);
         return EXIT_FAILED;
     }
+    free(infos);
     return 0;
 }

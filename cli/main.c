@@ -174,6 +174,8 @@ int main(int argc, char **argv) {
 
     int status = EXIT_FAILED;
     rcp_dist *d = NULL;
+    rcp_psd_info *infos = NULL;
+    struct phi_result res;
     double *rods = NULL, *left = NULL;
     struct output_file rods_file = {0}, positions_file = {0};
     struct progress progress;
@@ -202,22 +204,18 @@ int main(int argc, char **argv) {
         status = EXIT_USAGE;
         goto done;
     }
-    if ((status = build_distribution(&opt, &d)) != 0) goto done;
+    infos = calloc(opt.n_components, sizeof *infos);
+    if (!infos) {
+        fprintf(stderr, "rcpack: out of memory\n");
+        goto done;
+    }
+    if ((status = build_distribution(&opt, &d, infos)) != 0) goto done;
     status = EXIT_FAILED;
 
     progress_start(&progress);
     const int need_rods = opt.rods_path || opt.positions_path;
-    double phi = 0.0, line_length = 0.0, phi_err = 0.0;
-    int64_t n_used = 0;
-    int converged = 1;
-    if (opt.tol > 0.0) {
-        progress_stage(&progress, "extrapolating phi to N -> infinity");
-        s = rcp_phi_converged(d, opt.tol, opt.n, &phi, &phi_err, &n_used);
-        if (s == RCP_ENOTCONV) {
-            converged = 0;
-            s = RCP_SUCCESS;
-        }
-    } else if (need_rods) {
+    double line_length = 0.0;
+    if (need_rods) { /* fixed N (cli_parse made sure) */
         rods = malloc((size_t)opt.n * sizeof *rods);
         if (opt.positions_path) left = malloc((size_t)opt.n * sizeof *left);
         if (!rods || (opt.positions_path && !left)) {
@@ -225,20 +223,14 @@ int main(int argc, char **argv) {
             fprintf(stderr, "rcpack: -n %lld: out of memory for the rods\n", (long long)opt.n);
             goto done;
         }
-        progress_stage(&progress, "computing the rods");
-        s = rcp_rods(d, opt.n, rods);
-        if (s == RCP_SUCCESS) {
-            progress_stage(&progress, "packing");
-            s = rcp_pack(opt.n, rods, RCPACK_GAP_FRACTION, &phi);
-        }
-        if (s == RCP_SUCCESS && opt.positions_path) {
+    }
+    s = compute_phi(d, &opt, &progress, rods, &res);
+    if (s == RCP_SUCCESS && need_rods) {
+        if (opt.positions_path) {
             double phi_positions;
             progress_stage(&progress, "placing the rods");
             s = rcp_pack_positions(opt.n, rods, RCPACK_GAP_FRACTION, left, &line_length, &phi_positions);
         }
-    } else {
-        progress_stage(&progress, "computing phi");
-        s = rcp_phi(d, opt.n, &phi);
     }
     if (s != RCP_SUCCESS) {
         progress_stop(&progress);
@@ -253,7 +245,7 @@ int main(int argc, char **argv) {
     if (positions_file.fp) {
         progress_stage(&progress, "writing the positions");
         FILE *f = positions_file.fp;
-        fprintf(f, "# f %s\n# phi %s\n# line_length %s\n", num(RCPACK_GAP_FRACTION).s, num(phi).s,
+        fprintf(f, "# f %s\n# phi %s\n# line_length %s\n", num(RCPACK_GAP_FRACTION).s, num(res.phi).s,
                 num(line_length).s);
         fprintf(f, "# left_end length   (per rod; the periodic line is [0, line_length))\n");
         for (int64_t i = 0; i < opt.n; ++i) fprintf(f, "%s %s\n", num(left[i]).s, num(rods[i]).s);
@@ -263,14 +255,17 @@ int main(int argc, char **argv) {
     if (!files_ok) goto done;
 
     if (opt.json) {
-        if (opt.tol > 0.0)
-            printf("{\"phi\": %s, \"err\": %s, \"tol\": %s, \"converged\": %s, \"n\": %lld, \"n_max\": %lld, ",
-                   num(phi).s, isinf(phi_err) ? "null" : num(phi_err).s, num(opt.tol).s, converged ? "true" : "false",
-                   (long long)n_used, (long long)opt.n);
+        if (res.limit)
+            printf("{\"phi\": %s, \"err\": %s, \"limit\": true, \"tol\": %s, \"converged\": %s, \"n\": %lld, "
+                   "\"n_max\": %lld, ",
+                   num(res.phi).s, isinf(res.err) ? "null" : num(res.err).s, num(opt.tol).s,
+                   res.converged ? "true" : "false", (long long)res.n, (long long)res.n_cap);
         else
-            printf("{\"phi\": %s, \"n\": %lld, ", num(phi).s, (long long)opt.n);
+            printf("{\"phi\": %s, \"limit\": false, \"n\": %lld, ", num(res.phi).s, (long long)opt.n);
         printf("\"f\": %s, \"components\": ", num(RCPACK_GAP_FRACTION).s);
-        json_components(stdout, &opt);
+        json_components(stdout, &opt, infos);
+        printf(", ");
+        json_warnings(stdout, &res);
         printf(", \"rods_file\": ");
         json_string(stdout, opt.rods_path);
         printf(", \"positions_file\": ");
@@ -279,15 +274,16 @@ int main(int argc, char **argv) {
         printf(", ");
         json_version(stdout);
         printf("}\n");
-    } else if (opt.tol > 0.0) {
-        printf("phi = %.12f +- %.2g  (N -> infinity estimate from N up to %lld rods, f = %g)\n", phi, phi_err,
-               (long long)n_used, RCPACK_GAP_FRACTION);
+    } else if (res.limit) {
+        printf("phi = ");
+        print_estimate(stdout, res.phi, res.err);
+        printf("  (N -> infinity limit, from N up to %lld rods; f = %g)\n", (long long)res.n, RCPACK_GAP_FRACTION);
     } else {
-        printf("phi = %.12f  (N = %lld rods, f = %g)\n", phi, (long long)opt.n, RCPACK_GAP_FRACTION);
+        printf("phi = %.12f  (N = %lld rods, f = %g)\n", res.phi, (long long)opt.n, RCPACK_GAP_FRACTION);
     }
     if (flush_stdout() != 0) goto done;
-    if (!converged) {
-        tol_not_reached(opt.tol, opt.n, phi_err, "the best estimate is printed");
+    if (!res.converged) {
+        tol_not_reached(&opt, &res, "the best estimate is printed");
         goto done;
     }
     status = 0;
@@ -298,6 +294,7 @@ done:
     close_output(&positions_file, status != 0);
     free(rods);
     free(left);
+    free(infos);
     rcp_dist_destroy(d);
     cli_free(&opt);
     return status;

@@ -433,10 +433,30 @@ const char *rcp_unit_name(int unit);
  *
  * Statuses (outputs untouched unless RCP_SUCCESS or RCP_ENOTCONV): RCP_ENULL
  * (any pointer NULL); RCP_EINVAL (tol NaN, infinite or <= 0); RCP_EN_RANGE
- * (n_max < 1 or > RCPACK_MAX_RODS); RCP_EEMPTY; RCP_ENOMEM (a rung's memory;
+ * (n_max < 0 or > RCPACK_MAX_RODS; n_max = RCPACK_N_AUTO, below, lets the
+ * library choose); RCP_EEMPTY; RCP_ENOMEM (a rung's memory;
  * n_max bounds it). Thread-safe. */
 int rcp_phi_converged(const rcp_dist *d, double tol, int64_t n_max, double *phi, double *err,
                       int64_t *n_used);
+
+/* n_max = RCPACK_N_AUTO for rcp_phi_converged and rcp_phi_converged_plan:
+ * the library chooses the cap. It is rung 12 of the ladder (64 N_0, five
+ * doublings past the first error bar), at least 2^26, at most the rods
+ * whose gap structure (5 bytes per rod) fills half the memory this process
+ * may use (physical memory or a smaller cgroup limit), and at most
+ * RCPACK_MAX_RODS. A mixture whose large component needs many rods before
+ * it is resolved gets a ladder long enough to converge; most distributions
+ * get 2^26. */
+#define RCPACK_N_AUTO 0
+
+/* The ladder rcp_phi_converged would climb for d with this n_max (or
+ * RCPACK_N_AUTO): *n_start = N_0, *n_first_error = the first rung with an
+ * error bar (rung 7, about 11.3 N_0; it may exceed the cap, and both may
+ * exceed RCPACK_MAX_RODS), *n_cap = the largest N it may use. Any output
+ * may be NULL. Cheap (no rods). RCP_ENULL (d), RCP_EN_RANGE (n_max < 0 or >
+ * RCPACK_MAX_RODS), RCP_EEMPTY. Thread-safe. */
+int rcp_phi_converged_plan(const rcp_dist *d, int64_t n_max, int64_t *n_start, int64_t *n_first_error,
+                           int64_t *n_cap);
 
 /* Expected number of rods of each component among n (1 <= n <=
  * RCPACK_MAX_RODS): n times its share of surface, v_i / d32_i normalised

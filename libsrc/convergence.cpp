@@ -78,6 +78,20 @@ double ladder_rung(std::int64_t n0, int j) {
     return std::ldexp(base, j / 2);
 }
 
+Status ladder_start(const Distribution& d, double& n0) noexcept {
+    double n_res = 0.0;
+    if (const Status s = resolution_rods(d, n_res); s != Status::ok) return s;
+    n0 = std::max(static_cast<double>(kLadderStartMin), n_res);
+    return Status::ok;
+}
+
+std::int64_t auto_cap(double n0, std::int64_t memory_rods) noexcept {
+    double cap = n0 < 0x1p62 ? ladder_rung(static_cast<std::int64_t>(n0), kAutoCapRung) : 0x1p62;
+    cap = std::max(cap, static_cast<double>(kAutoCapMin));
+    cap = std::min({cap, static_cast<double>(std::max<std::int64_t>(memory_rods, 1)), static_cast<double>(kMaxRods)});
+    return static_cast<std::int64_t>(cap);
+}
+
 double lognormal_fit(double s) noexcept {
     if (!(s >= 0.0)) return std::numeric_limits<double>::quiet_NaN();
     if (std::isinf(s)) return 1.0;
@@ -163,9 +177,8 @@ bool ladder_estimate(const std::vector<double>& phi, double& estimate, double& e
 Status phi_converged(const Distribution& d, double f, double tol, std::int64_t n_max, ConvergedResult& out,
                      std::vector<Rung>* trace) noexcept {
     try {
-        double n_res = 0.0;
-        if (const Status s = resolution_rods(d, n_res); s != Status::ok) return s;
-        const double n0d = std::max(static_cast<double>(kLadderStartMin), n_res);
+        double n0d = 0.0;
+        if (const Status s = ladder_start(d, n0d); s != Status::ok) return s;
         if (trace) trace->clear();
         if (n0d > static_cast<double>(n_max)) {
             // Not even the first rung fits: phi of n_max rods, no error bar.

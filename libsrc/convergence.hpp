@@ -79,6 +79,21 @@ Status resolution_rods(const Distribution& d, double& n_res) noexcept;
 // Rung j of the ladder that starts at n0 (a double: it may overflow int64).
 double ladder_rung(std::int64_t n0, int j);
 
+// N_0 of the ladder (the larger of kLadderStartMin and N_res), as a double:
+// it may exceed kMaxRods. empty_distribution if no volume.
+Status ladder_start(const Distribution& d, double& n0) noexcept;
+
+// The cap on N that n_max = 0 (automatic) stands for: rung kAutoCapRung of
+// the ladder (64 N_0: five doublings past the first error bar), at least
+// kAutoCapMin, at most memory_rods (the rods whose gap structure fits into
+// the memory the caller may use) and kMaxRods. So a mixture whose large
+// component needs many rods before it is resolved (N_0 = 1e7 for equal
+// volumes at size ratio 1e5) gets a ladder long enough to converge, and
+// ordinary distributions keep the cap of 2^26.
+constexpr std::int64_t kAutoCapMin = std::int64_t(1) << 26;
+constexpr int kAutoCapRung = 12;
+std::int64_t auto_cap(double n0, std::int64_t memory_rods) noexcept;
+
 // The paper's fit, Eq. 27 (ALGORITHM.md section 3); NaN for sigma NaN or < 0.
 double lognormal_fit(double sigma) noexcept;
 

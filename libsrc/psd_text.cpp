@@ -443,7 +443,7 @@ void build_classes(const Table& t, int lo, int hi, int val, PsdData& out) {
                    "line %lld: a class must have lower < upper (got %g, %g)", (long long)r.line, a, b);
         if (k > 0 && a != out.edges.back())
             refuse(t.diag, Status::bad_format, r.line, lo + 1,
-                   "line %lld: the class starts at %.17g but the one below it (line %lld) ends at %.17g: classes must "
+                   "line %lld: the class starts at %.10g but the one below it (line %lld) ends at %.10g: classes must "
                    "be contiguous", (long long)r.line, a, (long long)t.row(idx[k - 1]).line, out.edges.back());
         if (k == 0) out.edges.push_back(a);
         out.edges.push_back(b);

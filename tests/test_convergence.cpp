@@ -71,7 +71,7 @@ TEST(Converged, ArgumentErrorsLeaveOutputsUntouched) {
     EXPECT_EQ(rcp_phi_converged(d.get(), 1e-4, 1000000, &phi, &err, nullptr), RCP_ENULL);
     for (double tol : {0.0, -0.0, -1e-6, nan, inf, -inf})
         EXPECT_EQ(rcp_phi_converged(d.get(), tol, 1000000, &phi, &err, &nu), RCP_EINVAL) << tol;
-    for (int64_t n : {int64_t(0), int64_t(-1), RCPACK_MAX_RODS + 1, std::numeric_limits<int64_t>::min()})
+    for (int64_t n : {int64_t(-1), RCPACK_MAX_RODS + 1, std::numeric_limits<int64_t>::min()})
         EXPECT_EQ(rcp_phi_converged(d.get(), 1e-4, n, &phi, &err, &nu), RCP_EN_RANGE) << n;
     DistPtr empty = make_dist({});
     EXPECT_EQ(rcp_phi_converged(empty.get(), 1e-4, 1000000, &phi, &err, &nu), RCP_EEMPTY);
