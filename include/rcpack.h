@@ -447,7 +447,7 @@ int rcp_phi_converged(const rcp_dist *d, double tol, int64_t n_max, double *phi,
  * RCPACK_MAX_RODS. A mixture whose large component needs many rods before
  * it is resolved gets a ladder long enough to converge; most distributions
  * get 2^26. */
-#define RCPACK_N_AUTO 0
+#define RCPACK_N_AUTO ((int64_t)0)
 
 /* The ladder rcp_phi_converged would climb for d with this n_max (or
  * RCPACK_N_AUTO): *n_start = N_0, *n_first_error = the first rung with an

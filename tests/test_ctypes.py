@@ -35,8 +35,21 @@ CTYPES = {
     "Ptr{Cdouble}": ctypes.POINTER(ctypes.c_double), "Ref{Cdouble}": ctypes.POINTER(ctypes.c_double),
     "Ptr{Cint}": ctypes.POINTER(ctypes.c_int), "Ref{Cint}": ctypes.POINTER(ctypes.c_int),
     "Ptr{Int64}": ctypes.POINTER(ctypes.c_int64), "Ref{Int64}": ctypes.POINTER(ctypes.c_int64),
-    "Cstring": ctypes.c_char_p,
+    "Cstring": ctypes.c_char_p, "Ptr{UInt8}": ctypes.c_char_p,
 }
+
+
+class PsdInfo(ctypes.Structure):
+    """rcp_psd_info as the header lays it out."""
+    _fields_ = [("struct_size", ctypes.c_int64), ("kind", ctypes.c_int), ("unit", ctypes.c_int),
+                ("rows", ctypes.c_int64), ("line", ctypes.c_int64), ("column", ctypes.c_int),
+                ("reserved", ctypes.c_int), ("size_min", ctypes.c_double), ("size_max", ctypes.c_double),
+                ("value_sum", ctypes.c_double), ("full_scale", ctypes.c_double), ("message", ctypes.c_char * 256)]
+
+
+CTYPES["Ref{rcp_psd_info}"] = ctypes.POINTER(PsdInfo)
+# Julia spelling of each header field type of a struct.
+FIELD_TYPES = {"int": "Cint", "int64_t": "Int64", "double": "Cdouble"}
 SCALARS = {"int": "Cint", "int64_t": "Int64", "double": "Cdouble"}
 KIND = {"Cint": "c_int", "Int64": "c_int64_t", "Cdouble": "c_double"}
 
@@ -47,8 +60,10 @@ def julia_types_for(ctype, handles, is_result):
         if ctype.base == "void":
             return {"Cvoid"}
         return {SCALARS[ctype.base]}
-    if ctype.pointers == 1 and ctype.base == "char" and ctype.const and is_result:
-        return {"Cstring"}
+    if ctype.pointers == 1 and ctype.base == "char" and ctype.const:
+        return {"Cstring"} if is_result else {"Cstring", "Ptr{UInt8}"}
+    if ctype.pointers == 1 and ctype.base in STRUCT_NAMES:
+        return {"Ref{%s}" % ctype.base, "Ptr{%s}" % ctype.base}
     if ctype.pointers == 1 and (ctype.base in handles or ctype.base == "void"):
         return {"Ptr{Cvoid}"}
     if ctype.pointers == 2 and ctype.base in handles:
@@ -57,6 +72,18 @@ def julia_types_for(ctype, handles, is_result):
         j = SCALARS[ctype.base]
         return {"Ptr{%s}" % j, "Ref{%s}" % j}
     raise AssertionError("no Julia mapping for C type '%s'" % ctype)
+
+
+STRUCT_NAMES = set()
+
+
+def read_julia_structs(text):
+    """{name: [(field, Julia type)]} of the `mutable struct` blocks."""
+    out = {}
+    for m in re.finditer(r"^(?:mutable )?struct (\w+)\n(.*?)^end", text, re.M | re.S):
+        fields = re.findall(r"^\s+(\w+)::([\w{},]+)\s*$", m.group(2), re.M)
+        out[m.group(1)] = fields
+    return out
 
 
 def read_julia():
@@ -80,6 +107,7 @@ class JuliaMatchesHeader(unittest.TestCase):
     def setUp(self):
         with open(HEADER, encoding="utf-8") as fh:
             self.h = gen_fortran.parse_header(fh.read())
+        STRUCT_NAMES.update(name for name, _, _ in self.h.structs)
         self.calls, self.consts = read_julia()
 
     def test_every_function_wrapped_with_the_header_types(self):
@@ -94,6 +122,22 @@ class JuliaMatchesHeader(unittest.TestCase):
                                   "%s: argument %s (%s)" % (f.name, p.name, p.ctype))
         extra = set(self.calls) - {f.name for f in self.h.functions}
         self.assertFalse(extra, "RCPack.jl calls functions not in rcpack.h")
+
+    def test_structs_field_for_field(self):
+        with open(JULIA, encoding="utf-8") as fh:
+            structs = read_julia_structs(fh.read())
+        for name, fields, _ in self.h.structs:
+            with self.subTest(name):
+                self.assertIn(name, structs, "RCPack.jl lacks struct " + name)
+                want = []
+                for ftype, field, dim in fields:
+                    if dim:
+                        size = int(dim) if dim.isdigit() else int(next(c.value for c in self.h.constants if c.name == dim))
+                        want.append((field, "NTuple{%d,UInt8}" % size))
+                    else:
+                        want.append((field, {"integer(c_int)": "Cint", "integer(c_int64_t)": "Int64",
+                                             "real(c_double)": "Cdouble"}[ftype]))
+                self.assertEqual(structs[name], want)
 
     def test_constants(self):
         for c in self.h.constants:
@@ -193,10 +237,32 @@ class LibraryThroughJuliaSignatures(unittest.TestCase):
         bad = (ctypes.c_double * 3)(1.0, 0.5, 0.6)
         self.assertEqual(self.lib.rcp_pack(3, bad, 0.7654, ctypes.byref(p)), self.const("RCP_EUNSORTED"))
         self.assertEqual(p.value, 42.0)
-        codes = [v for k, (_, v) in self.consts.items() if k.startswith("RCP_")]
+        codes = [v for k, (_, v) in self.consts.items() if k.startswith("RCP_E") or k == "RCP_SUCCESS"]
         messages = {self.lib.rcp_strerror(c).decode() for c in codes}
         self.assertEqual(len(messages), len(codes))
         self.assertEqual(self.lib.rcp_strerror(0), b"success")
+
+    def test_size_distribution_text(self):
+        d = self.dist((1.0, 0.5, 0.0))
+        info = PsdInfo()
+        info.struct_size = ctypes.sizeof(PsdInfo)
+        self.assertEqual(info.struct_size, 328)
+        text = "Size (mm);Passing (%)\n0,001;0\n0,002;40\n0,004;100\n".encode()
+        self.assertEqual(self.lib.rcp_dist_add_psd(d, text, len(text), self.const("RCP_PSD_AUTO"),
+                                                   self.const("RCP_UNIT_NONE"), 1.0, ctypes.byref(info)), 0)
+        self.assertEqual((info.kind, info.unit, info.rows), (self.const("RCP_PSD_UNDERSIZE"), self.const("RCP_UNIT_MM"), 3))
+        self.assertAlmostEqual(info.size_min, 1.0, places=12)
+        self.assertEqual(self.lib.rcp_psd_kind_name(info.kind), b"undersize")
+        bad = b"Size,Volume (%)\n1,50\n2,50\n"
+        self.assertEqual(self.lib.rcp_dist_add_psd(d, bad, len(bad), 0, 0, 1.0, ctypes.byref(info)),
+                         self.const("RCP_EAMBIGUOUS"))
+        self.assertIn(b"--psd-format", info.message)
+        self.assertEqual(info.line, 1)
+        n0, first, cap = ctypes.c_int64(), ctypes.c_int64(), ctypes.c_int64()
+        self.assertEqual(self.lib.rcp_phi_converged_plan(d, self.const("RCPACK_N_AUTO"), ctypes.byref(n0),
+                                                         ctypes.byref(first), ctypes.byref(cap)), 0)
+        self.assertEqual(n0.value, 1000)
+        self.assertGreaterEqual(cap.value, 1 << 26)
 
     def test_viscosity_and_optimizer(self):
         eta = ctypes.c_double()

@@ -14,6 +14,9 @@ Python 3 standard library only. What it understands is the header's style:
     c_int64_t (a cast to int64_t or a value beyond 32 bits) or c_double;
   * `enum { NAME = value, ... };`: c_int parameters;
   * `typedef struct X X;`: an opaque handle, passed as type(c_ptr);
+  * `typedef struct X { fields } X;` with fields of type int, int64_t,
+    double or char[N]: a `type, bind(C) :: X`, passed as type(X) (X * is
+    intent(inout), const X * intent(in));
   * function declarations returning int, int64_t, double, void or
     const char * (or a handle pointer), with parameters of type double,
     int64_t, int (by value), pointers to those, const double * (and other
@@ -52,6 +55,7 @@ ARRAY_PARAMS = set()
 SCALAR_PARAMS = set()
 
 SCALAR_TYPES = {"int": "c_int", "int64_t": "c_int64_t", "double": "c_double"}
+STRUCTS = set()  # names of the header's bind(C) structs, set by generate()
 FORTRAN_TYPE = {"c_int": "integer(c_int)", "c_int64_t": "integer(c_int64_t)",
                 "c_double": "real(c_double)"}
 
@@ -111,6 +115,7 @@ class Header:
     def __init__(self):
         self.constants = []   # in order: #defines and enum entries
         self.handles = []     # opaque struct typedef names
+        self.structs = []     # (name, [(fortran type, field, dimension or None)], doc)
         self.functions = []
 
 
@@ -435,6 +440,24 @@ def parse_declaration(decl, doc, h, known, add_constant, raw=""):
             known[e.group(1)].note = notes.get(e.group(1), "")
             first = False
         return
+    sm = re.match(r"^typedef\s+struct\s+(\w+)\s*\{(.*)\}\s*(\w+)$", decl)
+    if sm:
+        if sm.group(1) != sm.group(3):
+            raise HeaderError("typedef struct '%s': struct and type names differ" % sm.group(1))
+        fields = []
+        for f in sm.group(2).split(";"):
+            f = f.strip()
+            if not f:
+                continue
+            fm = re.match(r"^(int|int64_t|double|char)\s+([A-Za-z_]\w*)\s*(?:\[\s*([A-Za-z_]\w*|\d+)\s*\])?$", f)
+            if not fm or (fm.group(1) == "char") != (fm.group(3) is not None):
+                raise HeaderError("struct %s: field '%s' is not int, int64_t, double or char[N]" % (sm.group(1), f))
+            if fm.group(3) is not None and not fm.group(3).isdigit() and fm.group(3) not in known:
+                raise HeaderError("struct %s: unknown size '%s'" % (sm.group(1), fm.group(3)))
+            ftype = "character(kind=c_char)" if fm.group(1) == "char" else FORTRAN_TYPE[SCALAR_TYPES[fm.group(1)]]
+            fields.append((ftype, fm.group(2), fm.group(3)))
+        h.structs.append((sm.group(1), fields, doc))
+        return
     tm = re.match(r"^typedef\s+struct\s+(\w+)\s+(\w+)$", decl)
     if tm:
         if tm.group(1) != tm.group(2):
@@ -483,6 +506,8 @@ def fortran_param(fn, p, handles):
     if t.pointers == 1:
         if t.base in handles or t.base == "void":
             return "type(c_ptr), value :: %s" % name, {"c_ptr"}
+        if t.base in STRUCTS:
+            return "type(%s), intent(%s) :: %s" % (t.base, "in" if t.const else "inout", name), {t.base}
         if t.base == "char" and t.const:
             return "character(kind=c_char), intent(in) :: %s(*)" % name, {"c_char"}
         if t.base in SCALAR_TYPES:
@@ -566,7 +591,7 @@ def fortran_literal(c):
 def check_names(h):
     """Fortran names: case-insensitive, <= 63 characters, start with a letter."""
     seen = {}
-    names = [c.name for c in h.constants] + [f.name for f in h.functions] + \
+    names = [c.name for c in h.constants] + [f.name for f in h.functions] + [st[0] for st in h.structs] + \
         [f.name + "_f" for f in h.functions if f.ret.base == "char"] + ["c_strlen"]
     for name in names:
         if len(name) > 63 or not re.match(r"^[A-Za-z]\w*$", name):
@@ -615,6 +640,8 @@ def interface_body(fn, handles, bind, indent):
 
 def generate(h, header_name, module="rcpack"):
     check_names(h)
+    STRUCTS.clear()
+    STRUCTS.update(name for name, _, _ in h.structs)
     out = []
     w = out.append
     w("! %s.f90 - Fortran 2008 interfaces to lib%s (module %s)." % (module, module, module))
@@ -644,6 +671,15 @@ def generate(h, header_name, module="rcpack"):
         if c.note:
             decl = "%-52s ! %s" % (decl, c.note)
         out.extend(wrap_comment(decl))
+    if h.structs:
+        w("")
+        w("  ! ---- Structures (bind(C): the layout of the C struct)")
+    for name, fields, doc in h.structs:
+        out.extend(comment_lines(doc, "  "))
+        w("  type, bind(C) :: %s" % name)
+        for ftype, field, dim in fields:
+            w("    %s :: %s%s" % (ftype, field, "(%s)" % dim if dim else ""))
+        w("  end type %s" % name)
     w("")
     w("  ! ---- Functions")
     w("  interface")

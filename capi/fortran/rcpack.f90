@@ -82,6 +82,67 @@ module rcpack
   real(c_double), parameter :: RCPACK_RR_UNIFORMITY_MAX = 30.0_c_double
   real(c_double), parameter :: RCPACK_POWER_EXPONENT_MAX = 10.0_c_double
   real(c_double), parameter :: RCPACK_GAUSSIAN_MEAN_OVER_SD_MAX = 1000000.0_c_double
+  ! Status codes of the size-distribution reader (they continue the enums above).
+  integer(c_int), parameter :: RCP_EFORMAT = -18     ! a size-distribution text has a malformed row,
+                                                     ! column or value: info->message names its line
+                                                     ! and column
+  integer(c_int), parameter :: RCP_EAMBIGUOUS = -19  ! what a size-distribution text holds is not
+                                                     ! decided by it: give its format (RCP_PSD_*) or
+                                                     ! unit (RCP_UNIT_*)
+  integer(c_int), parameter :: RCP_EIO = -20         ! a file could not be opened or read
+  ! Kinds of size-distribution table: the format argument (RCP_PSD_AUTO:
+  ! detect it) and rcp_psd_info.kind.
+  integer(c_int), parameter :: RCP_PSD_AUTO = 0
+  integer(c_int), parameter :: RCP_PSD_CLASSES = 1   ! lower edge, upper edge, value of the class
+  integer(c_int), parameter :: RCP_PSD_LOWER_EDGES = 2 ! size, value of the class from it to the
+                                                       ! next larger size
+  integer(c_int), parameter :: RCP_PSD_UPPER_EDGES = 3 ! size, value of the class from the next
+                                                       ! smaller size to it
+  integer(c_int), parameter :: RCP_PSD_UNDERSIZE = 4 ! size, cumulative share below it (passing, Q3)
+  integer(c_int), parameter :: RCP_PSD_OVERSIZE = 5  ! size, cumulative share above it (retained,
+                                                     ! R3)
+  integer(c_int), parameter :: RCP_PSD_SAMPLE = 6    ! particle diameters, optionally a number
+                                                     ! weight each
+  ! Units of size: the unit argument (the unit when the header states none;
+  ! RCP_UNIT_NONE: take sizes as they are) and rcp_psd_info.unit. Sizes with
+  ! a known unit are converted to micrometres, so that files in different
+  ! units mix correctly with each other and with components in micrometres.
+  integer(c_int), parameter :: RCP_UNIT_NONE = 0
+  integer(c_int), parameter :: RCP_UNIT_NM = 1
+  integer(c_int), parameter :: RCP_UNIT_UM = 2
+  integer(c_int), parameter :: RCP_UNIT_MM = 3
+  integer(c_int), parameter :: RCPACK_PSD_MESSAGE_SIZE = 256
+  ! n_max = RCPACK_N_AUTO for rcp_phi_converged and rcp_phi_converged_plan:
+  ! the library chooses the cap. It is rung 12 of the ladder (64 N_0, five
+  ! doublings past the first error bar), at least 2^26, at most the rods
+  ! whose gap structure (5 bytes per rod) fills half the memory this process
+  ! may use (physical memory or a smaller cgroup limit), and at most
+  ! RCPACK_MAX_RODS. A mixture whose large component needs many rods before
+  ! it is resolved gets a ladder long enough to converge; most distributions
+  ! get 2^26.
+  integer(c_int64_t), parameter :: RCPACK_N_AUTO = 0_c_int64_t
+
+  ! ---- Structures (bind(C): the layout of the C struct)
+  ! What the reader found. The caller sets struct_size = sizeof(rcp_psd_info)
+  ! (fields may be added at the end in later versions; the library writes
+  ! only what struct_size holds). Written on every return once struct_size
+  ! is valid, failures included: message is then the reason, one line, with
+  ! the 1-based line and column (field) of the text where one applies (0
+  ! where none does); on success message is empty.
+  type, bind(C) :: rcp_psd_info
+    integer(c_int64_t) :: struct_size
+    integer(c_int) :: kind
+    integer(c_int) :: unit
+    integer(c_int64_t) :: rows
+    integer(c_int64_t) :: line
+    integer(c_int) :: column
+    integer(c_int) :: reserved
+    real(c_double) :: size_min
+    real(c_double) :: size_max
+    real(c_double) :: value_sum
+    real(c_double) :: full_scale
+    character(kind=c_char) :: message(RCPACK_PSD_MESSAGE_SIZE)
+  end type rcp_psd_info
 
   ! ---- Functions
   interface
@@ -433,6 +494,66 @@ module rcpack
       integer(c_int) :: res
     end function rcp_dist_add_gaussian
 
+    ! Reads the size distribution in text[0..len-1] (bytes; need not be
+    ! NUL-terminated) and adds it to d as one component of occluded volume
+    ! `volume` (>= 0, finite), as rcp_dist_add_table or rcp_dist_add_sample
+    ! would. format: RCP_PSD_AUTO or the kind the caller asserts; unit: as
+    ! above. info may be NULL; else info->struct_size must be at least the
+    ! size of this version of the struct (RCP_EINVAL otherwise, nothing
+    ! written). Statuses: RCP_ENULL (d or text NULL); RCP_EINVAL (len < 0, a
+    ! format or unit out of range, volume invalid, struct_size too small);
+    ! RCP_EFORMAT; RCP_EAMBIGUOUS; RCP_ESHARES (the values do not sum to 100 or
+    ! 1 within 0.5%: the message gives the sum); the statuses of
+    ! rcp_dist_add_table and rcp_dist_add_sample (RCP_ERANGE beyond
+    ! RCPACK_DIAMETER_RATIO_MAX, ...); RCP_ENOMEM. A refused call leaves d
+    ! unchanged. No I/O. Thread-safe for different d.
+    function rcp_dist_add_psd(d, text, len, format, unit, volume, info) bind(C, &
+        name="rcp_dist_add_psd") result(res)
+      import :: c_char, c_double, c_int, c_int64_t, c_ptr, rcp_psd_info
+      implicit none
+      type(c_ptr), value :: d
+      character(kind=c_char), intent(in) :: text(*)
+      integer(c_int64_t), value :: len
+      integer(c_int), value :: format
+      integer(c_int), value :: unit
+      real(c_double), value :: volume
+      type(rcp_psd_info), intent(inout) :: info
+      integer(c_int) :: res
+    end function rcp_dist_add_psd
+
+    ! rcp_dist_add_psd of the whole file at path (a NUL-terminated name).
+    ! Also RCP_EIO when the file cannot be opened or read (the message says
+    ! why).
+    function rcp_dist_add_psd_file(d, path, format, unit, volume, info) bind(C, &
+        name="rcp_dist_add_psd_file") result(res)
+      import :: c_char, c_double, c_int, c_ptr, rcp_psd_info
+      implicit none
+      type(c_ptr), value :: d
+      character(kind=c_char), intent(in) :: path(*)
+      integer(c_int), value :: format
+      integer(c_int), value :: unit
+      real(c_double), value :: volume
+      type(rcp_psd_info), intent(inout) :: info
+      integer(c_int) :: res
+    end function rcp_dist_add_psd_file
+
+    ! The name of a format ("auto", "classes", "lower-edges", "upper-edges",
+    ! "undersize", "oversize", "sample") or unit ("none", "nm", "um", "mm");
+    ! NULL for a value out of range.
+    function rcp_psd_kind_name(kind) bind(C, name="rcp_psd_kind_name") result(res)
+      import :: c_int, c_ptr
+      implicit none
+      integer(c_int), value :: kind
+      type(c_ptr) :: res
+    end function rcp_psd_kind_name
+
+    function rcp_unit_name(unit) bind(C, name="rcp_unit_name") result(res)
+      import :: c_int, c_ptr
+      implicit none
+      integer(c_int), value :: unit
+      type(c_ptr) :: res
+    end function rcp_unit_name
+
     ! The N -> infinity limit of phi_RP (f = RCPACK_GAP_FRACTION) with an
     ! absolute error estimate: *phi to within *err. phi_N is biased at finite N
     ! (the error falls like N^-1.5 for monodisperse components, N^-0.9 at sigma
@@ -465,7 +586,8 @@ module rcpack
     !
     ! Statuses (outputs untouched unless RCP_SUCCESS or RCP_ENOTCONV): RCP_ENULL
     ! (any pointer NULL); RCP_EINVAL (tol NaN, infinite or <= 0); RCP_EN_RANGE
-    ! (n_max < 1 or > RCPACK_MAX_RODS); RCP_EEMPTY; RCP_ENOMEM (a rung's memory;
+    ! (n_max < 0 or > RCPACK_MAX_RODS; n_max = RCPACK_N_AUTO, below, lets the
+    ! library choose); RCP_EEMPTY; RCP_ENOMEM (a rung's memory;
     ! n_max bounds it). Thread-safe.
     function rcp_phi_converged(d, tol, n_max, phi, err, n_used) bind(C, &
         name="rcp_phi_converged") result(res)
@@ -479,6 +601,24 @@ module rcpack
       integer(c_int64_t), intent(inout) :: n_used
       integer(c_int) :: res
     end function rcp_phi_converged
+
+    ! The ladder rcp_phi_converged would climb for d with this n_max (or
+    ! RCPACK_N_AUTO): *n_start = N_0, *n_first_error = the first rung with an
+    ! error bar (rung 7, about 11.3 N_0; it may exceed the cap, and both may
+    ! exceed RCPACK_MAX_RODS), *n_cap = the largest N it may use. Any output
+    ! may be NULL. Cheap (no rods). RCP_ENULL (d), RCP_EN_RANGE (n_max < 0 or >
+    ! RCPACK_MAX_RODS), RCP_EEMPTY. Thread-safe.
+    function rcp_phi_converged_plan(d, n_max, n_start, n_first_error, n_cap) bind(C, &
+        name="rcp_phi_converged_plan") result(res)
+      import :: c_int, c_int64_t, c_ptr
+      implicit none
+      type(c_ptr), value :: d
+      integer(c_int64_t), value :: n_max
+      integer(c_int64_t), intent(inout) :: n_start
+      integer(c_int64_t), intent(inout) :: n_first_error
+      integer(c_int64_t), intent(inout) :: n_cap
+      integer(c_int) :: res
+    end function rcp_phi_converged_plan
 
     ! Expected number of rods of each component among n (1 <= n <=
     ! RCPACK_MAX_RODS): n times its share of surface, v_i / d32_i normalised
@@ -544,5 +684,47 @@ contains
       str(i:i) = chars(i)
     end do
   end function rcp_strerror_f
+
+  ! rcp_psd_kind_name as a Fortran string ('' for a NULL result).
+  function rcp_psd_kind_name_f(kind) result(str)
+    implicit none
+    integer(c_int), value :: kind
+    character(len=:), allocatable :: str
+    type(c_ptr) :: p
+    character(kind=c_char), pointer :: chars(:)
+    integer(c_size_t) :: length, i
+    p = rcp_psd_kind_name(kind)
+    if (.not. c_associated(p)) then
+      str = ''
+      return
+    end if
+    length = c_strlen(p)
+    call c_f_pointer(p, chars, [length])
+    allocate(character(len=length) :: str)
+    do i = 1, length
+      str(i:i) = chars(i)
+    end do
+  end function rcp_psd_kind_name_f
+
+  ! rcp_unit_name as a Fortran string ('' for a NULL result).
+  function rcp_unit_name_f(unit) result(str)
+    implicit none
+    integer(c_int), value :: unit
+    character(len=:), allocatable :: str
+    type(c_ptr) :: p
+    character(kind=c_char), pointer :: chars(:)
+    integer(c_size_t) :: length, i
+    p = rcp_unit_name(unit)
+    if (.not. c_associated(p)) then
+      str = ''
+      return
+    end if
+    length = c_strlen(p)
+    call c_f_pointer(p, chars, [length])
+    allocate(character(len=length) :: str)
+    do i = 1, length
+      str(i:i) = chars(i)
+    end do
+  end function rcp_unit_name_f
 
 end module rcpack

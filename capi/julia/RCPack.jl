@@ -256,14 +256,25 @@ end
 # ---- Error control (issue 5) ----
 
 """The N -> infinity limit of phi_RP to within `tol`, extrapolated from a ladder
-of N up to `n_max` (rcp_phi_converged in rcpack.h). Returns (phi, err, n_used,
+of N up to `n_max` (RCPACK_N_AUTO: the library's automatic cap; rcp_phi_converged
+in rcpack.h). Returns (phi, err, n_used,
 converged): converged is false when n_max came first (RCP_ENOTCONV); phi and
 err are then still the best estimate (err may be Inf). Other statuses throw."""
-function phi_converged(d::Dist, tol::Real, n_max::Integer=Int64(1) << 27)
+function phi_converged(d::Dist, tol::Real, n_max::Integer=RCPACK_N_AUTO)
     p, e, nu = Ref{Cdouble}(NaN), Ref{Cdouble}(NaN), Ref{Int64}(0)
     s = ccall((:rcp_phi_converged, librcpack), Cint, (Ptr{Cvoid}, Cdouble, Int64, Ref{Cdouble}, Ref{Cdouble}, Ref{Int64}), d, tol, Int64(n_max), p, e, nu)
     s == RCP_ENOTCONV || check(:rcp_phi_converged, s)
     return (phi=p[], err=e[], n_used=nu[], converged=s == RCP_SUCCESS)
+end
+
+const RCPACK_N_AUTO = Int64(0)
+
+"""The ladder of phi_converged for `n_max`: (n_start, n_first_error, n_cap)."""
+function phi_converged_plan(d::Dist, n_max::Integer=RCPACK_N_AUTO)
+    a, b, c = Ref{Int64}(0), Ref{Int64}(0), Ref{Int64}(0)
+    check(:rcp_phi_converged_plan,
+          ccall((:rcp_phi_converged_plan, librcpack), Cint, (Ptr{Cvoid}, Int64, Ref{Int64}, Ref{Int64}, Ref{Int64}), d, Int64(n_max), a, b, c))
+    return (n_start=a[], n_first_error=b[], n_cap=c[])
 end
 
 """Expected rods of each of the `k` components of `d` (all added, in order)
@@ -277,6 +288,80 @@ end
 
 """The paper's fit Eq. 27 of phi_RP for a single lognormal of width sigma."""
 phi_lognormal_fit(sigma::Real) = ccall((:rcp_phi_lognormal_fit, librcpack), Cdouble, (Cdouble,), sigma)
+
+# ---- Size-distribution files ----
+export read_psd!, PsdReadError
+
+const RCP_EFORMAT = Cint(-18)
+const RCP_EAMBIGUOUS = Cint(-19)
+const RCP_EIO = Cint(-20)
+const RCP_PSD_AUTO = Cint(0)
+const RCP_PSD_CLASSES = Cint(1)
+const RCP_PSD_LOWER_EDGES = Cint(2)
+const RCP_PSD_UPPER_EDGES = Cint(3)
+const RCP_PSD_UNDERSIZE = Cint(4)
+const RCP_PSD_OVERSIZE = Cint(5)
+const RCP_PSD_SAMPLE = Cint(6)
+const RCP_UNIT_NONE = Cint(0)
+const RCP_UNIT_NM = Cint(1)
+const RCP_UNIT_UM = Cint(2)
+const RCP_UNIT_MM = Cint(3)
+const RCPACK_PSD_MESSAGE_SIZE = Cint(256)
+
+# The C struct rcp_psd_info, field for field (isbits: passed by Ref).
+mutable struct rcp_psd_info
+    struct_size::Int64
+    kind::Cint
+    unit::Cint
+    rows::Int64
+    line::Int64
+    column::Cint
+    reserved::Cint
+    size_min::Cdouble
+    size_max::Cdouble
+    value_sum::Cdouble
+    full_scale::Cdouble
+    message::NTuple{256,UInt8}
+end
+rcp_psd_info() = rcp_psd_info(Int64(328), 0, 0, 0, 0, 0, 0, 0.0, 0.0, 0.0, 0.0, ntuple(_ -> 0x00, 256))
+
+"""A size-distribution file refused by the reader: the status, the line and
+column of the file (0 where none applies) and the library's message."""
+struct PsdReadError <: Exception
+    status::Cint
+    line::Int64
+    column::Cint
+    message::String
+end
+
+psd_message(info::rcp_psd_info) = String(UInt8[c for c in info.message if c != 0x00])
+
+"""Reads the size distribution in the file at `path` (the export of a laser-
+diffraction, sieve or image-analysis program) with the library's reader and
+adds it to `d` as one component of `volume`. `format` and `unit` decide what
+the file does not (RCP_PSD_*, RCP_UNIT_*). Returns what was read (kind, rows,
+size range in micrometres, unit, sum of values before normalisation); throws
+PsdReadError naming the line and column of a refused file."""
+function read_psd!(d::Dist, path::AbstractString; volume::Real=1.0, format::Integer=RCP_PSD_AUTO,
+                   unit::Integer=RCP_UNIT_NONE)
+    info = rcp_psd_info()
+    s = ccall((:rcp_dist_add_psd_file, librcpack), Cint, (Ptr{Cvoid}, Cstring, Cint, Cint, Cdouble, Ref{rcp_psd_info}), d, path, Cint(format), Cint(unit), volume, info)
+    s == RCP_SUCCESS || throw(PsdReadError(s, info.line, info.column, psd_message(info)))
+    kind = unsafe_string(ccall((:rcp_psd_kind_name, librcpack), Cstring, (Cint,), info.kind))
+    u = unsafe_string(ccall((:rcp_unit_name, librcpack), Cstring, (Cint,), info.unit))
+    return (kind=kind, rows=info.rows, unit=u, size_min=info.size_min, size_max=info.size_max,
+            value_sum=info.value_sum, full_scale=info.full_scale)
+end
+
+"""As read_psd!, for the text of a file already in memory."""
+function read_psd_text!(d::Dist, text::AbstractString; volume::Real=1.0, format::Integer=RCP_PSD_AUTO,
+                        unit::Integer=RCP_UNIT_NONE)
+    info = rcp_psd_info()
+    bytes = Vector{UInt8}(codeunits(text))
+    s = ccall((:rcp_dist_add_psd, librcpack), Cint, (Ptr{Cvoid}, Ptr{UInt8}, Int64, Cint, Cint, Cdouble, Ref{rcp_psd_info}), d, bytes, Int64(length(bytes)), Cint(format), Cint(unit), volume, info)
+    s == RCP_SUCCESS || throw(PsdReadError(s, info.line, info.column, psd_message(info)))
+    return d
+end
 
 """The library's message for a status."""
 strerror(status::Integer) =

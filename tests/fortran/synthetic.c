@@ -57,3 +57,18 @@ int syn_void_ptr(void *buf, int64_t size) {
     ((unsigned char *)buf)[0] = (unsigned char)size;
     return 0;
 }
+
+int syn_rec_fill(syn_record *r, int seed) {
+    r->id = seed;
+    r->flag = -seed;
+    r->pad = 0;
+    r->value = seed / 2.0;
+    memset(r->name, 0, sizeof r->name);
+    memcpy(r->name, "rec", 3);
+    return (int)sizeof *r;
+}
+
+int syn_rec_total(const syn_record *r, double *total) {
+    *total = (double)r->id + r->flag + r->value;
+    return 0;
+}

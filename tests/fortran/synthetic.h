@@ -55,6 +55,24 @@ int syn_label(const char *text, int *length);
 /* Sets the first byte of buf to size (void *: type(c_ptr), value). */
 int syn_void_ptr(void *buf, int64_t size);
 
+#define SYN_NAME_SIZE 8
+
+/* A struct of every field kind (a bind(C) type in Fortran). */
+typedef struct syn_record {
+    int64_t id;
+    int flag;
+    int pad;
+    double value;
+    char name[SYN_NAME_SIZE];
+} syn_record;
+
+/* Fills r from seed: id = seed, flag = -seed, value = seed / 2, name "rec";
+ * returns sizeof *r. */
+int syn_rec_fill(syn_record *r, int seed);
+
+/* *total = r->id + r->flag + r->value (const struct pointer: intent(in)). */
+int syn_rec_total(const syn_record *r, double *total);
+
 #ifdef __cplusplus
 }
 #endif

@@ -10,6 +10,8 @@ program test_rcpack
   integer(c_int) :: major, minor, patch
   integer(c_int64_t) :: n, lwork
   integer :: failures
+  type(rcp_psd_info) :: info
+  character(len=:, kind=c_char), allocatable :: text
 
   failures = 0
   sentinel = 42.0_c_double
@@ -90,6 +92,23 @@ program test_rcpack
 
   call rcp_dist_destroy(d)
   call rcp_dist_destroy(c_null_ptr)
+
+  ! A size-distribution text through the bind(C) type rcp_psd_info: what
+  ! was read comes back in its fields, a refusal in its message.
+  call check(c_sizeof(info) == 328_c_size_t, 'rcp_psd_info has the C layout (328 bytes)')
+  call check(rcp_dist_create(d) == RCP_SUCCESS, 'rcp_dist_create (psd)')
+  text = 'Size (mm);Passing (%)' // achar(10) // '0,001;0' // achar(10) // '0,002;40' // achar(10) // &
+         '0,004;100' // achar(10)
+  info%struct_size = c_sizeof(info)
+  call check(rcp_dist_add_psd(d, text, int(len(text), c_int64_t), RCP_PSD_AUTO, RCP_UNIT_NONE, &
+             1.0_c_double, info) == RCP_SUCCESS, 'rcp_dist_add_psd')
+  call check(info%kind == RCP_PSD_UNDERSIZE .and. info%unit == RCP_UNIT_MM .and. info%rows == 3_c_int64_t, &
+             'rcp_psd_info: undersize in mm, 3 rows')
+  call check(abs(info%size_max - 4.0_c_double) < 1e-12_c_double, 'size_max in micrometres')
+  call check(rcp_dist_add_psd(d, text, 10_c_int64_t, RCP_PSD_AUTO, RCP_UNIT_NONE, 1.0_c_double, info) &
+             == RCP_EFORMAT .and. info%line == 1_c_int64_t .and. info%message(1) == 'l', &
+             'a cut text is refused with a line and a message')
+  call rcp_dist_destroy(d)
 
   if (failures /= 0) then
     print '(i0, a)', failures, ' check(s) failed'

@@ -9,6 +9,8 @@ program test_synthetic
   integer(c_int) :: flag, ivals(3), length
   integer(c_int8_t), target :: buf(2)
   integer :: failures
+  type(syn_record) :: rec
+  real(c_double) :: total
 
   failures = 0
   call check(SYN_INT == 7 .and. SYN_NEG == -5 .and. SYN_DERIVED == 15, 'int constants')
@@ -42,6 +44,10 @@ program test_synthetic
     print '(i0, a)', failures, ' check(s) failed'
     error stop 1
   end if
+  call check(syn_rec_fill(rec, 6) == int(c_sizeof(rec), c_int), 'struct size as in C')
+  call check(rec%id == 6_c_int64_t .and. rec%flag == -6 .and. rec%value == 3.0_c_double, 'struct fields')
+  call check(rec%name(1) == 'r' .and. rec%name(3) == 'c' .and. rec%name(4) == c_null_char, 'struct char field')
+  call check(syn_rec_total(rec, total) == 0 .and. total == 3.0_c_double, 'const struct pointer')
   print '(a)', 'synthetic: all checks passed'
 
 contains
