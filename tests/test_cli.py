@@ -6,12 +6,15 @@
                   naming the argument, nothing on stdout, no crash, no file left
   cli_tol         phi --tol: the converged estimate, its error and N
   cli_design      rcpack optimize and rcpack viscosity
+  cli_wide_limit_long  the default limit of a size-ratio-1e5 mixture (the
+                  automatic cap on N; about 30 s)
   cli_progress    the progress line: shown on a terminal (via script(1)) for a
                   run over a second, never when stderr is not a terminal
 
 Usage: test_cli.py RCPACK_EXECUTABLE WORKDIR [TestCase ...]   (python3 stdlib)
 """
 import json
+import re
 import math
 import os
 import shutil
@@ -48,11 +51,13 @@ class Values(unittest.TestCase):
         self.assertTrue(out.startswith("phi = 0.801379854980 "), out)
 
     def test_mixture_and_json(self):
-        p = run(["phi", "--lognormal", "1.0,0.3,0.5", "--mono", "2.0,0.5", "--json"])
+        p = run(["phi", "--lognormal", "1.0,0.3,0.5", "--mono", "2.0,0.5", "-n", "16000", "--json"])
         self.assertEqual(p.returncode, 0, p.stderr)
         j = json.loads(p.stdout)
-        self.assertAlmostEqual(j["phi"], 0.70236, delta=5e-6)  # Table 2, row 4 (N = 16000 default)
+        self.assertAlmostEqual(j["phi"], 0.70236, delta=5e-6)  # Table 2, row 4 (N = 16000)
         self.assertEqual(j["n"], 16000)
+        self.assertIs(j["limit"], False)
+        self.assertEqual(j["warnings"], [])
         self.assertEqual(j["f"], F)
         self.assertEqual(j["components"], [
             {"kind": "lognormal", "d43": 1.0, "sigma": 0.3, "volume": 0.5},
@@ -156,12 +161,12 @@ BAD = [
     (["phi", "--mono", "1,1", "stray"], "stray"),
     (["phi", "--mono", "1,1", "--rods", ""], "--rods"),
     (["phi", "--mono", "1,1", "--rods", "a", "--rods", "b"], "--rods given twice"),
-    (["phi", "--mono", "1,1", "--rods", "same", "--positions", "same"], "same"),
-    (["phi", "--mono", "1,1", "--rods", "./same2", "--positions", "same2"], "name the same file"),
-    (["phi", "--mono", "1,1", "--rods", "/nonexistent-dir/a\nb"], "--rods '/nonexistent-dir/a?b'"),
-    (["phi", "--mono", "1,1", "--rods", "/nonexistent-dir/rods.txt"], "--rods '/nonexistent-dir/rods.txt'"),
-    (["phi", "--mono", "1,1", "--positions", "/"], "--positions '/'"),
-    (["phi", "--mono", "1,1", "--rods", "/proc/version"], "--rods '/proc/version'"),
+    (["phi", "--mono", "1,1", "-n", "9", "--rods", "same", "--positions", "same"], "same"),
+    (["phi", "--mono", "1,1", "-n", "9", "--rods", "./same2", "--positions", "same2"], "name the same file"),
+    (["phi", "--mono", "1,1", "-n", "9", "--rods", "/nonexistent-dir/a\nb"], "--rods '/nonexistent-dir/a?b'"),
+    (["phi", "--mono", "1,1", "-n", "9", "--rods", "/nonexistent-dir/rods.txt"], "--rods '/nonexistent-dir/rods.txt'"),
+    (["phi", "--mono", "1,1", "-n", "9", "--positions", "/"], "--positions '/'"),
+    (["phi", "--mono", "1,1", "-n", "9", "--rods", "/proc/version"], "--rods '/proc/version'"),
     (["phi", "--mono", "1\n,1"], "--mono"),
     (["phi", "--mono", "1," + "9" * 5000], "--mono"),
     (["phi", "--" + "x" * 5000], "unknown option"),
@@ -172,7 +177,13 @@ BAD += [
     (["phi", "--mono", "1,1", "--tol", "-1e-6"], "--tol '-1e-6'"),
     (["phi", "--mono", "1,1", "--tol", "nan"], "--tol 'nan'"),
     (["phi", "--mono", "1,1", "--tol", "1e-6", "--tol", "1e-7"], "--tol given twice"),
-    (["phi", "--mono", "1,1", "--tol", "1e-6", "--rods", "r.txt"], "--tol cannot be combined with --rods"),
+    (["phi", "--mono", "1,1", "--tol", "1e-6", "--rods", "r.txt"], "--rods needs one fixed -n N (not --tol)"),
+    (["phi", "--mono", "1,1", "--rods", "r.txt"], "--rods needs one fixed -n N"),
+    (["phi", "--psd", "x.csv", "--psd-format", "classes"], "--psd-format applies to the --psd files after it"),
+    (["phi", "--psd-format", "bins", "--psd", "x.csv"], "--psd-format 'bins'"),
+    (["phi", "--psd-unit", "inch", "--psd", "x.csv"], "--psd-unit 'inch'"),
+    (["phi", "--psd", "x.csv,-2"], "VOLUME must be >= 0"),
+    (["phi", "--psd", "/nonexistent-dir/x.csv"], "--psd '/nonexistent-dir/x.csv': cannot open: No such file"),
     (["phi", "--mono", "1,1", "--tol"], "--tol: missing value"),
     # optimize
     (["optimise", "--mono", "1"], "unknown command 'optimise'"),
@@ -223,7 +234,7 @@ BAD += [
 # A write error at once (ENOSPC): only where /dev/full is the real device
 # (some containers lack it, and writing would create a plain file).
 if os.path.exists("/dev/full") and stat.S_ISCHR(os.stat("/dev/full").st_mode):
-    BAD.append((["phi", "--mono", "1,1", "--positions", "/dev/full"], "--positions '/dev/full'"))
+    BAD.append((["phi", "--mono", "1,1", "-n", "9", "--positions", "/dev/full"], "--positions '/dev/full'"))
 
 
 class BadArguments(unittest.TestCase):
@@ -307,7 +318,7 @@ class Tolerance(unittest.TestCase):
             self.assertTrue(out["converged"])
             self.assertLessEqual(out["err"], tol)
             self.assertEqual(out["tol"], tol)
-            self.assertEqual(out["n_max"], 2 ** 26)  # the default cap
+            self.assertEqual(out["n_max"], 2 ** 26)  # the automatic cap of a single lognormal
             self.assertLessEqual(out["n"], out["n_max"])
             self.assertLessEqual(abs(out["phi"] - limit(name)), 3 * out["err"], (sigma, out))
             # Closer to the limit than phi at the largest N used (the point of extrapolating).
@@ -318,8 +329,56 @@ class Tolerance(unittest.TestCase):
         p = run(["phi", "--lognormal", "1,0.5,1", "--tol", "1e-6"])
         self.assertEqual(p.returncode, 0, p.stderr)
         text = p.stdout.decode()
-        self.assertRegex(text, r"^phi = 0\.7072\d+ \+- [0-9.e+-]+  \(N -> infinity estimate from N up to \d+ rods, "
+        self.assertRegex(text, r"^phi = 0\.7072\d+ \+- 0\.0+\d\d  \(N -> infinity limit, from N up to \d+ rods; "
                                r"f = 0\.7654\)\n$")
+        # Only the digits the error bar supports: the last printed digit is
+        # the second significant digit of the error.
+        value, err = re.match(r"^phi = (\S+) \+- (\S+) ", text).groups()
+        self.assertEqual(len(value.split(".")[1]), len(err.split(".")[1]))
+        self.assertRegex(err, r"^0\.0*[1-9]\d$")
+
+    def test_the_limit_is_the_default(self):
+        out, err = self.json(["phi", "--lognormal", "1,1,1"])
+        self.assertEqual(err, "")
+        self.assertIs(out["limit"], True)
+        self.assertTrue(out["converged"])
+        self.assertEqual(out["tol"], 1e-4)
+        self.assertLessEqual(out["err"], 1e-4)
+        self.assertLessEqual(abs(out["phi"] - limit("lognormal_s1.00")), out["err"])
+        text = run(["phi", "--lognormal", "1,1,1"]).stdout.decode()
+        self.assertIn("N -> infinity limit", text)
+        # -n alone: phi at that N, as the paper reports it.
+        fixed, _ = self.json(["phi", "--lognormal", "1,1,1", "-n", "64000"])
+        self.assertIs(fixed["limit"], False)
+        self.assertEqual(round(fixed["phi"], 12), 0.80137985498)  # Table 1, sigma = 1, N = 64,000
+
+    def test_under_resolved_component_warns(self):
+        # 50/50 by volume, size ratio 1e5: the large spheres get 0 of 16000 rods.
+        args = ["phi", "--mono", "1,0.5", "--mono", "100000,0.5", "-n", "16000"]
+        p = run(args)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        err = p.stderr.decode()
+        self.assertEqual(err.count("\n"), 1, err)
+        self.assertIn("rcpack: warning: component 2 (--mono '100000,0.5', 0.5 of the volume) gets 0 of the 16000 "
+                      "rods, fewer than 100: phi is under-resolved; N >= 1e+07 would resolve it", err)
+        out, _ = self.json(args)
+        self.assertEqual(len(out["warnings"]), 1)
+        self.assertIn("gets 0 of the 16000 rods", out["warnings"][0])
+        # Holding < 1e-3 of the volume, or resolved: no warning.
+        for quiet in (["--mono", "1,0.9995", "--mono", "100000,0.0005", "-n", "16000"],
+                      ["--mono", "1,0.5", "--mono", "10,0.5", "-n", "16000"]):
+            self.assertEqual(run(["phi"] + quiet).stderr, b"", quiet)
+        # At the N the warning names, the large component has its 100 rods.
+        out, err = self.json(["phi", "--mono", "1,0.5", "--mono", "100000,0.5", "-n", "10000001"])
+        self.assertEqual(out["warnings"], [])
+        self.assertEqual(err, "")
+
+    def test_unreached_tolerance_says_what_it_would_take(self):
+        out, err = self.json(["phi", "--lognormal", "1,3,1", "--tol", "1e-5", "-n", "200000"], code=1)
+        self.assertFalse(out["converged"])
+        self.assertRegex(err, r"--tol 1e-05: not reached with N up to 200000 \(the -n given; error estimate \S+\); "
+                              r"reaching it would take at most about N = \S+ rods \(\S+ GB of memory, about \d+ s "
+                              r"at this run's speed\): raise the cap with -n; the best estimate is printed\n$")
 
     def test_not_reached_prints_the_best_estimate_and_fails(self):
         out, err = self.json(["phi", "--lognormal", "1,1,1", "--tol", "1e-12", "-n", "50000"], code=1)
@@ -336,6 +395,39 @@ class Tolerance(unittest.TestCase):
         self.assertGreater(out["phi"], 0.7)
 
 
+class WideLimit(unittest.TestCase):
+    """The default limit of a mixture whose large spheres hold half the volume
+    but 1e-5 of the surface (size ratio 1e5): N_0 = 1e7, so its first error
+    bar needs N = 1.1e8, above the fixed cap 2^26 the command line had. The
+    automatic cap lets it converge; phi at N = 16000 (0.6435, the large
+    spheres unrepresented) is far from that limit."""
+
+    def test_ratio_1e5_mixture_reaches_the_default_tolerance(self):
+        args = ["--mono", "1,0.5", "--mono", "100000,0.5"]
+        p = run(["phi"] + args + ["--json"])
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertEqual(p.stderr, b"")
+        out = json.loads(p.stdout)
+        self.assertTrue(out["converged"])
+        self.assertLessEqual(out["err"], 1e-4)
+        self.assertGreater(out["n_max"], 2 ** 26)
+        self.assertGreater(out["n"], 2 ** 26)
+        self.assertAlmostEqual(out["phi"], 0.78307, delta=1e-4)
+        # The same cap given by hand is not enough: no error bar, exit 1.
+        p = run(["phi"] + args + ["--tol", "1e-4", "-n", str(2 ** 26), "--json"])
+        self.assertEqual(p.returncode, 1, p.stderr)
+        self.assertIsNone(json.loads(p.stdout)["err"])
+        self.assertIn("reaching it would take N = 1.1e+08 rods", p.stderr.decode())
+        # The viscosity at phi = 0.6 from that limit: about 17, not the 76
+        # that phi_max at N = 16000 gives.
+        p = run(["viscosity", "--phi", "0.6"] + args + ["--json"])
+        self.assertEqual(p.returncode, 0, p.stderr)
+        v = json.loads(p.stdout)
+        self.assertAlmostEqual(v["phi_max"], out["phi"], delta=2e-4)
+        self.assertTrue(16.5 < v["points"][0]["eta_r"] < 17.5, v)
+        self.assertGreater(v["points"][0]["eta_r_err"], 0)
+
+
 class Design(unittest.TestCase):
     """rcpack optimize (rcp_optimize_shares) and rcpack viscosity (rcp_kd_viscosity)."""
 
@@ -346,7 +438,13 @@ class Design(unittest.TestCase):
         return json.loads(p.stdout)
 
     def phi(self, args):
-        return self.json(["phi"] + args)["phi"]
+        p = run(["phi"] + args + ["--json"])
+        self.assertEqual(p.returncode, 0, p.stderr)
+        # Mixtures with little surface in the large spheres draw the
+        # under-resolution warning at small N; nothing else may be said.
+        for line in p.stderr.decode().splitlines():
+            self.assertTrue(line.startswith("rcpack: warning: component "), line)
+        return json.loads(p.stdout)["phi"]
 
     def test_optimize_tridisperse(self):
         out = self.json(["optimize", "--mono", "1", "--mono", "3", "--mono", "9", "-n", "4000"])

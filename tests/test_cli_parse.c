@@ -54,11 +54,19 @@ static int parse_checked(int argc, char **argv, struct cli_options *opt) {
         CHECK(opt->n_components > 0, "no component");
         CHECK(opt->tol == 0 || (opt->tol > 0 && isfinite(opt->tol) && !opt->rods_path && !opt->positions_path),
               "tol %g", opt->tol);
-        CHECK(opt->n >= 1 && opt->n <= RCPACK_MAX_RODS, "n %lld", (long long)opt->n);
+        /* The limit (tol > 0) unless -n alone was given; its cap: -n, or automatic. */
+        CHECK((opt->tol > 0) == (!opt->have_n || opt->tol != 0), "limit or fixed N");
+        CHECK(opt->have_n ? (opt->n >= 1 && opt->n <= RCPACK_MAX_RODS) : opt->n == RCPACK_N_AUTO, "n %lld",
+              (long long)opt->n);
         for (size_t i = 0; i < opt->n_components; ++i) {
             const struct cli_component *c = &opt->components[i];
-            if (c->psd_path) { /* --psd FILE: only the path and volume 1 */
-                CHECK(c->text == c->psd_path && c->volume == 1.0 && !c->mono, "psd component %zu", i);
+            if (c->psd_path) { /* --psd FILE[,VOLUME]: a copy of the path, a volume >= 0 */
+                CHECK(c->psd_path != c->text && strlen(c->psd_path) > 0 && !strncmp(c->psd_path, c->text, strlen(c->psd_path)) &&
+                          c->volume >= 0 && isfinite(c->volume) && !c->mono,
+                      "psd component %zu", i);
+                CHECK(c->psd_format >= 0 && c->psd_format <= RCP_PSD_SAMPLE && c->psd_unit >= 0 &&
+                          c->psd_unit <= RCP_UNIT_MM,
+                      "psd format and unit %zu", i);
                 continue;
             }
             CHECK(isfinite(c->d43) && c->d43 > 0 && isfinite(c->sigma) && c->sigma >= 0 && isfinite(c->volume) &&
@@ -81,7 +89,18 @@ struct expected {
 static const struct expected table[] = {
     {{"phi", "--lognormal", "1.0,0.5,1", "--mono", "2.0,0.5", "-n", "64000"}, 0, 64000, 2, NULL},
     {{"phi", "--mono=2,0.5", "-n1e6"}, 0, 1000000, 1, NULL},
-    {{"phi", "--mono", "2,0.5"}, 0, CLI_DEFAULT_N, 1, NULL},
+    {{"phi", "--mono", "2,0.5"}, 0, RCPACK_N_AUTO, 1, NULL}, /* the limit, automatic cap */
+    {{"phi", "--mono", "2,0.5", "--tol", "1e-6", "-n", "5000"}, 0, 5000, 1, NULL},
+    {{"phi", "--psd", "a.csv,2", "--psd", "b,c.csv"}, 0, RCPACK_N_AUTO, 2, NULL},
+    {{"phi", "--psd-format", "lower-edges", "--psd", "a.csv"}, 0, RCPACK_N_AUTO, 1, NULL},
+    {{"phi", "--psd", "a.csv", "--psd-unit", "mm"}, 2, 0, 0, "--psd-unit applies to the --psd files after it"},
+    {{"phi", "--psd-format", "volume", "--psd", "a.csv"}, 2, 0, 0, "--psd-format 'volume': expected auto, classes"},
+    {{"phi", "--psd-unit", "inch", "--psd", "a.csv"}, 2, 0, 0, "expected nm, um, mm or none"},
+    {{"phi", "--psd", "a.csv,-1"}, 2, 0, 0, "VOLUME must be >= 0"},
+    {{"phi", "--psd", ",2"}, 2, 0, 0, "empty file name"},
+    {{"phi", "--mono", "1,1", "--rods", "r.txt"}, 2, 0, 0, "--rods needs one fixed -n N"},
+    {{"phi", "--mono", "1,1", "--positions=p.txt", "-n10", "--tol", "1e-3"}, 2, 0, 0, "(not --tol)"},
+    {{"optimize", "--mono", "1", "--mono", "2"}, 0, CLI_DEFAULT_N, 2, NULL},
     {{"phi", "--mono", "2,0.5", "-n", "1099511627776"}, 0, 1099511627776LL, 1, NULL},
     {{"phi", "--mono", "2,0.5", "-n", "1099511627777"}, 2, 0, 0, "-n '1099511627777'"},
     {{"phi", "--mono", "2,0.5", "-n", "0x10"}, 2, 0, 0, "-n '0x10'"},
@@ -89,8 +108,8 @@ static const struct expected table[] = {
     {{"phi", "--lognormal", "1,0.5,1,"}, 2, 0, 0, "got 4"},
     {{"phi", "--lognormal", "1,0.5,1", "--json=x"}, 2, 0, 0, "--json takes no value"},
     {{"phi", "--lognormal"}, 2, 0, 0, "--lognormal: missing value"},
-    {{"phi", "--mono", "1,1", "--rods", "a", "--positions", "a"}, 2, 0, 0, "same file"},
-    {{"phi", "--mono", "1,-0"}, 0, CLI_DEFAULT_N, 1, NULL}, /* -0 is >= 0 */
+    {{"phi", "--mono", "1,1", "-n9", "--rods", "a", "--positions", "a"}, 2, 0, 0, "same file"},
+    {{"phi", "--mono", "1,-0"}, 0, RCPACK_N_AUTO, 1, NULL}, /* -0 is >= 0 */
     {{"nope"}, 2, 0, 0, "unknown command 'nope'"},
     {{NULL}, 2, 0, 0, "missing command"},
 };
@@ -109,7 +128,7 @@ static const char *const pool[] = {
     "inf", "-inf", "1,2,3,4", ",,", ",", "", "0x1p3,0,1", "1e-320,0,1", "9999999999999999999999",
     "1099511627776", "-9223372036854775808", " 1", "1 ", "=", "--=", "-", "--", "phi phi", "\xff\xfe",
     "1,nan,1", "1,0.5,inf", "out.txt", "-nnn", "-n-1", "--lognormal=1,0,0", "--mono=1,0", "--psd",
-    "--psd=in.csv", "optimize", "viscosity", "--tol", "--tol=1e-6", "1e-6", "--range", "1,10,3", "--range=1,10,65",
+    "--psd=in.csv", "--psd=in.csv,2", "--psd-format", "undersize", "--psd-unit", "mm", "optimize", "viscosity", "--tol", "--tol=1e-6", "1e-6", "--range", "1,10,3", "--range=1,10,65",
     "--lower", "--upper", "0.5,0.6", "0.1,0.2,0.3", "--phi", "--phi=0.5,0.6", "--phi-max", "0.64", "--intrinsic",
     "2.5", "--mono=3", "--lognormal=1,0.5", "1,0.5", "--phi-max=0.64",
 };
@@ -149,6 +168,27 @@ int main(void) {
         CHECK(parse_checked(10, with_mono, &opt) == 0, "--mono x4");
         for (size_t i = 0; i < opt.n_components; ++i)
             CHECK(opt.components[i].psd_path == NULL, "round %d: component %zu has a stale psd_path", round, i);
+        cli_free(&opt);
+    }
+    /* --psd-format and --psd-unit hold for the --psd files after them; a
+     * trailing ",NUMBER" is the volume, and only a number is split off. */
+    {
+        char *argv[] = {"rcpack", "phi", "--psd", "a.csv", "--psd-format", "undersize", "--psd-unit", "mm",
+                        "--psd", "b,1.5", "--psd-format", "auto", "--psd", "c,x.csv"};
+        CHECK(parse_checked(14, argv, &opt) == 0, "--psd with formats");
+        CHECK(opt.n_components == 3, "3 psd components");
+        if (opt.n_components == 3) {
+            const struct cli_component *c = opt.components;
+            CHECK(!strcmp(c[0].psd_path, "a.csv") && c[0].psd_format == RCP_PSD_AUTO && c[0].psd_unit == RCP_UNIT_NONE &&
+                      c[0].volume == 1.0 && !c[0].psd_split,
+                  "a.csv as given");
+            CHECK(!strcmp(c[1].psd_path, "b") && c[1].volume == 1.5 && c[1].psd_split &&
+                      c[1].psd_format == RCP_PSD_UNDERSIZE && c[1].psd_unit == RCP_UNIT_MM,
+                  "b with volume 1.5, undersize in mm");
+            CHECK(!strcmp(c[2].psd_path, "c,x.csv") && c[2].volume == 1.0 && c[2].psd_format == RCP_PSD_AUTO &&
+                      c[2].psd_unit == RCP_UNIT_MM,
+                  "c,x.csv whole, auto, still mm");
+        }
         cli_free(&opt);
     }
     /* The mini-fuzzer. */
