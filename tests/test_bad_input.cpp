@@ -34,6 +34,10 @@ const char* name(int s) {
         case RCP_EZERORODS: return "RCP_EZERORODS";
         case RCP_ERANGE: return "RCP_ERANGE";
         case RCP_EWORKSPACE: return "RCP_EWORKSPACE";
+        case RCP_ESHARES: return "RCP_ESHARES";
+        case RCP_EFORMAT: return "RCP_EFORMAT";
+        case RCP_EAMBIGUOUS: return "RCP_EAMBIGUOUS";
+        case RCP_EIO: return "RCP_EIO";
         default: return "other";
     }
 }
@@ -70,6 +74,10 @@ struct Row {
     int expected;
     std::function<int(Ctx&)> call;
 };
+
+int add_psd(rcp_dist* d, const char* text) {
+    return rcp_dist_add_psd(d, text, static_cast<int64_t>(std::strlen(text)), RCP_PSD_AUTO, RCP_UNIT_NONE, 1.0, nullptr);
+}
 
 std::vector<Row> rows() {
     auto bad_rod = [](double x) {
@@ -155,6 +163,27 @@ std::vector<Row> rows() {
         {"rcp_phi_ws", "n = 0", RCP_EN_RANGE, [](Ctx& c) { return rcp_phi_ws(c.d, 0, &c.phi, c.work.data(), 64); }},
         {"rcp_phi_ws", "lwork too small (64 for n = 100)", RCP_EWORKSPACE, [](Ctx& c) { return rcp_phi_ws(c.d, 100, &c.phi, c.work.data(), 64); }},
         {"rcp_phi_ws", "empty distribution", RCP_EEMPTY, [](Ctx& c) { return rcp_phi_ws(c.empty, 8, &c.phi, c.work.data(), 64); }},
+        {"rcp_dist_add_psd", "NULL d", RCP_ENULL, [](Ctx&) { return add_psd(nullptr, "1,2,50\n2,4,50\n"); }},
+        {"rcp_dist_add_psd", "NULL text", RCP_ENULL, [](Ctx& c) { return rcp_dist_add_psd(c.d, nullptr, 4, 0, 0, 1.0, nullptr); }},
+        {"rcp_dist_add_psd", "len negative", RCP_EINVAL, [](Ctx& c) { return rcp_dist_add_psd(c.d, "1,2,50", -1, 0, 0, 1.0, nullptr); }},
+        {"rcp_dist_add_psd", "format out of range", RCP_EINVAL, [](Ctx& c) { return rcp_dist_add_psd(c.d, "1,2,50", 6, 7, 0, 1.0, nullptr); }},
+        {"rcp_dist_add_psd", "unit out of range", RCP_EINVAL, [](Ctx& c) { return rcp_dist_add_psd(c.d, "1,2,50", 6, 0, 4, 1.0, nullptr); }},
+        {"rcp_dist_add_psd", "volume NaN", RCP_EINVAL, [](Ctx& c) { return rcp_dist_add_psd(c.d, "1,2,100", 7, 0, 0, kNaN, nullptr); }},
+        {"rcp_dist_add_psd", "info->struct_size too small", RCP_EINVAL, [](Ctx& c) { rcp_psd_info i; i.struct_size = 8; return rcp_dist_add_psd(c.d, "1,2,100", 7, 0, 0, 1.0, &i); }},
+        {"rcp_dist_add_psd", "empty text", RCP_EFORMAT, [](Ctx& c) { return add_psd(c.d, ""); }},
+        {"rcp_dist_add_psd", "a row that is not numbers", RCP_EFORMAT, [](Ctx& c) { return add_psd(c.d, "1,2,50\n2,x,50\n"); }},
+        {"rcp_dist_add_psd", "classes not contiguous", RCP_EFORMAT, [](Ctx& c) { return add_psd(c.d, "1,2,50\n3,4,50\n"); }},
+        {"rcp_dist_add_psd", "cumulative column falls", RCP_EFORMAT, [](Ctx& c) { return add_psd(c.d, "size,passing\n1,0\n2,60\n4,50\n8,100\n"); }},
+        {"rcp_dist_add_psd", "values summing to neither 100 nor 1", RCP_ESHARES, [](Ctx& c) { return add_psd(c.d, "1,2,40\n2,4,50\n"); }},
+        {"rcp_dist_add_psd", "size + value, no edge named", RCP_EAMBIGUOUS, [](Ctx& c) { return add_psd(c.d, "size,volume %\n1,50\n2,50\n"); }},
+        {"rcp_dist_add_psd", "one unnamed column", RCP_EAMBIGUOUS, [](Ctx& c) { return add_psd(c.d, "1\n2\n3\n"); }},
+        {"rcp_dist_add_psd", "sizes spanning > RCPACK_DIAMETER_RATIO_MAX", RCP_ERANGE, [](Ctx& c) { return add_psd(c.d, "1e-7,1,50\n1,1e7,50\n"); }},
+        {"rcp_dist_add_psd_file", "NULL path", RCP_ENULL, [](Ctx& c) { return rcp_dist_add_psd_file(c.d, nullptr, 0, 0, 1.0, nullptr); }},
+        {"rcp_dist_add_psd_file", "no such file", RCP_EIO, [](Ctx& c) { return rcp_dist_add_psd_file(c.d, "/nonexistent/x.csv", 0, 0, 1.0, nullptr); }},
+        {"rcp_dist_add_psd_file", "a directory", RCP_EIO, [](Ctx& c) { return rcp_dist_add_psd_file(c.d, "/", 0, 0, 1.0, nullptr); }},
+        {"rcp_phi_converged_plan", "NULL d", RCP_ENULL, [](Ctx&) { return rcp_phi_converged_plan(nullptr, 0, nullptr, nullptr, nullptr); }},
+        {"rcp_phi_converged_plan", "n_max negative", RCP_EN_RANGE, [](Ctx& c) { return rcp_phi_converged_plan(c.d, -1, nullptr, nullptr, nullptr); }},
+        {"rcp_phi_converged_plan", "empty distribution", RCP_EEMPTY, [](Ctx& c) { return rcp_phi_converged_plan(c.empty, 0, nullptr, nullptr, nullptr); }},
         {"rcp_strerror", "unknown code", RCP_SUCCESS, [](Ctx&) { return rcp_strerror(-12345) && rcp_strerror(99) ? RCP_SUCCESS : RCP_EINVAL; }},
         {"rcp_version", "NULL pointers", RCP_SUCCESS, [](Ctx&) { return rcp_version(nullptr, nullptr, nullptr); }},
     };

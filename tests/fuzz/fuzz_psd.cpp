@@ -1,40 +1,52 @@
-// libFuzzer harness for the PSD file parser (cli/psd_file.c, issue 8): the
-// input is the file's text. psd_read must accept it or give an error naming
-// a line, never crash, leak or overrun; accepted data must then add to a
-// distribution (or be rejected with a status) and pack.
-#include <unistd.h>
-
+// libFuzzer harness for the size-distribution reader (rcp_dist_add_psd on a
+// buffer; libsrc/psd_text.cpp). The first byte chooses the format and unit
+// asserted (most inputs: detect), the rest is the text. The reader must add
+// a component or refuse it with a one-line message; never crash, leak,
+// overrun or change the distribution when it refuses; an added component
+// must pack.
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
-extern "C" {
-#include "psd_file.h"
-}
+#include "rcpack.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-    static char path[] = "/tmp/rcpack_fuzz_psd_XXXXXX";
-    static int fd = -1;
-    if (fd < 0 && (fd = mkstemp(path)) < 0) std::abort();
-    if (ftruncate(fd, 0) != 0 || pwrite(fd, data, size, 0) != static_cast<ssize_t>(size)) std::abort();
-    psd_data psd;
-    std::memset(&psd, 0, sizeof psd);
-    char err[PSD_ERROR_SIZE];
-    std::memset(err, 'x', sizeof err);
-    if (psd_read(path, &psd, err) == 0) {
-        rcp_dist* d = nullptr;
-        if (rcp_dist_create(&d) != RCP_SUCCESS) std::abort();
-        if (psd_add(d, &psd, 1.0) == RCP_SUCCESS) {
-            double phi = -1;
-            const int s = rcp_phi(d, 257, &phi);
-            if (s == RCP_SUCCESS && !(phi > 0.0 && phi <= 1.0)) std::abort();
-        }
-        rcp_dist_destroy(d);
-        psd_free(&psd);
-    } else {
-        if (!std::memchr(err, '\0', sizeof err) || err[0] == '\0') std::abort();
+    int format = RCP_PSD_AUTO, unit = RCP_UNIT_NONE;
+    if (size > 0 && data[0] >= 0xF0) {  // 1 input in 16 asserts a format and a unit
+        format = data[0] % 7;
+        unit = (data[0] >> 3) % 4 == 3 ? RCP_UNIT_MM : (data[0] >> 3) % 3;
+        ++data;
+        --size;
     }
+    rcp_dist* d = nullptr;
+    if (rcp_dist_create(&d) != RCP_SUCCESS) std::abort();
+    if (rcp_dist_add_mono(d, 10.0, 0.5) != RCP_SUCCESS) std::abort();
+    double before = -1;
+    if (rcp_phi(d, 64, &before) != RCP_SUCCESS) std::abort();
+    rcp_psd_info info;
+    std::memset(&info, 0x5a, sizeof info);
+    info.struct_size = sizeof info;
+    // A copy of exactly size bytes, so that any read past the end is caught.
+    char* text = static_cast<char*>(std::malloc(size ? size : 1));
+    if (!text) std::abort();
+    if (size) std::memcpy(text, data, size);
+    const int s = rcp_dist_add_psd(d, text, static_cast<int64_t>(size), format, unit, 1.0, &info);
+    std::free(text);
+    const char* nul = static_cast<const char*>(std::memchr(info.message, '\0', sizeof info.message));
+    if (!nul || std::strchr(info.message, '\n')) std::abort();
+    if (s == RCP_SUCCESS) {
+        if (info.message[0] != '\0' || info.rows < 1 || !(info.size_min > 0.0) || !(info.size_max >= info.size_min) ||
+            !std::isfinite(info.size_max) || info.kind < RCP_PSD_CLASSES || info.kind > RCP_PSD_SAMPLE)
+            std::abort();
+        double phi = -1;
+        const int p = rcp_phi(d, 257, &phi);
+        if (p == RCP_SUCCESS && !(phi > 0.0 && phi <= 1.0)) std::abort();
+    } else {
+        if (info.message[0] == '\0' || info.line < 0 || info.column < 0) std::abort();
+        double after = -2;
+        if (rcp_phi(d, 64, &after) != RCP_SUCCESS || after != before) std::abort();  // nothing added
+    }
+    rcp_dist_destroy(d);
     return 0;
 }
