@@ -80,6 +80,34 @@ TEST(Converged, ArgumentErrorsLeaveOutputsUntouched) {
     EXPECT_TRUE(untouched());
 }
 
+// RCPACK_N_AUTO: a cap long enough for a mixture whose large component needs
+// 1e7 rods before it is represented, and 2^26 for ordinary distributions.
+TEST(Converged, AutomaticCapCoversTheLadderThatTheComponentsNeed) {
+    DistPtr wide = make_dist({{1.0, 0.0, 0.5}, {1e5, 0.0, 0.5}});
+    int64_t n0 = 0, first = 0, cap = 0;
+    ASSERT_EQ(rcp_phi_converged_plan(wide.get(), RCPACK_N_AUTO, &n0, &first, &cap), RCP_SUCCESS);
+    EXPECT_EQ(n0, 10000101);  // 100 rods for the large spheres: N s = 100, s = 1e-5 / (1 + 1e-5)
+    EXPECT_EQ(first, 113138224);
+    EXPECT_GE(cap, first);
+    // The fixed cap the command line had stops below the first error bar.
+    ASSERT_EQ(rcp_phi_converged_plan(wide.get(), int64_t(1) << 26, nullptr, nullptr, &cap), RCP_SUCCESS);
+    EXPECT_EQ(cap, int64_t(1) << 26);
+    EXPECT_LT(cap, first);
+    DistPtr one = make_dist({{1.0, 1.0, 1.0}});
+    ASSERT_EQ(rcp_phi_converged_plan(one.get(), RCPACK_N_AUTO, &n0, &first, &cap), RCP_SUCCESS);
+    EXPECT_EQ(n0, 1000);
+    EXPECT_EQ(cap, int64_t(1) << 26);
+    // rcp_phi_converged takes RCPACK_N_AUTO and uses that cap.
+    double phi = sentinel, err = sentinel;
+    int64_t nu = isentinel;
+    ASSERT_EQ(rcp_phi_converged(one.get(), 1e-6, RCPACK_N_AUTO, &phi, &err, &nu), RCP_SUCCESS);
+    double phi2 = sentinel, err2 = sentinel;
+    int64_t nu2 = isentinel;
+    ASSERT_EQ(rcp_phi_converged(one.get(), 1e-6, int64_t(1) << 26, &phi2, &err2, &nu2), RCP_SUCCESS);
+    EXPECT_EQ(phi, phi2);
+    EXPECT_EQ(nu, nu2);
+}
+
 TEST(Converged, StatusMessage) {
     EXPECT_NE(RCP_ENOTCONV, RCP_SUCCESS);
     const std::string msg = rcp_strerror(RCP_ENOTCONV);

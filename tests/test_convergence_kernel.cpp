@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "convergence.hpp"
+#include "rod_generator.hpp"  // kMaxRods
 #include "rod_packing.hpp"
 
 namespace {
@@ -114,6 +115,22 @@ TEST(ConvergenceKernel, ResolutionRule) {
     EXPECT_EQ(resolution_rods(dist({{1.0, 0.5, 0.0}}), n), Status::empty_distribution);
     std::int64_t counts[1];
     EXPECT_EQ(component_rods(dist({{1.0, 0.5, 0.0}}), 10, counts), Status::empty_distribution);
+}
+
+// The automatic cap: rung 12 of the ladder, at least 2^26, at most the
+// memory's rods and kMaxRods.
+TEST(ConvergenceKernel, AutomaticCap) {
+    const std::int64_t lots = std::int64_t(1) << 40;
+    EXPECT_EQ(auto_cap(1000, lots), kAutoCapMin);                   // 64000 < 2^26
+    EXPECT_EQ(auto_cap(10000101, lots), 640006464);                  // 64 N_0: the ratio-1e5 mixture
+    EXPECT_EQ(auto_cap(10000101, lots), static_cast<std::int64_t>(ladder_rung(10000101, kAutoCapRung)));
+    EXPECT_EQ(auto_cap(10000101, 300000000), 300000000);             // memory bounds it
+    EXPECT_EQ(auto_cap(1e11, lots), kMaxRods);                       // and kMaxRods
+    EXPECT_EQ(auto_cap(1e30, lots), kMaxRods);
+    EXPECT_EQ(auto_cap(1000, 0), 1);                                 // never below 1
+    // Beyond the first error bar for every N_0 that memory allows.
+    for (double n0 : {1e3, 1e5, 1e6, 1e7, 1e8})
+        EXPECT_GE(static_cast<double>(auto_cap(n0, lots)), ladder_rung(static_cast<std::int64_t>(n0), kFirstEstimateRung));
 }
 
 TEST(ConvergenceKernel, TraceOfARun) {
