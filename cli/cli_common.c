@@ -259,7 +259,7 @@ static void warn_under_resolved(const rcp_dist *d, const struct cli_options *opt
             if (!(c->volume >= CLI_RESOLVED_VOLUME * vsum) || counts[i] >= CLI_RESOLVED_RODS) continue;
             char need[64];
             if (fine[i] > 0)
-                snprintf(need, sizeof need, "N >= %.2g", ceil(CLI_RESOLVED_RODS * (double)RCPACK_MAX_RODS / (double)fine[i]));
+                snprintf(need, sizeof need, "N >= %.0f", ceil(CLI_RESOLVED_RODS * (double)RCPACK_MAX_RODS / (double)fine[i]));
             else
                 snprintf(need, sizeof need, "N > %.2g", (double)RCPACK_MAX_RODS * CLI_RESOLVED_RODS);
             add_warning(r,

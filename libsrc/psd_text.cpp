@@ -374,6 +374,7 @@ struct Table {
     const Layout& L;
     PsdDiagnostic& diag;
     std::vector<std::string> names;  // column names for messages
+    SizeUnit unit = SizeUnit::none;  // of the sizes as written, for messages
     std::size_t first_row() const { return static_cast<std::size_t>(L.header + 1); }
     const Row& row(std::size_t k) const { return L.rows[first_row() + k]; }
     std::size_t n() const { return L.n_data; }
@@ -498,9 +499,11 @@ void build_cumulative(const Table& t, int sz, int val, bool under, PsdData& out)
                under ? "largest" : "smallest");
     if (zero > kPsdScaleTolerance * out.full_scale)
         refuse(t.diag, Status::bad_format, t.row(zero_row).line, val + 1,
-               "line %lld, %s: %g of the volume is %s the %s size %g, a class with no %s edge: add a row with the "
-               "size %s which the cumulative %s is 0", (long long)t.row(zero_row).line, t.col(val).c_str(), zero,
-               under ? "below" : "above", under ? "smallest" : "largest", t.at(zero_row, sz), under ? "lower" : "upper",
+               "line %lld, %s: %g%s of the volume is %s the %s size %g%s%s, a class with no %s edge: add a row with "
+               "the size %s which the cumulative %s is 0", (long long)t.row(zero_row).line, t.col(val).c_str(), zero,
+               out.full_scale == 100.0 ? "%" : "", under ? "below" : "above", under ? "smallest" : "largest",
+               t.at(zero_row, sz), t.unit != SizeUnit::none ? " " : "",
+               t.unit != SizeUnit::none ? size_unit_name(static_cast<int>(t.unit)) : "", under ? "lower" : "upper",
                under ? "below" : "above", what);
     out.value_sum = full - zero;
     for (std::size_t k = 0; k < idx.size(); ++k) out.edges.push_back(t.at(idx[k], sz));
@@ -802,6 +805,7 @@ void interpret(const Layout& L, PsdKind format, SizeUnit assumed, PsdData& out, 
                        t.col(std::max<int>(c, o)).c_str(), kFormats);
     }
     const SizeUnit unit = header_unit(t, words, {c_size, c_size2}, assumed);
+    t.unit = unit;
     switch (kind) {
         case PsdKind::classes: build_classes(t, c_size, c_size2, c_value, out); break;
         case PsdKind::lower_edges: build_edges(t, c_size, c_value, true, out); break;

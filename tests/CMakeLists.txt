@@ -217,6 +217,10 @@ add_executable(rcpack_psd_tests test_psd_api.cpp test_psd_text.cpp)
 target_compile_definitions(rcpack_psd_tests PRIVATE RCPACK_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_link_libraries(rcpack_psd_tests PRIVATE rcpack GTest::gtest_main)
 gtest_discover_tests(rcpack_psd_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# The manual's table of refusals is what the reader says.
+add_test(NAME psd_doc_messages
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_psd_doc.py $<TARGET_FILE:rcpack_psd_tests>
+    ${PROJECT_SOURCE_DIR}/docs/psd-files.md)
 # The command line: rcpack phi --psd FILE on the example files.
 add_test(NAME cli_psd
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_psd.py $<TARGET_FILE:rcpack_cli>

@@ -360,7 +360,7 @@ class Tolerance(unittest.TestCase):
         err = p.stderr.decode()
         self.assertEqual(err.count("\n"), 1, err)
         self.assertIn("rcpack: warning: component 2 (--mono '100000,0.5', 0.5 of the volume) gets 0 of the 16000 "
-                      "rods, fewer than 100: phi is under-resolved; N >= 1e+07 would resolve it", err)
+                      "rods, fewer than 100: phi is under-resolved; N >= 10000101 would resolve it", err)
         out, _ = self.json(args)
         self.assertEqual(len(out["warnings"]), 1)
         self.assertIn("gets 0 of the 16000 rods", out["warnings"][0])
