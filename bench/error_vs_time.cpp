@@ -1,4 +1,4 @@
-// bench/error_vs_time: what each digit of phi costs (issue 5).
+// bench/error_vs_time: what each digit of phi costs.
 //
 //   error_vs_time [prefix (default error_vs_time)] [max N exponent of 2 over 1000 (default 14)]
 //                 [repeats (default 5)] [limits csv (default: the source tree's)]

@@ -4,7 +4,7 @@
 //     (Eq. 30 for sigma = 0), with Boost.Math erfc (same policy as the library);
 //   - each rod of Eq. 24 by bisection on L, from [0, 64 d43], until the
 //     midpoint equals an end (full double precision);
-//   - a binary heap of gaps (std::priority_queue), ALGORITHM.md section 2.
+//   - a binary heap of gaps (std::priority_queue), docs/algorithm.md section 2.
 #pragma once
 
 #include <cstdint>

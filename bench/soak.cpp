@@ -1,4 +1,4 @@
-// bench/soak (issue 7): random distributions with random N up to 1e5
+// bench/soak: random distributions with random N up to 1e5
 // (log-uniform), through the C API; fails on any status-0 phi outside (0, 1)
 // and on any status that is not a documented outcome of valid input. Run
 // under AddressSanitizer by .ci/run, whose LeakSanitizer fails it on a leak.

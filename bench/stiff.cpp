@@ -1,4 +1,4 @@
-// bench/stiff: for each stiff / extreme case of issue 3
+// bench/stiff: for each stiff / extreme case (tests/reference/stiff_cases.hpp)
 // (tests/reference/stiff_cases.hpp), the largest relative error of sampled
 // rods against the extended-precision reference (quad precision, bisection:
 // tests/reference/extended_reference.hpp), phi, |phi - long double packer|,

@@ -31,8 +31,8 @@ static_assert(code(Status::zero_rods) == RCP_EZERORODS, "status map");
 static_assert(code(Status::out_of_range) == RCP_ERANGE, "status map");
 static_assert(code(Status::internal_error) == RCP_EINTERNAL, "status map");
 static_assert(code(Status::unsupported) == RCP_EUNSUPPORTED, "status map");
-static_assert(code(Status::not_converged) == RCP_ENOTCONV, "status map");  // issue 5
-// Issue 8: tables and samples.
+static_assert(code(Status::not_converged) == RCP_ENOTCONV, "status map");
+// Tables and samples.
 static_assert(code(Status::bad_edges) == RCP_EEDGES, "status map");
 static_assert(code(Status::bad_shares) == RCP_ESHARES, "status map");
 static_assert(code(Status::bad_sample) == RCP_ESAMPLE, "status map");
@@ -123,7 +123,7 @@ const char* rcp_strerror(int status) {
         case RCP_EINTERNAL: return "internal error (please report)";
         case RCP_EUNSUPPORTED: return "not supported by this build (the optimizer needs GSL)";
         case RCP_ENOTCONV: return "tolerance not reached within n_max (best estimate returned)";
-        // Issue 8: tables and samples.
+        // Tables and samples.
         case RCP_EEDGES: return "size-class edges are not finite, positive and strictly increasing";
         case RCP_ESHARES: return "volume shares are not finite and non-negative, or do not sum to 1 within 0.5%";
         case RCP_ESAMPLE: return "a sample diameter is not finite and positive, or a weight is negative, not finite, or all are 0";

@@ -1,4 +1,4 @@
-// extern "C" layer of error control (issue 5): rcp_phi_converged,
+// extern "C" layer of error control: rcp_phi_converged,
 // rcp_component_rods, rcp_phi_lognormal_fit. Argument checks and status
 // codes; the kernel is libsrc/convergence.cpp.
 #include "capi_util.hpp"  // rcpack.h (exported), code(), guarded()

@@ -1,4 +1,4 @@
-// extern "C" wrappers of issue 9: the composition optimizer (libsrc/design,
+// extern "C" wrappers of design: the composition optimizer (libsrc/design,
 // built only where GSL was found: RCPACK_HAVE_GSL) and the Krieger-Dougherty
 // viscosity. Argument checks here, numerical work in libsrc/.
 #include "capi_util.hpp"  // rcpack.h (exported), code(), guarded()

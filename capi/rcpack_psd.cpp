@@ -1,4 +1,4 @@
-// extern "C" layer of issue 8: measured tables, samples and parametric
+// extern "C" layer of the component kinds beyond the lognormal: tables, samples and parametric
 // components. Argument checks and status codes; the kernels are
 // libsrc/shape.cpp (the shapes) and libsrc/distribution.cpp (the mixture).
 #include "capi_util.hpp"  // rcpack.h (exported), code(), guarded()

@@ -1,4 +1,4 @@
-/* rcpack optimize and rcpack viscosity (issue 9): rcp_optimize_shares and
+/* rcpack optimize and rcpack viscosity: rcp_optimize_shares and
  * rcp_kd_viscosity from the command line. */
 #define _POSIX_C_SOURCE 200809L
 

@@ -1,19 +1,18 @@
 /*
  * rcpack.h - random close packing of polydisperse hard spheres by 1D rod packing.
  *
- * The one public header of librcpack. Valid C99 and C++. It implements the
- * rod-packing (RP) estimate of Farr & Groot (2009), as applied to lognormal
- * distributions and their mixtures by Farr (2013), exactly as defined in
- * shared/reference/ALGORITHM.md of the project.
+ * The one public header of librcpack, valid C99 and C++. It states each
+ * function's contract; the manual (docs/, one chapter per concept) explains
+ * and measures. The library implements the rod-packing (RP) estimate of
+ * Farr & Groot (2009), as applied to lognormal distributions and their
+ * mixtures by Farr (2013), as defined in docs/algorithm.md.
  *
- * Conventions (GSL / LAPACK habits):
- *   - every int function returns RCP_SUCCESS (0) or a negative status below;
- *   - outputs are written only on success; on any error status the caller's
- *     output variables and arrays are left as they were;
- *   - all memory for results is owned by the caller; no global mutable state:
- *     calls on different objects, and const calls on one object, may run
- *     concurrently from any number of threads;
- *   - no C++ exception ever crosses this interface.
+ * Sections, in the order of the data flow:
+ *   1. conventions and status      4. caller workspace
+ *   2. distributions               5. the limit N -> infinity
+ *   3. rods and packing            6. design and viscosity
+ *
+ * Names: functions and types rcp_*, enumerators RCP_*, macros RCPACK_*.
  */
 #ifndef RCPACK_H
 #define RCPACK_H
@@ -24,45 +23,90 @@
 extern "C" {
 #endif
 
+/* ==== 1. Conventions and status (docs/c-api.md, "Conventions") ==========
+ *
+ *   - every int function returns RCP_SUCCESS (0) or a negative status;
+ *   - outputs are written only on success (stated exceptions: the best
+ *     estimate of rcp_phi_converged with RCP_ENOTCONV, and rcp_psd_info,
+ *     which explains a refusal); a refused call leaves the distribution and
+ *     the caller's variables and arrays as they were;
+ *   - the caller owns all memory for results; there is no global mutable
+ *     state: calls on different objects, and const calls on one object,
+ *     may run concurrently from any number of threads;
+ *   - no C++ exception crosses this interface.
+ */
+
 #define RCPACK_VERSION_MAJOR 0
 #define RCPACK_VERSION_MINOR 1
 #define RCPACK_VERSION_PATCH 0
 
-/* The gap fraction f of the RP algorithm (Farr & Groot 2009). */
-#define RCPACK_GAP_FRACTION 0.7654
-
-/* Largest number of rods accepted by any call (2^40, about 1.1e12). Above it,
- * RCP_EN_RANGE. Far below it memory may run out: then RCP_ENOMEM. */
-#define RCPACK_MAX_RODS ((int64_t)1 << 40)
-
-/* Supported range. A lognormal width above RCPACK_SIGMA_MAX, or components
- * whose d43 differ by more than RCPACK_DIAMETER_RATIO_MAX, are outside what
- * the kernels are verified for: the adding call returns RCP_ERANGE. */
-#define RCPACK_SIGMA_MAX 6.0
-#define RCPACK_DIAMETER_RATIO_MAX 1e12
-
-/* Status codes: one per cause. */
+/* Status codes: one per cause, in numeric order. */
 enum {
-    RCP_SUCCESS     = 0,
-    RCP_ENULL       = -1,  /* a required pointer argument is NULL */
-    RCP_EINVAL      = -2,  /* a value is NaN, infinite, negative or otherwise invalid */
-    RCP_EN_RANGE    = -3,  /* n < 1 or n > RCPACK_MAX_RODS */
-    RCP_ENOMEM      = -4,  /* memory could not be allocated */
-    RCP_EEMPTY      = -5,  /* distribution has no component with positive volume */
-    RCP_EUNSORTED   = -6,  /* rods are not in non-increasing order */
-    RCP_EBADROD     = -7,  /* a rod is NaN, infinite or negative */
-    RCP_EZERORODS   = -8,  /* every rod has length zero: phi is undefined */
-    RCP_ERANGE      = -9,  /* input valid but outside the supported range, or a
-                              result (a rod length) not representable as a
-                              normal double */
-    RCP_EINTERNAL   = -10, /* an internal invariant failed, e.g. the bracketed
-                              root finder did not converge; unreachable by
-                              construction: please report it if seen */
-    RCP_EUNSUPPORTED = -11, /* this build of the library lacks the feature:
-                              rcp_optimize_shares without GSL at build time */
-    RCP_ENOTCONV    = -12  /* rcp_phi_converged: tolerance not reached within
-                              n_max rods; the best estimate is still returned */
+    RCP_SUCCESS      = 0,
+    RCP_ENULL        = -1,  /* a required pointer argument is NULL */
+    RCP_EINVAL       = -2,  /* a value is NaN, infinite, negative or otherwise invalid */
+    RCP_EN_RANGE     = -3,  /* a number of rods n (or n_max) out of range */
+    RCP_ENOMEM       = -4,  /* memory could not be allocated */
+    RCP_EEMPTY       = -5,  /* distribution has no component with positive volume */
+    RCP_EUNSORTED    = -6,  /* rods are not in non-increasing order */
+    RCP_EBADROD      = -7,  /* a rod is NaN, infinite or negative */
+    RCP_EZERORODS    = -8,  /* every rod has length zero: phi is undefined */
+    RCP_ERANGE       = -9,  /* input valid but outside the supported range, or a
+                               result not representable as a normal double */
+    RCP_EINTERNAL    = -10, /* an internal invariant failed; unreachable by
+                               construction: please report it if seen */
+    RCP_EUNSUPPORTED = -11, /* this build lacks the feature (the optimizer without GSL) */
+    RCP_ENOTCONV     = -12, /* tolerance not reached within n_max; best estimate returned */
+    RCP_EEDGES       = -13, /* class edges are not finite, > 0 and strictly increasing */
+    RCP_ESHARES      = -14, /* volume shares are not finite and >= 0, or do not sum to
+                               1 within RCPACK_SHARE_SUM_TOLERANCE */
+    RCP_ESAMPLE      = -15, /* a sample diameter is not finite and > 0, a weight is not
+                               finite and >= 0, or every weight is 0 */
+    RCP_ECOUNT       = -16, /* the number of classes or sample diameters is < 1 or
+                               > RCPACK_MAX_POINTS */
+    RCP_EWORKSPACE   = -17, /* workspace too small: lwork < rcp_workspace_size(n) */
+    RCP_EFORMAT      = -18, /* a size-distribution text has a malformed row, column
+                               or value: rcp_psd_info names its line and column */
+    RCP_EAMBIGUOUS   = -19, /* what a size-distribution text holds is not decided by
+                               it: give its format (RCP_PSD_*) or unit (RCP_UNIT_*) */
+    RCP_EIO          = -20  /* a file could not be opened or read */
 };
+
+/* Constants and limits. */
+#define RCPACK_GAP_FRACTION 0.7654            /* f of the RP packing (docs/algorithm.md 2) */
+#define RCPACK_MAX_RODS ((int64_t)1 << 40)    /* largest n any call accepts (RCP_EN_RANGE above) */
+#define RCPACK_MAX_POINTS ((int64_t)1 << 40)  /* most classes or sample diameters (RCP_ECOUNT) */
+#define RCPACK_SIGMA_MAX 6.0                  /* widest lognormal supported (RCP_ERANGE above) */
+#define RCPACK_DIAMETER_RATIO_MAX 1e12        /* widest span of sizes in one distribution */
+#define RCPACK_SHARE_SUM_TOLERANCE 0.005      /* class shares must sum to 1 within this */
+#define RCPACK_RR_UNIFORMITY_MIN 1.1          /* Rosin-Rammler uniformity supported */
+#define RCPACK_RR_UNIFORMITY_MAX 30.0
+#define RCPACK_POWER_EXPONENT_MAX 10.0        /* largest |q| of a power law */
+#define RCPACK_GAUSSIAN_MEAN_OVER_SD_MAX 1e6  /* largest mean / sd of a truncated Gaussian */
+#define RCPACK_PSD_MESSAGE_SIZE 256           /* bytes of rcp_psd_info.message */
+#define RCPACK_N_AUTO ((int64_t)0)            /* n_max: the library chooses (section 5) */
+#define RCPACK_OPT_MAX_COMPONENTS 64          /* most components rcp_optimize_shares takes */
+
+/* A short static message for a status; non-NULL for any int. */
+const char *rcp_strerror(int status);
+
+/* Library version (may differ from the RCPACK_VERSION_* of the header used to
+ * compile the caller). Any pointer may be NULL. Always RCP_SUCCESS. */
+int rcp_version(int *major, int *minor, int *patch);
+
+/* ==== 2. Distributions (docs/c-api.md, "Distributions") =================
+ *
+ * A distribution is a mixture of components. Each component has an
+ * occluded volume `volume` (>= 0, finite; only ratios between components
+ * matter) that weights it by its share of surface, volume / d32 (Eq. 15),
+ * and a size distribution of one of the kinds below. All kinds mix freely.
+ * Every add call checks all its input before changing anything; a refused
+ * call leaves the distribution unchanged. Common statuses: RCP_ENULL for a
+ * NULL d or required array; RCP_EINVAL for an invalid volume or parameter;
+ * RCP_ERANGE beyond the supported range, or if the new component's sizes
+ * and any present one's differ by more than RCPACK_DIAMETER_RATIO_MAX;
+ * RCP_ENOMEM. Not thread-safe on one distribution while it is changed.
+ */
 
 /* Opaque size distribution: a mixture of components. */
 typedef struct rcp_dist rcp_dist;
@@ -73,195 +117,23 @@ int rcp_dist_create(rcp_dist **out);
 /* Free a distribution. NULL is a no-op. */
 void rcp_dist_destroy(rcp_dist *d);
 
-/* Add a lognormal component: volume-weighted mean diameter d43 (> 0, finite),
- * log-width sigma (>= 0, finite; sigma = sqrt(ln(d43/d32))) and occluded
- * volume (>= 0, finite; only ratios between components matter).
- * sigma == 0 is exactly a monodisperse component of diameter d43.
- * A rejected call leaves the distribution unchanged. */
+/* A lognormal component: volume-weighted mean diameter d43 (> 0, finite),
+ * log-width sigma (>= 0, finite; sigma = sqrt(ln(d43/d32)); at most
+ * RCPACK_SIGMA_MAX). sigma == 0 is exactly a monodisperse component. */
 int rcp_dist_add_lognormal(rcp_dist *d, double d43, double sigma, double volume);
 
-/* Add a monodisperse component; identical to rcp_dist_add_lognormal(d, D, 0, v). */
+/* A monodisperse component; identical to rcp_dist_add_lognormal(d, D, 0, v). */
 int rcp_dist_add_mono(rcp_dist *d, double diameter, double volume);
-
-/* The n rods of Eq. 24, L_i = F^-1((2n - 2i + 1) / (2n)), i = 1..n, written
- * to rods[0..n-1] in non-increasing order. rods must hold n doubles. */
-int rcp_rods(const rcp_dist *d, int64_t n, double *rods);
-
-/* Pack n caller-supplied rods (finite, >= 0, non-increasing, not all zero)
- * with gap fraction f (>= 0, finite) and return the packing fraction.
- * RCP_ERANGE if f is so large that the line length overflows a double. */
-int rcp_pack(int64_t n, const double *rods, double f, double *phi);
-
-/* phi_RP of the distribution with n rods and f = RCPACK_GAP_FRACTION.
- * Equal to rcp_pack(n, rcp_rods(d, n), RCPACK_GAP_FRACTION); stores no rods. */
-int rcp_phi(const rcp_dist *d, int64_t n, double *phi);
-
-/* A short static message for a status; non-NULL for any int. */
-const char *rcp_strerror(int status);
-
-/* Library version (may differ from the RCPACK_VERSION_* of the header used to
- * compile the caller). Any pointer may be NULL. Always RCP_SUCCESS. */
-int rcp_version(int *major, int *minor, int *patch);
-
-/* ---- Rod positions ---------------------------------------------------- */
-
-/* Pack like rcp_pack (same rods, f, validation and statuses, and the same phi
- * up to rounding) and report where each rod sits on the final periodic line
- * of length *line_length: rods[i] occupies [left_ends[i], left_ends[i] +
- * rods[i]], with rods[0] at 0 and every left end in [0, *line_length]. Where
- * the largest gap is not unique, the rod goes into the left-most one
- * (ALGORITHM.md section 2). left_ends must hold n doubles and may be rods
- * itself. O(n log n) time, about 40 bytes per rod of scratch memory.
- * RCP_ERANGE if the line length is not a finite double in the rods' units
- * (rcp_pack, which returns a ratio only, may still succeed). */
-int rcp_pack_positions(int64_t n, const double *rods, double f, double *left_ends,
-                       double *line_length, double *phi);
-
-/* ---- Caller-owned workspace (LAPACK habit) ---------------------------- */
-
-/* For hosts that manage their own memory: rcp_pack_ws and rcp_phi_ws are
- * rcp_pack and rcp_phi with the gap structure (the only memory that grows
- * with n) in a workspace the caller owns, giving bit-identical phi.
- *
- * rcp_workspace_size: *lwork = the number of doubles of workspace either
- * call needs for n rods (n/2 + n/8 + 18: 5 bytes per rod). RCP_ENULL if
- * lwork is NULL, RCP_EN_RANGE for n outside 1..RCPACK_MAX_RODS.
- *
- * work must hold lwork >= that many doubles (RCP_EWORKSPACE otherwise,
- * checked before anything else is read) and must not overlap rods or phi;
- * its contents on entry do not matter and on return are unspecified. One
- * workspace serves any number of calls in turn (one at a time: concurrent
- * calls need one workspace each).
- *
- * rcp_pack_ws allocates no memory at all (no malloc, no operator new, no
- * mmap; tests/test_workspace.cpp counts them). rcp_phi_ws allocates only the
- * distribution's rod CDF and quantile tables, which grow with the
- * distribution and like log n, never in proportion to n: measured 288 bytes
- * for two monodisperse components; one lognormal, sigma = 1: 15 KB at
- * n = 1e4, 29 KB at n = 8e6 (whose workspace is 40 MB); sigma = 3: 17 KB and
- * 38 KB; none of it mapped.
- * Statuses are those of rcp_pack and rcp_phi, plus RCP_ENULL for a NULL
- * work and RCP_EWORKSPACE. */
-int rcp_workspace_size(int64_t n, int64_t *lwork);
-
-/* rcp_pack with a caller-owned workspace: work must hold lwork doubles. */
-int rcp_pack_ws(int64_t n, const double *rods, double f, double *phi, double *work, int64_t lwork);
-
-/* rcp_phi with a caller-owned workspace: work must hold lwork doubles. */
-int rcp_phi_ws(const rcp_dist *d, int64_t n, double *phi, double *work, int64_t lwork);
-
-/* Status code of the workspace calls (continues the enums above and below). */
-enum {
-    RCP_EWORKSPACE = -17 /* workspace too small: lwork < rcp_workspace_size(n) */
-};
-
-/* ---- Inverse design and viscosity (issue 9) --------------------------- */
-
-/* Largest number of components rcp_optimize_shares accepts. */
-#define RCPACK_OPT_MAX_COMPONENTS 64
-
-/* The volume shares that maximise phi_RP (n rods, f = RCPACK_GAP_FRACTION) of
- * a mixture of k components with fixed sizes: component i is lognormal with
- * volume-weighted mean diameter d43[i] and log-width sigma[i] (sigma NULL:
- * all 0, monodisperse), as in rcp_dist_add_lognormal. The shares x are
- * searched in {x : lower[i] <= x[i] <= upper[i], sum x = 1}; lower NULL means
- * all 0, upper NULL all 1. shares_out must hold k doubles; on success it
- * holds the best shares found (each exactly within its bounds, summing to 1
- * up to rounding) and *phi_out their phi_RP, which rcp_phi of that mixture
- * reproduces exactly. *evaluations (if not NULL) receives the number of phi_RP
- * evaluations made, *simplex_size (if not NULL) the size of the final
- * Nelder-Mead simplex (gsl_multimin_fminimizer_size, in parameter units;
- * above 1e-4 where phi is flat along some direction, e.g. two equal sizes,
- * or the iteration budget ended a run). Outputs may alias inputs.
- *
- * Method: GSL Nelder-Mead (nmsimplex2) on hyperspherical angles z, mapped
- * onto the bounded simplex (weights y_j = cos^2 z_j prod_{i<j} sin^2 z_i,
- * then x_i = lower_i + min(upper_i - lower_i, t y_i) with t such that
- * sum x = 1), so that zero shares are reached exactly. Deterministic: phi
- * at every point of a lattice on the weights (the finest with at most 60
- * points, or the k corners: k = 3 gives steps of 1/9), then Nelder-Mead from
- * the max(3, k') best lattice points that are not lattice neighbours of one
- * another (k' components with upper > lower), each run to a simplex size of
- * 1e-4, 300 iterations per dimension or 25 (dimension + 1) iterations
- * without improvement, then two restarts from the best point with half the
- * step. For k' > 3 the landscape is rugged and Nelder-Mead stalls on its
- * ridges, so the best point is then polished by pairwise transfers of
- * share between components (0.05 halving to 1e-5), after which no transfer
- * of 1e-5 between two components improves phi. The best point of all is
- * returned: phi_RP can have several local maxima in the shares; the global
- * one is likely, not guaranteed. Cost for k = 3 (measured over the 20 x 20
- * grid of bench/fig6): 387 evaluations of rcp_phi per call on average; 8
- * log-spaced sizes in [1, 100]: 16469 (bench/practical).
- *
- * Statuses: RCP_ENULL (d43, shares_out or phi_out NULL); RCP_EINVAL (k < 1, a
- * component value as in rcp_dist_add_lognormal, a bound NaN, infinite,
- * outside [0, 1] or lower > upper, or bounds that admit no shares: sum lower
- * > 1 or sum upper < 1, beyond k ulps); RCP_ERANGE (k >
- * RCPACK_OPT_MAX_COMPONENTS, sigma > RCPACK_SIGMA_MAX, or d43 ratios beyond
- * RCPACK_DIAMETER_RATIO_MAX); RCP_EN_RANGE; RCP_ENOMEM; RCP_EUNSUPPORTED
- * (library built without GSL: the symbol exists in every build).
- * Thread-safe. GSL's error handler (default: abort) is switched off while
- * any call runs and restored after the last concurrent call returns; the
- * library links its own private copy of GSL where a static libgsl exists
- * (Debian's does), so the caller's GSL handler is never touched. */
-int rcp_optimize_shares(int k, const double *d43, const double *sigma, const double *lower,
-                        const double *upper, int64_t n, double *shares_out, double *phi_out,
-                        int64_t *evaluations, double *simplex_size);
-
-/* Krieger-Dougherty relative viscosity (Eq. 1 of the paper):
- * *eta_r = (1 - phi/phi_max)^(-intrinsic_viscosity * phi_max), for
- * 0 <= phi < phi_max <= 1 and intrinsic_viscosity >= 0 (2.5 for spheres).
- * RCP_ENULL if eta_r is NULL; RCP_EINVAL for a NaN or infinite value,
- * phi < 0, phi_max <= 0 or > 1, or intrinsic_viscosity < 0; RCP_ERANGE for
- * phi >= phi_max (the viscosity diverges there) or a result that overflows. */
-int rcp_kd_viscosity(double phi, double phi_max, double intrinsic_viscosity, double *eta_r);
-
-/* ---- Measured and parametric size distributions (issue 8) ------------ */
-/*
- * Components beyond the lognormal. Each is one component of the mixture,
- * like a lognormal: its occluded volume `volume` (>= 0, finite; only ratios
- * matter) weights it by surface share volume / d32 (Eq. 15), and its rod
- * CDF is Eq. 25 of its own size distribution, evaluated in closed form
- * (F and Q = 1 - F each directly, no cancellation). All kinds mix freely.
- * Every call checks all its input before changing anything: a rejected
- * call leaves the distribution unchanged. RCP_ENULL for a NULL d or array
- * (weights may be NULL); RCP_EINVAL for an invalid volume or parameter;
- * RCP_ERANGE beyond the supported range below, or if the sizes of the new
- * component and of any present one differ by more than
- * RCPACK_DIAMETER_RATIO_MAX; RCP_ENOMEM.
- */
-
-/* Status codes of the table and sample calls (they continue the enum above). */
-enum {
-    RCP_EEDGES  = -13, /* class edges are not finite, > 0 and strictly increasing */
-    RCP_ESHARES = -14, /* volume shares are not finite and >= 0, or do not sum to
-                          1 within RCPACK_SHARE_SUM_TOLERANCE */
-    RCP_ESAMPLE = -15, /* a sample diameter is not finite and > 0, a weight is not
-                          finite and >= 0, or every weight is 0 */
-    RCP_ECOUNT  = -16  /* the number of classes or of sample diameters is < 1 or
-                          > RCPACK_MAX_POINTS */
-};
-
-/* Largest number of classes or sample diameters (memory runs out first). */
-#define RCPACK_MAX_POINTS ((int64_t)1 << 40)
-/* Volume shares of a table must sum to 1 within this (they are then scaled to 1). */
-#define RCPACK_SHARE_SUM_TOLERANCE 0.005
-/* Supported ranges: Rosin-Rammler uniformity, |power-law exponent|, Gaussian mean / sd. */
-#define RCPACK_RR_UNIFORMITY_MIN 1.1
-#define RCPACK_RR_UNIFORMITY_MAX 30.0
-#define RCPACK_POWER_EXPONENT_MAX 10.0
-#define RCPACK_GAUSSIAN_MEAN_OVER_SD_MAX 1e6
 
 /* A measured size distribution (laser diffraction, sieving): nclasses size
  * classes [edges[k], edges[k+1]] (edges holds nclasses + 1 values, finite,
  * > 0, strictly increasing: else RCP_EEDGES) with volume (= mass) fractions
- * volume_share[k] (finite, >= 0, summing to 1 within 0.5%: else
- * RCP_ESHARES; they are scaled to sum 1). Convention: inside a class the
- * volume density is uniform in ln D (as laser-diffraction software
- * assumes), so a class [a, b] with share p has p ln(D/a)/ln(b/a) of its
- * volume below D. Empty classes at either end are dropped; the remaining
- * edges may span at most RCPACK_DIAMETER_RATIO_MAX (else RCP_ERANGE).
- * nclasses < 1: RCP_ECOUNT. */
+ * volume_share[k] (finite, >= 0, summing to 1 within
+ * RCPACK_SHARE_SUM_TOLERANCE: else RCP_ESHARES; they are scaled to sum 1).
+ * Inside a class the volume density is uniform in ln D (as laser-
+ * diffraction software assumes): a class [a, b] with share p has
+ * p ln(D/a)/ln(b/a) of its volume below D. Empty classes at either end are
+ * dropped. nclasses < 1 or > RCPACK_MAX_POINTS: RCP_ECOUNT. */
 int rcp_dist_add_table(rcp_dist *d, int64_t nclasses, const double *edges, const double *volume_share,
                        double volume);
 
@@ -269,65 +141,47 @@ int rcp_dist_add_table(rcp_dist *d, int64_t nclasses, const double *edges, const
  * diameters[i] finite and > 0, with NUMBER weights weights[i] (finite,
  * >= 0, not all 0; particle i stands for weights[i] particles), or
  * weights == NULL: each diameter is one particle (else RCP_ESAMPLE). The
- * rod CDF is Eq. 30 over the points (sorted once, prefix sums: O(log n) per
- * evaluation, and closed-form rods when the mixture holds only samples and
- * monodisperse components). Diameters with weight > 0 may span at most
- * RCPACK_DIAMETER_RATIO_MAX (else RCP_ERANGE). n < 1: RCP_ECOUNT. The
- * distribution keeps its own copy (about 40 bytes per distinct diameter). */
+ * rod CDF is Eq. 30 over the points. n < 1 or > RCPACK_MAX_POINTS:
+ * RCP_ECOUNT. The distribution keeps its own copy. */
 int rcp_dist_add_sample(rcp_dist *d, int64_t n, const double *diameters, const double *weights,
                         double volume);
 
 /* Gates-Gaudin-Schuhmann / Fuller-Andreasen / Dinger-Funk power law by
  * volume: the volume fraction passing D is (D^q - dmin^q)/(dmax^q - dmin^q)
- * for dmin <= D <= dmax (ln(D/dmin)/ln(dmax/dmin) for q = 0), i.e. volume
- * density proportional to D^(q-1); Fuller q = 0.5, Andreasen q = 0.37.
- * 0 < dmin < dmax finite, q finite (else RCP_EINVAL); |q| <=
- * RCPACK_POWER_EXPONENT_MAX and dmax/dmin <= RCPACK_DIAMETER_RATIO_MAX
- * (else RCP_ERANGE). dmin = 0 is not accepted: for q <= 1 the surface would
- * be infinite; give a small dmin instead. */
+ * for dmin <= D <= dmax (ln(D/dmin)/ln(dmax/dmin) for q = 0). 0 < dmin <
+ * dmax finite, q finite (else RCP_EINVAL); |q| <= RCPACK_POWER_EXPONENT_MAX
+ * and dmax/dmin <= RCPACK_DIAMETER_RATIO_MAX (else RCP_ERANGE). dmin = 0 is
+ * not accepted (for q <= 1 the surface would be infinite). */
 int rcp_dist_add_power_law(rcp_dist *d, double dmin, double dmax, double q, double volume);
 
-/* Rosin-Rammler (RRSB, Weibull) by volume (= mass, as sieving measures it):
- * the volume fraction passing D is 1 - exp(-(D/d63)^uniformity), d63 > 0 the
- * size that 63.2% of the volume passes. uniformity must be > 1 (at or below
- * 1 the surface is infinite and the construction fails: RCP_EINVAL) and is
- * supported in [RCPACK_RR_UNIFORMITY_MIN, RCPACK_RR_UNIFORMITY_MAX] (else
- * RCP_ERANGE). */
+/* Rosin-Rammler (RRSB, Weibull) by volume: the volume fraction passing D is
+ * 1 - exp(-(D/d63)^uniformity), d63 > 0. uniformity must be > 1 (else
+ * RCP_EINVAL: the surface is infinite) and within [RCPACK_RR_UNIFORMITY_MIN,
+ * RCPACK_RR_UNIFORMITY_MAX] (else RCP_ERANGE). */
 int rcp_dist_add_rosin_rammler(rcp_dist *d, double d63, double uniformity, double volume);
 
-/* A Gaussian by NUMBER truncated at 0 (image-analysis counts): number density
- * proportional to exp(-(D - mean)^2 / (2 sd^2)) for D > 0, mean and sd those
- * of the parent normal (not of the truncated one). mean finite, sd > 0
- * finite (else RCP_EINVAL); 0 <= mean <= RCPACK_GAUSSIAN_MEAN_OVER_SD_MAX sd
- * (else RCP_ERANGE). (By volume a Gaussian reaching D = 0 would have
- * infinite surface.) */
+/* A Gaussian by NUMBER truncated at 0: number density proportional to
+ * exp(-(D - mean)^2 / (2 sd^2)) for D > 0, mean and sd those of the parent
+ * normal. mean finite, sd > 0 finite (else RCP_EINVAL); 0 <= mean <=
+ * RCPACK_GAUSSIAN_MEAN_OVER_SD_MAX sd (else RCP_ERANGE). */
 int rcp_dist_add_gaussian(rcp_dist *d, double mean, double sd, double volume);
 
-/* ---- Size-distribution files (laser diffraction, sieving, image analysis) */
-/*
- * One reader for the text exports of particle-sizing software, used by the
- * command line and every binding. What it reads without being told, and
- * what it refuses, is tabulated in docs/psd-files.md. In short: per-class
- * tables (lower, upper, value), one size column with a cumulative undersize
- * ("passing", "Q3") or oversize ("retained", "R3") column, or with a
- * per-class value when the header names the edge ("lower", "upper"), and
- * diameter samples when the header says "diameter" (and "count"); values in
- * percent or fractions; separators tab, ';', ',' or blanks; decimal commas
- * where the separator is not a comma; a UTF-8 BOM, CRLF, quoted fields,
- * metadata lines above the header; rows ascending or descending; sizes in
- * nm, um or mm when the header says so (converted to micrometres). A text
- * whose meaning it does not decide is refused with RCP_EAMBIGUOUS and a
- * message naming what would decide it: never guessed.
- */
+/* Expected number of rods of each component among n (1 <= n <=
+ * RCPACK_MAX_RODS): n times its share of surface, volume / d32 normalised
+ * over the components, rounded to the nearest integer (halves away from
+ * zero), so the counts may miss n by up to half the number of components.
+ * counts must hold one int64_t per component added, in the order added (0
+ * for a component of zero volume). RCP_ENULL, RCP_EN_RANGE, RCP_EEMPTY. */
+int rcp_component_rods(const rcp_dist *d, int64_t n, int64_t *counts);
 
-/* Status codes of the size-distribution reader (they continue the enums above). */
-enum {
-    RCP_EFORMAT    = -18, /* a size-distribution text has a malformed row, column
-                             or value: info->message names its line and column */
-    RCP_EAMBIGUOUS = -19, /* what a size-distribution text holds is not decided by
-                             it: give its format (RCP_PSD_*) or unit (RCP_UNIT_*) */
-    RCP_EIO        = -20  /* a file could not be opened or read */
-};
+/* ---- Size-distribution files (docs/psd-files.md) ----
+ *
+ * One reader for the text exports of particle-sizing software, used by the
+ * command line and every binding: per-class tables, cumulative undersize or
+ * oversize columns, edge-named size columns and diameter samples, in the
+ * separators, decimal marks, units and orders that instruments write. A
+ * text whose meaning it does not decide is refused with RCP_EAMBIGUOUS and
+ * a message naming what would decide it: never guessed. */
 
 /* Kinds of size-distribution table: the format argument (RCP_PSD_AUTO:
  * detect it) and rcp_psd_info.kind. */
@@ -346,8 +200,6 @@ enum {
  * a known unit are converted to micrometres, so that files in different
  * units mix correctly with each other and with components in micrometres. */
 enum { RCP_UNIT_NONE = 0, RCP_UNIT_NM = 1, RCP_UNIT_UM = 2, RCP_UNIT_MM = 3 };
-
-#define RCPACK_PSD_MESSAGE_SIZE 256
 
 /* What the reader found. The caller sets struct_size = sizeof(rcp_psd_info)
  * (fields may be added at the end in later versions; the library writes
@@ -373,17 +225,15 @@ typedef struct rcp_psd_info {
 
 /* Reads the size distribution in text[0..len-1] (bytes; need not be
  * NUL-terminated) and adds it to d as one component of occluded volume
- * `volume` (>= 0, finite), as rcp_dist_add_table or rcp_dist_add_sample
- * would. format: RCP_PSD_AUTO or the kind the caller asserts; unit: as
- * above. info may be NULL; else info->struct_size must be at least the
- * size of this version of the struct (RCP_EINVAL otherwise, nothing
- * written). Statuses: RCP_ENULL (d or text NULL); RCP_EINVAL (len < 0, a
- * format or unit out of range, volume invalid, struct_size too small);
- * RCP_EFORMAT; RCP_EAMBIGUOUS; RCP_ESHARES (the values do not sum to 100 or
- * 1 within 0.5%: the message gives the sum); the statuses of
- * rcp_dist_add_table and rcp_dist_add_sample (RCP_ERANGE beyond
- * RCPACK_DIAMETER_RATIO_MAX, ...); RCP_ENOMEM. A refused call leaves d
- * unchanged. No I/O. Thread-safe for different d. */
+ * `volume`, as rcp_dist_add_table or rcp_dist_add_sample would. format:
+ * RCP_PSD_AUTO or the kind the caller asserts; unit: as above. info may be
+ * NULL; else info->struct_size must be at least the size of this version
+ * of the struct (RCP_EINVAL otherwise, nothing written). Statuses:
+ * RCP_ENULL (d or text NULL); RCP_EINVAL (len < 0, a format or unit out of
+ * range, volume invalid, struct_size too small); RCP_EFORMAT;
+ * RCP_EAMBIGUOUS; RCP_ESHARES (the values do not sum to 100 or 1 within
+ * 0.5%: the message gives the sum); the statuses of rcp_dist_add_table and
+ * rcp_dist_add_sample; RCP_ENOMEM. No I/O. */
 int rcp_dist_add_psd(rcp_dist *d, const char *text, int64_t len, int format, int unit, double volume,
                      rcp_psd_info *info);
 
@@ -399,85 +249,144 @@ int rcp_dist_add_psd_file(rcp_dist *d, const char *path, int format, int unit, d
 const char *rcp_psd_kind_name(int kind);
 const char *rcp_unit_name(int unit);
 
-/* ---- Error control: phi_RP in the limit N -> infinity (issue 5) ------ */
+/* ==== 3. Rods and packing (docs/c-api.md, "Rods and packing") ===========
+ *
+ * Thread-safe: d is only read. Time O(n log n); memory about 5 bytes per
+ * rod for phi, 40 for positions, none kept after the call. */
 
-/* The N -> infinity limit of phi_RP (f = RCPACK_GAP_FRACTION) with an
- * absolute error estimate: *phi to within *err. phi_N is biased at finite N
- * (the error falls like N^-1.5 for monodisperse components, N^-0.9 at sigma
- * = 0.5, only N^-0.5 at sigma = 3), so the limit is extrapolated from a
- * ladder of rcp_phi calls. Returns RCP_SUCCESS as soon as *err <= tol, and
- * RCP_ENOTCONV when the next rung would exceed n_max: then *phi, *err and
- * *n_used still hold the best estimate: *err is +infinity if fewer than the
- * 8 rungs an error bar needs fit below n_max (then *phi is phi_N of the top
- * rung, or of n_max rods if not even N_0 <= n_max).
+/* The n rods of Eq. 24, L_i = F^-1((2n - 2i + 1) / (2n)), i = 1..n, written
+ * to rods[0..n-1] in non-increasing order. rods must hold n doubles.
+ * RCP_ENULL, RCP_EN_RANGE (n < 1 or > RCPACK_MAX_RODS), RCP_EEMPTY,
+ * RCP_ERANGE (a rod not a normal double), RCP_ENOMEM. */
+int rcp_rods(const rcp_dist *d, int64_t n, double *rods);
+
+/* Pack n caller-supplied rods (finite, >= 0, non-increasing, not all zero)
+ * with gap fraction f (>= 0, finite) and return the packing fraction.
+ * RCP_ENULL, RCP_EN_RANGE, RCP_EBADROD, RCP_EUNSORTED, RCP_EZERORODS,
+ * RCP_EINVAL (f), RCP_ERANGE (f so large the line length overflows),
+ * RCP_ENOMEM. */
+int rcp_pack(int64_t n, const double *rods, double f, double *phi);
+
+/* phi_RP of the distribution with n rods and f = RCPACK_GAP_FRACTION:
+ * bit for bit rcp_pack(n, rcp_rods(d, n), RCPACK_GAP_FRACTION), storing no
+ * rods. Statuses of rcp_rods and rcp_pack. phi at fixed n is biased: see
+ * section 5 for its limit. */
+int rcp_phi(const rcp_dist *d, int64_t n, double *phi);
+
+/* Pack like rcp_pack (same rods, f, validation and statuses, and the same phi
+ * up to rounding) and report where each rod sits on the final periodic line
+ * of length *line_length: rods[i] occupies [left_ends[i], left_ends[i] +
+ * rods[i]], with rods[0] at 0 and every left end in [0, *line_length]. Where
+ * the largest gap is not unique, the rod goes into the left-most one
+ * (docs/algorithm.md section 2). left_ends must hold n doubles and may be rods
+ * itself. RCP_ERANGE if the line length is not a finite double in the rods'
+ * units (rcp_pack, which returns a ratio only, may still succeed). */
+int rcp_pack_positions(int64_t n, const double *rods, double f, double *left_ends,
+                       double *line_length, double *phi);
+
+/* ==== 4. Caller workspace (docs/c-api.md, "Caller workspace") ===========
  *
- * Ladder: N_0, N_0 sqrt 2 (rounded), 2 N_0, 2 sqrt 2 N_0, ... (each rung
- * exactly twice the one two below), while N <= n_max; *n_used is the largest
- * N used. All rungs together cost about 3.4 *n_used rods of rcp_phi (time;
- * memory is that of the top rung alone, about 5 bytes per rod). N_0 is the
- * larger of 1000 and the smallest N at which every component holding at
- * least 1e-6 of the volume expects at least 100 rods (rcp_component_rods):
- * a large component with little surface is represented before anything
- * counts as converged.
- * Extrapolation and error bar (libsrc/convergence.hpp): on each ratio-2
- * sub-ladder, Aitken's delta^2 and a variant whose ratio of successive
- * differences drifts linearly (the estimate); err = 2 x the larger of half
- * their difference and the change of the estimate over the last 4 rungs
- * (never below 2e-14).
- * Measured (tests/test_convergence.cpp, label long): over 33 distributions
- * (sigma = 0..3, the paper's Table 2 mixtures, bimodal monodisperse mixtures
- * of size ratio 2..1000, wider mixtures) and tolerances 1e-3..1e-12 with
- * n_max = 2^24, against limits from N up to 1.3e8 (tests/reference/), the
- * true error was at most err in 233 of 234 results and at most 1.36 err in
- * all; err is conservative, typically 20 times the true error.
+ * For hosts that manage their own memory: rcp_pack_ws and rcp_phi_ws are
+ * rcp_pack and rcp_phi with the gap structure (the only memory that grows
+ * with n) in a workspace the caller owns, giving bit-identical phi. work
+ * must hold lwork >= rcp_workspace_size(n) doubles (RCP_EWORKSPACE
+ * otherwise, checked before anything else is read) and must not overlap
+ * rods or phi; its contents on entry do not matter and on return are
+ * unspecified. One workspace serves any number of calls in turn (concurrent
+ * calls need one each). rcp_pack_ws allocates no memory at all; rcp_phi_ws
+ * only the distribution's rod CDF and quantile tables, which grow like
+ * log n, never in proportion to n. Statuses are those of rcp_pack and
+ * rcp_phi, plus RCP_ENULL for a NULL work and RCP_EWORKSPACE. */
+
+/* *lwork = the doubles of workspace either call needs for n rods (n/2 + n/8
+ * + 18: 5 bytes per rod). RCP_ENULL, RCP_EN_RANGE. */
+int rcp_workspace_size(int64_t n, int64_t *lwork);
+
+/* rcp_pack with a caller-owned workspace: work must hold lwork doubles. */
+int rcp_pack_ws(int64_t n, const double *rods, double f, double *phi, double *work, int64_t lwork);
+
+/* rcp_phi with a caller-owned workspace: work must hold lwork doubles. */
+int rcp_phi_ws(const rcp_dist *d, int64_t n, double *phi, double *work, int64_t lwork);
+
+/* ==== 5. The limit N -> infinity (docs/c-api.md, "The limit") ===========
  *
- * Statuses (outputs untouched unless RCP_SUCCESS or RCP_ENOTCONV): RCP_ENULL
- * (any pointer NULL); RCP_EINVAL (tol NaN, infinite or <= 0); RCP_EN_RANGE
- * (n_max < 0 or > RCPACK_MAX_RODS; n_max = RCPACK_N_AUTO, below, lets the
- * library choose); RCP_EEMPTY; RCP_ENOMEM (a rung's memory;
- * n_max bounds it). Thread-safe. */
+ * phi_N is biased at finite N (docs/algorithm.md section 4); the limit is
+ * extrapolated from a ladder of rcp_phi calls: N_0, N_0 sqrt 2 (rounded),
+ * 2 N_0, ... (each rung exactly twice the one two below). N_0 is the larger
+ * of 1000 and the smallest N at which every component holding at least
+ * 1e-6 of the volume expects 100 rods (rcp_component_rods); the first error
+ * bar comes at rung 7 (about 11.3 N_0). All rungs together cost about 3.4
+ * times the top rung's rods in time, and the top rung's memory (5 bytes per
+ * rod). Thread-safe. */
+
+/* The limit with an absolute error estimate: *phi to within *err. Returns
+ * RCP_SUCCESS as soon as *err <= tol, and RCP_ENOTCONV when the next rung
+ * would exceed n_max: then *phi, *err and *n_used still hold the best
+ * estimate (*err is +infinity if no rung with an error bar fits below
+ * n_max; then *phi is phi_N of the top rung, or of n_max rods if not even
+ * N_0 fits). *n_used is the largest N used. n_max = RCPACK_N_AUTO lets the
+ * library choose the cap: rung 12 of the ladder (64 N_0), at least 2^26,
+ * at most the rods whose gap structure fills half the memory this process
+ * may use (physical memory or a smaller cgroup limit) and RCPACK_MAX_RODS.
+ * Statuses (outputs untouched unless RCP_SUCCESS or RCP_ENOTCONV):
+ * RCP_ENULL (any pointer NULL); RCP_EINVAL (tol NaN, infinite or <= 0);
+ * RCP_EN_RANGE (n_max < 0 or > RCPACK_MAX_RODS); RCP_EEMPTY; RCP_ENOMEM. */
 int rcp_phi_converged(const rcp_dist *d, double tol, int64_t n_max, double *phi, double *err,
                       int64_t *n_used);
 
-/* n_max = RCPACK_N_AUTO for rcp_phi_converged and rcp_phi_converged_plan:
- * the library chooses the cap. It is rung 12 of the ladder (64 N_0, five
- * doublings past the first error bar), at least 2^26, at most the rods
- * whose gap structure (5 bytes per rod) fills half the memory this process
- * may use (physical memory or a smaller cgroup limit), and at most
- * RCPACK_MAX_RODS. A mixture whose large component needs many rods before
- * it is resolved gets a ladder long enough to converge; most distributions
- * get 2^26. */
-#define RCPACK_N_AUTO ((int64_t)0)
-
 /* The ladder rcp_phi_converged would climb for d with this n_max (or
  * RCPACK_N_AUTO): *n_start = N_0, *n_first_error = the first rung with an
- * error bar (rung 7, about 11.3 N_0; it may exceed the cap, and both may
- * exceed RCPACK_MAX_RODS), *n_cap = the largest N it may use. Any output
- * may be NULL. Cheap (no rods). RCP_ENULL (d), RCP_EN_RANGE (n_max < 0 or >
- * RCPACK_MAX_RODS), RCP_EEMPTY. Thread-safe. */
+ * error bar (it may exceed the cap, and both may exceed RCPACK_MAX_RODS),
+ * *n_cap = the largest N it may use. Any output may be NULL. Cheap (no
+ * rods). RCP_ENULL (d), RCP_EN_RANGE (n_max < 0 or > RCPACK_MAX_RODS),
+ * RCP_EEMPTY. */
 int rcp_phi_converged_plan(const rcp_dist *d, int64_t n_max, int64_t *n_start, int64_t *n_first_error,
                            int64_t *n_cap);
-
-/* Expected number of rods of each component among n (1 <= n <=
- * RCPACK_MAX_RODS): n times its share of surface, v_i / d32_i normalised
- * over the components (d32 = d43 exp(-sigma^2)), rounded to the nearest
- * integer (halves away from zero), so the counts may miss n by up to half
- * the number of components. counts must hold one int64_t per component
- * added, in the order added (0 for a component of zero volume).
- * RCP_ENULL, RCP_EN_RANGE, RCP_EEMPTY; counts untouched on error. */
-int rcp_component_rods(const rcp_dist *d, int64_t n, int64_t *counts);
 
 /* The paper's fit of phi_RP for a single lognormal of width sigma, Eq. 27:
  * 1 - 0.57 e^-s + 0.2135 e^(-0.57 s / 0.2135)
  *   + 0.0019 (cos(2 pi (1 - e^(-0.75 s^0.7 - 0.025 s^4))) - 1).
  * NaN for sigma NaN or < 0. Fitted by the paper to phi_RP at N = 64,000
- * rods over sigma in (0, 3). Its error against the N -> infinity limit
- * (rcp_phi_converged, bench/error_vs_time, sigma = 0, 0.1, ..., 3): at most
- * 1.7e-4 for sigma <= 1.5 (largest at sigma = 0.2), -2.3e-4 at sigma = 2,
- * -8.7e-4 at 2.5 and -1.7e-3 at 3 (Eq. 27 low: it inherits the bias of
- * N = 64,000, itself -1.4e-3 at sigma = 3); against N = 64,000 it is within
- * 2.7e-4 everywhere. Outside (0, 3) it is an extrapolation. */
+ * over sigma in (0, 3); outside that range it is an extrapolation. */
 double rcp_phi_lognormal_fit(double sigma);
+
+/* ==== 6. Design and viscosity (docs/c-api.md, "Design and viscosity") ===
+ */
+
+/* The volume shares that maximise phi_RP (n rods, f = RCPACK_GAP_FRACTION) of
+ * a mixture of k components with fixed sizes: component i is lognormal with
+ * volume-weighted mean diameter d43[i] and log-width sigma[i] (sigma NULL:
+ * all 0, monodisperse), as in rcp_dist_add_lognormal. The shares x are
+ * searched in {x : lower[i] <= x[i] <= upper[i], sum x = 1}; lower NULL means
+ * all 0, upper NULL all 1. shares_out must hold k doubles; on success it
+ * holds the best shares found (each exactly within its bounds, summing to 1
+ * up to rounding) and *phi_out their phi_RP, which rcp_phi of that mixture
+ * reproduces exactly. *evaluations (if not NULL) receives the number of
+ * phi_RP evaluations made, *simplex_size (if not NULL) the size of the final
+ * Nelder-Mead simplex (in parameter units; above 1e-4 where phi is flat
+ * along some direction). Outputs may alias inputs. Deterministic. phi_RP
+ * can have several local maxima in the shares: the global one is likely,
+ * not guaranteed (method: docs/c-api.md).
+ * Statuses: RCP_ENULL (d43, shares_out or phi_out NULL); RCP_EINVAL (k < 1, a
+ * component value as in rcp_dist_add_lognormal, a bound NaN, infinite,
+ * outside [0, 1] or lower > upper, or bounds that admit no shares: sum lower
+ * > 1 or sum upper < 1, beyond k ulps); RCP_ERANGE (k >
+ * RCPACK_OPT_MAX_COMPONENTS, sigma > RCPACK_SIGMA_MAX, or d43 ratios beyond
+ * RCPACK_DIAMETER_RATIO_MAX); RCP_EN_RANGE; RCP_ENOMEM; RCP_EUNSUPPORTED
+ * (library built without GSL: the symbol exists in every build).
+ * Thread-safe; the library's private GSL's error handler is switched off
+ * while any call runs, and a caller's own GSL is never touched. */
+int rcp_optimize_shares(int k, const double *d43, const double *sigma, const double *lower,
+                        const double *upper, int64_t n, double *shares_out, double *phi_out,
+                        int64_t *evaluations, double *simplex_size);
+
+/* Krieger-Dougherty relative viscosity (Eq. 1 of the paper):
+ * *eta_r = (1 - phi/phi_max)^(-intrinsic_viscosity * phi_max), for
+ * 0 <= phi < phi_max <= 1 and intrinsic_viscosity >= 0 (2.5 for spheres).
+ * RCP_ENULL if eta_r is NULL; RCP_EINVAL for a NaN or infinite value,
+ * phi < 0, phi_max <= 0 or > 1, or intrinsic_viscosity < 0; RCP_ERANGE for
+ * phi >= phi_max (the viscosity diverges there) or a result that overflows. */
+int rcp_kd_viscosity(double phi, double phi_max, double intrinsic_viscosity, double *eta_r);
 
 #ifdef __cplusplus
 }

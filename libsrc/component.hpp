@@ -1,6 +1,6 @@
 // A component of a size distribution: lognormal (sigma > 0) or monodisperse
-// (sigma == 0, exactly; ALGORITHM.md section 1), with its occluded volume;
-// or (issue 8) any other Shape (shape.hpp: a measured table, a sample, a
+// (sigma == 0, exactly; docs/algorithm.md section 1), with its occluded volume;
+// or any other Shape (shape.hpp: a measured table, a sample, a
 // power law, Rosin-Rammler, a truncated Gaussian). For a shape, d43 is its
 // volume-weighted mean diameter and sigma = sqrt(ln(d43/d32)) its equivalent
 // log-width, so that v e^(sigma^2) / d43 = v / d32 is its surface weight

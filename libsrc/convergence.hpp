@@ -1,4 +1,4 @@
-// Error control (issue 5): the N -> infinity limit of phi_RP with an error
+// Error control: the N -> infinity limit of phi_RP with an error
 // bar, by extrapolation from a ladder of rod numbers; the expected rods per
 // component; the paper's fit Eq. 27. No I/O.
 //
@@ -11,7 +11,7 @@
 // Start. N_0 = max(kLadderStartMin, N_res), N_res the smallest N at which
 // every component holding at least kResolvedVolumeShare of the volume expects
 // at least kResolvedRods rods (expected rods: N times the component's share
-// of surface, v_i / d32_i normalised, d32 = d43 exp(-sigma^2); ALGORITHM.md
+// of surface, v_i / d32_i normalised, d32 = d43 exp(-sigma^2); docs/algorithm.md
 // section 1). Below N_res a large component that holds much volume but
 // little surface has few rods or none, and phi_N can look converged at the
 // wrong value (a 50/50 mixture with size ratio 1000: phi_N = 0.6435 for N <=
@@ -94,7 +94,7 @@ constexpr std::int64_t kAutoCapMin = std::int64_t(1) << 26;
 constexpr int kAutoCapRung = 12;
 std::int64_t auto_cap(double n0, std::int64_t memory_rods) noexcept;
 
-// The paper's fit, Eq. 27 (ALGORITHM.md section 3); NaN for sigma NaN or < 0.
+// The paper's fit, Eq. 27 (docs/algorithm.md section 3); NaN for sigma NaN or < 0.
 double lognormal_fit(double sigma) noexcept;
 
 // Extrapolation of one ratio-2 sub-ladder y[0..m] (m + 1 values).

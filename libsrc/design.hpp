@@ -1,4 +1,4 @@
-// Inverse design (issue 9): the volume shares of components with fixed sizes
+// Inverse design: the volume shares of components with fixed sizes
 // that maximise phi_RP at n rods.
 //
 // The feasible set is P = {x : l <= x <= u, sum x = 1}. The optimizer

@@ -1,4 +1,4 @@
-// The rod CDF of one lognormal component (Eq. 25-26, ALGORITHM.md section 1),
+// The rod CDF of one lognormal component (Eq. 25-26, docs/algorithm.md section 1),
 // evaluated without cancellation. With D0 the number median, x = ln(L/D0),
 // t = x / sigma, z = t - 2 sigma and B = (L^2/mu2) Phic(t) = e^(2x - 2 sigma^2) Phic(t):
 //

@@ -1,4 +1,4 @@
-// Rod positions of the RP packing (ALGORITHM.md section 2): where each rod
+// Rod positions of the RP packing (docs/algorithm.md section 2): where each rod
 // sits on the final periodic line, ties between equal gaps broken towards the
 // left-most gap.
 //

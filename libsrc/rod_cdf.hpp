@@ -1,8 +1,8 @@
 // The rod-length distribution of a mixture (Eq. 25 summed over components):
 // F(L), its upper tail Q(L) = 1 - F(L) and its density dF/dL, each evaluated
 // directly (no 1 - F), on a length scale normalised by a power of two so that
-// nothing overflows whatever the caller's units (ALGORITHM.md section 1).
-// Components of other shapes (issue 8, shape.hpp) are evaluated by their
+// nothing overflows whatever the caller's units (docs/algorithm.md section 1).
+// Components of other shapes (shape.hpp) are evaluated by their
 // Shape, in its own power-of-two units, shifted exactly.
 #pragma once
 

@@ -2,7 +2,7 @@
 // produced in order, longest first, in batches, so that a consumer (the
 // packer) needs no array of all rods. Rod i has tail probability
 // s = (2j+1)/(2n): j = i-1 in the upper half (solved as Q(L) = s), j = n-i in
-// the lower half (F(L) = s) (ALGORITHM.md section 1).
+// the lower half (F(L) = s) (docs/algorithm.md section 1).
 //
 // Three ways to a quantile, chosen per distribution:
 //   - mixtures of monodisperse components and samples (F piecewise

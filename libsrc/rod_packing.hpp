@@ -1,5 +1,5 @@
 // The pipeline of the RP estimate: distribution -> rod CDF -> rods -> packer
-// -> phi (ALGORITHM.md sections 1-2).
+// -> phi (docs/algorithm.md sections 1-2).
 #pragma once
 
 #include <cstdint>

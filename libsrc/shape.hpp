@@ -1,4 +1,4 @@
-// Size distributions beyond the lognormal (issue 8): a measured table of size
+// Size distributions beyond the lognormal: a measured table of size
 // classes, an empirical sample, and parametric laws (power law, Rosin-Rammler,
 // Gaussian truncated at 0). Each is one component of a mixture: a Shape knows
 // its rod CDF (Eq. 25 with its own P(D)), F and Q = 1 - F each evaluated

@@ -18,7 +18,6 @@ enum class Status : int {
     internal_error = -10,
     unsupported = -11,  // feature not in this build (the optimizer without GSL)
     not_converged = -12,  // rcp_phi_converged: tolerance not reached within n_max
-    // Issue 8 (tables and samples); -11 and -12 are taken by other issues.
     bad_edges = -13,   // class edges not finite, > 0 and strictly increasing
     bad_shares = -14,  // volume shares not finite and >= 0, or not summing to 1 within 0.5%
     bad_sample = -15,  // a sample diameter not finite and > 0, or a weight not finite and >= 0, or all 0

@@ -1,5 +1,5 @@
 ! CTest fortran_program_design: the optimizer and the viscosity law through the
-! generated Fortran module (issue 9). Fortran passes arrays, never NULL:
+! generated Fortran module. Fortran passes arrays, never NULL:
 ! sigma, lower and upper are given in full.
 program fortran_design
   use, intrinsic :: iso_c_binding

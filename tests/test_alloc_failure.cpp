@@ -1,4 +1,4 @@
-// Injected allocation failure (issue 7): this program replaces the global
+// Injected allocation failure: this program replaces the global
 // operator new, which librcpack's C++ containers call, with one that fails
 // after a countdown. For every countdown, each call returns RCP_SUCCESS or
 // RCP_ENOMEM (no exception crosses the ABI, no crash), and a distribution

@@ -1,5 +1,5 @@
 // Every public function of the core (and the workspace calls) against every class of bad input
-// (issue 7). The table below is the single source: this program checks each
+//. The table below is the single source: this program checks each
 // row (the status, and that nothing was lost: the distribution's phi and the
 // caller's outputs are as before), and `--markdown` prints it for the README,
 // where tests/check_bad_input_table.py keeps the two identical.

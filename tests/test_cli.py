@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """CTest cli_*: the rcpack command line.
 
-  cli_values      real values (ALGORITHM.md), --json, --rods, --positions
+  cli_values      real values (docs/algorithm.md), --json, --rods, --positions
   cli_bad_args    every bad invocation: exit status 2, one line on stderr
                   naming the argument, nothing on stdout, no crash, no file left
   cli_tol         phi --tol: the converged estimate, its error and N
@@ -46,7 +46,7 @@ class Values(unittest.TestCase):
 
     def test_reference_value(self):
         out = self.phi_text(["phi", "--lognormal", "1.0,0.5,1", "-n", "16000"])
-        self.assertTrue(out.startswith("phi = 0.707259088814 "), out)  # ALGORITHM.md section 3
+        self.assertTrue(out.startswith("phi = 0.707259088814 "), out)  # docs/algorithm.md section 3
         out = self.phi_text(["phi", "--lognormal", "1,1,1", "-n", "64000"])
         self.assertTrue(out.startswith("phi = 0.801379854980 "), out)
 
@@ -529,7 +529,7 @@ class Design(unittest.TestCase):
 
 
 class Progress(unittest.TestCase):
-    # About 3 s on the project's 2-core machine (ALGORITHM.md: sigma = 3
+    # About 3 s on the project's 2-core machine (docs/algorithm.md section 4: sigma = 3
     # converges slowly, so big N is what a user would run).
     LONG = ["phi", "--lognormal", "1,3,1", "-n", "40000000"]
 

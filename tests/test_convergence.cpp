@@ -1,4 +1,4 @@
-// Error control (issue 5) through the C API: rcp_phi_converged,
+// Error control through the C API: rcp_phi_converged,
 // rcp_component_rods, rcp_phi_lognormal_fit. The coverage test checks the
 // error bar against the limits of tests/reference/convergence_limits.csv
 // (made by tests/reference/limits.cpp, N up to 1.3e8).

@@ -175,7 +175,7 @@ class LibraryThroughJuliaSignatures(unittest.TestCase):
         return p.value
 
     def test_reference_values(self):
-        # ALGORITHM.md section 3
+        # docs/algorithm.md section 3
         self.assertAlmostEqual(self.phi(self.dist((1.0, 0.5, 1.0)), 16000), 0.707259088814, delta=1e-9)
         self.assertAlmostEqual(self.phi(self.dist((1.0, 1.0, 1.0)), 64000), 0.801379854980, delta=1e-9)
         mix = self.dist((1.0, 0.3, 0.5))

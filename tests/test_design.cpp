@@ -1,4 +1,4 @@
-// rcp_optimize_shares and rcp_kd_viscosity through the C API (issue 9):
+// rcp_optimize_shares and rcp_kd_viscosity through the C API:
 // the optimizer's maximum against a brute-force scan of the simplex, bounds,
 // consistency with rcp_phi, determinism across threads, every status, and
 // GSL's error handler of the caller left alone.
@@ -214,7 +214,7 @@ TEST(Design, SingleComponentIsPhiOfThatComponent) {
     ASSERT_EQ(o.status, RCP_SUCCESS);
     EXPECT_EQ(o.x[0], 1.0);
     EXPECT_EQ(o.phi, phi_of({{1.0, 0.5, 1.0}}, 16000));
-    EXPECT_NEAR(o.phi, 0.707259088814, 1e-12);  // ALGORITHM.md section 3
+    EXPECT_NEAR(o.phi, 0.707259088814, 1e-12);  // docs/algorithm.md section 3
     EXPECT_EQ(o.evals, 1);
 }
 

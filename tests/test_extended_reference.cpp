@@ -1,4 +1,4 @@
-// Rods and phi against the extended-precision reference (issue 3):
+// Rods and phi against the extended-precision reference:
 // tests/reference/extended_reference.hpp (quad precision, bisection) and its
 // long double packer. Cases: tests/reference/stiff_cases.hpp.
 #include <gtest/gtest.h>

@@ -18,7 +18,7 @@ namespace {
 
 using rcpack::Status;
 
-// ALGORITHM.md section 2 with std::priority_queue, plain sums.
+// docs/algorithm.md section 2 with std::priority_queue, plain sums.
 double plain_heap_phi(const std::vector<double>& rods, double f) {
     std::priority_queue<double> gaps;
     long double line = rods[0] * (1.0L + f), total = rods[0];

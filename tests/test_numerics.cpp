@@ -1,4 +1,4 @@
-// Numerics at the extremes (issue 3) that need no extended reference:
+// Numerics at the extremes that need no extended reference:
 // sigma -> 0, continuity in sigma, a randomized sweep of valid and edge
 // inputs, length sums at n = 1e9, determinism.
 #include <gtest/gtest.h>
@@ -34,7 +34,7 @@ TEST(Numerics, SigmaToZeroIsMonodisperse) {
 
 // A fine geometric sweep of sigma from 1e-13 to 3, on the exact path
 // (n < 1024) and the table path: no jump anywhere. phi(sigma) is smooth with
-// |dphi/dsigma| well below 1 (ALGORITHM.md section 4), so a step larger than
+// |dphi/dsigma| well below 1 (docs/algorithm.md section 4), so a step larger than
 // |dsigma| + 1e-12 would be a discontinuity of the code, not of phi.
 TEST(Numerics, PhiIsContinuousInSigma) {
     for (std::int64_t n : {999, 20000}) {

@@ -1,4 +1,4 @@
-// rcp_pack on hand-made rod sets whose phi follows from ALGORITHM.md 2.
+// rcp_pack on hand-made rod sets whose phi follows from docs/algorithm.md 2.
 #include <cmath>
 
 #include "test_util.hpp"
@@ -59,7 +59,7 @@ TEST(Packer, ScaleFreeIncludingExtremes) {
     }
 }
 
-// Regression (fuzzing, issue 7): a subnormal first rod made the power-of-two
+// Regression (fuzzing): a subnormal first rod made the power-of-two
 // scale overflow and phi NaN with status 0.
 TEST(Packer, SubnormalRods) {
     EXPECT_NEAR(pack({5e-324}, 2.0), 1.0 / 3.0, 1e-15);

@@ -43,7 +43,7 @@ double pack_phi(const std::vector<double>& rods, double f) {
 // with explicit positions. Each rod goes into the first largest gap found
 // scanning from the left (the gap after rod k ends at the next rod's left
 // end, the last one at the line's end); widening shifts every rod to the
-// right explicitly. Gap sizes use the formulas of ALGORITHM.md 2 (as any
+// right explicitly. Gap sizes use the formulas of docs/algorithm.md 2 (as any
 // implementation must, for exact ties); positions are maintained by shifts.
 struct Reference {
     std::vector<double> left;
@@ -125,7 +125,7 @@ std::vector<double> random_rods(std::mt19937_64& rng, int kind) {
     return r;
 }
 
-// ALGORITHM.md 2 by hand, f = 1/2 (every length below is exact in binary).
+// docs/algorithm.md 2 by hand, f = 1/2 (every length below is exact in binary).
 // Four equal rods of length 1: rod 0 on [0, 1], gap 1/2. Every rod widens
 // the largest gap to 2; all gaps are then 1/2 and the left-most one is
 // always the gap right of rod 0, so each rod lands at 1.5 and pushes the

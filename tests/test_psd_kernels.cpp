@@ -1,4 +1,4 @@
-// Issue 8, white-box: every new component kind's F, Q = 1 - F and dF/dL
+// White-box: every component kind beyond the lognormal's F, Q = 1 - F and dF/dL
 // against direct numerical quadrature of Eq. 25 (Boost tanh_sinh, exp_sinh,
 // Gauss-Kronrod, in long double), the brackets of RodCdf, and rods of
 // mixtures of all kinds against exact per-rod solves.

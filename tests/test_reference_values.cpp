@@ -1,4 +1,4 @@
-// The values of ALGORITHM.md section 3-4, and small N derived by hand.
+// The values of docs/algorithm.md section 3-4, and small N derived by hand.
 #include <cmath>
 
 #include "test_util.hpp"
@@ -12,7 +12,7 @@ struct Row {
     double expected;
 };
 
-// ALGORITHM.md section 3, Table 1, "these rules" column (12 digits).
+// docs/algorithm.md section 3, Table 1, "these rules" column (12 digits).
 TEST(ReferenceValues, Table1) {
     const Row rows[] = {
         {0.0, 16000, 0.643485469177}, {0.5, 16000, 0.707259088814}, {1.0, 16000, 0.801351148960},
@@ -24,7 +24,7 @@ TEST(ReferenceValues, Table1) {
     }
 }
 
-// ALGORITHM.md section 4, N = 1000 column (9 digits).
+// docs/algorithm.md section 4, N = 1000 column (9 digits).
 TEST(ReferenceValues, ConvergenceRowsAtN1000) {
     const Row rows[] = {
         {0.5, 1000, 0.707199838}, {1.0, 1000, 0.800991596}, {2.0, 1000, 0.919504993}, {3.0, 1000, 0.964282304}};
@@ -32,10 +32,10 @@ TEST(ReferenceValues, ConvergenceRowsAtN1000) {
         EXPECT_NEAR(phi_of({{1.0, r.sigma, 1.0}}, r.n), r.expected, 1e-9) << "sigma=" << r.sigma;
 }
 
-// ALGORITHM.md section 3, Table 2 (R = d43_b / d43_a = 2, w = 0.5), N = 16000.
-// ALGORITHM.md prints 5 digits; the full-precision values are from the
+// docs/algorithm.md section 3, Table 2 (R = d43_b / d43_a = 2, w = 0.5), N = 16000.
+// docs/algorithm.md prints 5 digits; the full-precision values are from the
 // independent reference tests/reference/rp_reference.py ("table" command),
-// which reproduces every printed digit of ALGORITHM.md.
+// which reproduces every printed digit of docs/algorithm.md.
 TEST(ReferenceValues, Table2) {
     struct Mix {
         double sa, sb, w;

@@ -1,4 +1,4 @@
-// Caller-owned workspace (issue 6): rcp_workspace_size, rcp_pack_ws and
+// Caller-owned workspace: rcp_workspace_size, rcp_pack_ws and
 // rcp_phi_ws. Results bit-identical to rcp_pack and rcp_phi; every status;
 // and the memory the calls take from the system, counted by replacing
 // malloc, calloc, realloc, the aligned allocators and mmap in this program

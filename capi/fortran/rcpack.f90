@@ -19,25 +19,26 @@ module rcpack
   private :: c_strlen
 
   ! ---- Constants (#define and enum of the header)
+  ! ==== 1. Conventions and status (docs/c-api.md, "Conventions") ==========
+  !
+  !   - every int function returns RCP_SUCCESS (0) or a negative status;
+  !   - outputs are written only on success (stated exceptions: the best
+  !     estimate of rcp_phi_converged with RCP_ENOTCONV, and rcp_psd_info,
+  !     which explains a refusal); a refused call leaves the distribution and
+  !     the caller's variables and arrays as they were;
+  !   - the caller owns all memory for results; there is no global mutable
+  !     state: calls on different objects, and const calls on one object,
+  !     may run concurrently from any number of threads;
+  !   - no C++ exception crosses this interface.
   integer(c_int), parameter :: RCPACK_VERSION_MAJOR = 0
   integer(c_int), parameter :: RCPACK_VERSION_MINOR = 1
   integer(c_int), parameter :: RCPACK_VERSION_PATCH = 0
-  ! The gap fraction f of the RP algorithm (Farr & Groot 2009).
-  real(c_double), parameter :: RCPACK_GAP_FRACTION = 0.7654_c_double
-  ! Largest number of rods accepted by any call (2^40, about 1.1e12). Above it,
-  ! RCP_EN_RANGE. Far below it memory may run out: then RCP_ENOMEM.
-  integer(c_int64_t), parameter :: RCPACK_MAX_RODS = 1099511627776_c_int64_t
-  ! Supported range. A lognormal width above RCPACK_SIGMA_MAX, or components
-  ! whose d43 differ by more than RCPACK_DIAMETER_RATIO_MAX, are outside what
-  ! the kernels are verified for: the adding call returns RCP_ERANGE.
-  real(c_double), parameter :: RCPACK_SIGMA_MAX = 6.0_c_double
-  real(c_double), parameter :: RCPACK_DIAMETER_RATIO_MAX = 1e12_c_double
-  ! Status codes: one per cause.
+  ! Status codes: one per cause, in numeric order.
   integer(c_int), parameter :: RCP_SUCCESS = 0
   integer(c_int), parameter :: RCP_ENULL = -1        ! a required pointer argument is NULL
   integer(c_int), parameter :: RCP_EINVAL = -2       ! a value is NaN, infinite, negative or
                                                      ! otherwise invalid
-  integer(c_int), parameter :: RCP_EN_RANGE = -3     ! n < 1 or n > RCPACK_MAX_RODS
+  integer(c_int), parameter :: RCP_EN_RANGE = -3     ! a number of rods n (or n_max) out of range
   integer(c_int), parameter :: RCP_ENOMEM = -4       ! memory could not be allocated
   integer(c_int), parameter :: RCP_EEMPTY = -5       ! distribution has no component with positive
                                                      ! volume
@@ -45,24 +46,14 @@ module rcpack
   integer(c_int), parameter :: RCP_EBADROD = -7      ! a rod is NaN, infinite or negative
   integer(c_int), parameter :: RCP_EZERORODS = -8    ! every rod has length zero: phi is undefined
   integer(c_int), parameter :: RCP_ERANGE = -9       ! input valid but outside the supported range,
-                                                     ! or a result (a rod length) not representable
-                                                     ! as a normal double
-  integer(c_int), parameter :: RCP_EINTERNAL = -10   ! an internal invariant failed, e.g. the
-                                                     ! bracketed root finder did not converge;
-                                                     ! unreachable by construction: please report it
-                                                     ! if seen
-  integer(c_int), parameter :: RCP_EUNSUPPORTED = -11 ! this build of the library lacks the feature:
-                                                      ! rcp_optimize_shares without GSL at build
-                                                      ! time
-  integer(c_int), parameter :: RCP_ENOTCONV = -12    ! rcp_phi_converged: tolerance not reached
-                                                     ! within n_max rods; the best estimate is still
-                                                     ! returned
-  ! Status code of the workspace calls (continues the enums above and below).
-  integer(c_int), parameter :: RCP_EWORKSPACE = -17  ! workspace too small: lwork <
-                                                     ! rcp_workspace_size(n)
-  ! Largest number of components rcp_optimize_shares accepts.
-  integer(c_int), parameter :: RCPACK_OPT_MAX_COMPONENTS = 64
-  ! Status codes of the table and sample calls (they continue the enum above).
+                                                     ! or a result not representable as a normal
+                                                     ! double
+  integer(c_int), parameter :: RCP_EINTERNAL = -10   ! an internal invariant failed; unreachable by
+                                                     ! construction: please report it if seen
+  integer(c_int), parameter :: RCP_EUNSUPPORTED = -11 ! this build lacks the feature (the optimizer
+                                                      ! without GSL)
+  integer(c_int), parameter :: RCP_ENOTCONV = -12    ! tolerance not reached within n_max; best
+                                                     ! estimate returned
   integer(c_int), parameter :: RCP_EEDGES = -13      ! class edges are not finite, > 0 and strictly
                                                      ! increasing
   integer(c_int), parameter :: RCP_ESHARES = -14     ! volume shares are not finite and >= 0, or do
@@ -71,25 +62,31 @@ module rcpack
   integer(c_int), parameter :: RCP_ESAMPLE = -15     ! a sample diameter is not finite and > 0, a
                                                      ! weight is not finite and >= 0, or every
                                                      ! weight is 0
-  integer(c_int), parameter :: RCP_ECOUNT = -16      ! the number of classes or of sample diameters
-                                                     ! is < 1 or > RCPACK_MAX_POINTS
-  ! Largest number of classes or sample diameters (memory runs out first).
-  integer(c_int64_t), parameter :: RCPACK_MAX_POINTS = 1099511627776_c_int64_t
-  ! Volume shares of a table must sum to 1 within this (they are then scaled to 1).
-  real(c_double), parameter :: RCPACK_SHARE_SUM_TOLERANCE = 0.005_c_double
-  ! Supported ranges: Rosin-Rammler uniformity, |power-law exponent|, Gaussian mean / sd.
-  real(c_double), parameter :: RCPACK_RR_UNIFORMITY_MIN = 1.1_c_double
-  real(c_double), parameter :: RCPACK_RR_UNIFORMITY_MAX = 30.0_c_double
-  real(c_double), parameter :: RCPACK_POWER_EXPONENT_MAX = 10.0_c_double
-  real(c_double), parameter :: RCPACK_GAUSSIAN_MEAN_OVER_SD_MAX = 1000000.0_c_double
-  ! Status codes of the size-distribution reader (they continue the enums above).
+  integer(c_int), parameter :: RCP_ECOUNT = -16      ! the number of classes or sample diameters is
+                                                     ! < 1 or > RCPACK_MAX_POINTS
+  integer(c_int), parameter :: RCP_EWORKSPACE = -17  ! workspace too small: lwork <
+                                                     ! rcp_workspace_size(n)
   integer(c_int), parameter :: RCP_EFORMAT = -18     ! a size-distribution text has a malformed row,
-                                                     ! column or value: info->message names its line
+                                                     ! column or value: rcp_psd_info names its line
                                                      ! and column
   integer(c_int), parameter :: RCP_EAMBIGUOUS = -19  ! what a size-distribution text holds is not
                                                      ! decided by it: give its format (RCP_PSD_*) or
                                                      ! unit (RCP_UNIT_*)
   integer(c_int), parameter :: RCP_EIO = -20         ! a file could not be opened or read
+  ! Constants and limits.
+  real(c_double), parameter :: RCPACK_GAP_FRACTION = 0.7654_c_double
+  integer(c_int64_t), parameter :: RCPACK_MAX_RODS = 1099511627776_c_int64_t
+  integer(c_int64_t), parameter :: RCPACK_MAX_POINTS = 1099511627776_c_int64_t
+  real(c_double), parameter :: RCPACK_SIGMA_MAX = 6.0_c_double
+  real(c_double), parameter :: RCPACK_DIAMETER_RATIO_MAX = 1e12_c_double
+  real(c_double), parameter :: RCPACK_SHARE_SUM_TOLERANCE = 0.005_c_double
+  real(c_double), parameter :: RCPACK_RR_UNIFORMITY_MIN = 1.1_c_double
+  real(c_double), parameter :: RCPACK_RR_UNIFORMITY_MAX = 30.0_c_double
+  real(c_double), parameter :: RCPACK_POWER_EXPONENT_MAX = 10.0_c_double
+  real(c_double), parameter :: RCPACK_GAUSSIAN_MEAN_OVER_SD_MAX = 1000000.0_c_double
+  integer(c_int), parameter :: RCPACK_PSD_MESSAGE_SIZE = 256
+  integer(c_int64_t), parameter :: RCPACK_N_AUTO = 0_c_int64_t
+  integer(c_int), parameter :: RCPACK_OPT_MAX_COMPONENTS = 64
   ! Kinds of size-distribution table: the format argument (RCP_PSD_AUTO:
   ! detect it) and rcp_psd_info.kind.
   integer(c_int), parameter :: RCP_PSD_AUTO = 0
@@ -111,16 +108,6 @@ module rcpack
   integer(c_int), parameter :: RCP_UNIT_NM = 1
   integer(c_int), parameter :: RCP_UNIT_UM = 2
   integer(c_int), parameter :: RCP_UNIT_MM = 3
-  integer(c_int), parameter :: RCPACK_PSD_MESSAGE_SIZE = 256
-  ! n_max = RCPACK_N_AUTO for rcp_phi_converged and rcp_phi_converged_plan:
-  ! the library chooses the cap. It is rung 12 of the ladder (64 N_0, five
-  ! doublings past the first error bar), at least 2^26, at most the rods
-  ! whose gap structure (5 bytes per rod) fills half the memory this process
-  ! may use (physical memory or a smaller cgroup limit), and at most
-  ! RCPACK_MAX_RODS. A mixture whose large component needs many rods before
-  ! it is resolved gets a ladder long enough to converge; most distributions
-  ! get 2^26.
-  integer(c_int64_t), parameter :: RCPACK_N_AUTO = 0_c_int64_t
 
   ! ---- Structures (bind(C): the layout of the C struct)
   ! What the reader found. The caller sets struct_size = sizeof(rcp_psd_info)
@@ -146,82 +133,6 @@ module rcpack
 
   ! ---- Functions
   interface
-    ! Create an empty distribution in *out. RCP_ENULL if out is NULL.
-    function rcp_dist_create(out) bind(C, name="rcp_dist_create") result(res)
-      import :: c_int, c_ptr
-      implicit none
-      type(c_ptr), intent(out) :: out
-      integer(c_int) :: res
-    end function rcp_dist_create
-
-    ! Free a distribution. NULL is a no-op.
-    subroutine rcp_dist_destroy(d) bind(C, name="rcp_dist_destroy")
-      import :: c_ptr
-      implicit none
-      type(c_ptr), value :: d
-    end subroutine rcp_dist_destroy
-
-    ! Add a lognormal component: volume-weighted mean diameter d43 (> 0, finite),
-    ! log-width sigma (>= 0, finite; sigma = sqrt(ln(d43/d32))) and occluded
-    ! volume (>= 0, finite; only ratios between components matter).
-    ! sigma == 0 is exactly a monodisperse component of diameter d43.
-    ! A rejected call leaves the distribution unchanged.
-    function rcp_dist_add_lognormal(d, d43, sigma, volume) bind(C, &
-        name="rcp_dist_add_lognormal") result(res)
-      import :: c_double, c_int, c_ptr
-      implicit none
-      type(c_ptr), value :: d
-      real(c_double), value :: d43
-      real(c_double), value :: sigma
-      real(c_double), value :: volume
-      integer(c_int) :: res
-    end function rcp_dist_add_lognormal
-
-    ! Add a monodisperse component; identical to rcp_dist_add_lognormal(d, D, 0, v).
-    function rcp_dist_add_mono(d, diameter, volume) bind(C, name="rcp_dist_add_mono") result(res)
-      import :: c_double, c_int, c_ptr
-      implicit none
-      type(c_ptr), value :: d
-      real(c_double), value :: diameter
-      real(c_double), value :: volume
-      integer(c_int) :: res
-    end function rcp_dist_add_mono
-
-    ! The n rods of Eq. 24, L_i = F^-1((2n - 2i + 1) / (2n)), i = 1..n, written
-    ! to rods[0..n-1] in non-increasing order. rods must hold n doubles.
-    function rcp_rods(d, n, rods) bind(C, name="rcp_rods") result(res)
-      import :: c_double, c_int, c_int64_t, c_ptr
-      implicit none
-      type(c_ptr), value :: d
-      integer(c_int64_t), value :: n
-      real(c_double), intent(inout) :: rods(*)
-      integer(c_int) :: res
-    end function rcp_rods
-
-    ! Pack n caller-supplied rods (finite, >= 0, non-increasing, not all zero)
-    ! with gap fraction f (>= 0, finite) and return the packing fraction.
-    ! RCP_ERANGE if f is so large that the line length overflows a double.
-    function rcp_pack(n, rods, f, phi) bind(C, name="rcp_pack") result(res)
-      import :: c_double, c_int, c_int64_t
-      implicit none
-      integer(c_int64_t), value :: n
-      real(c_double), intent(in) :: rods(*)
-      real(c_double), value :: f
-      real(c_double), intent(inout) :: phi
-      integer(c_int) :: res
-    end function rcp_pack
-
-    ! phi_RP of the distribution with n rods and f = RCPACK_GAP_FRACTION.
-    ! Equal to rcp_pack(n, rcp_rods(d, n), RCPACK_GAP_FRACTION); stores no rods.
-    function rcp_phi(d, n, phi) bind(C, name="rcp_phi") result(res)
-      import :: c_double, c_int, c_int64_t, c_ptr
-      implicit none
-      type(c_ptr), value :: d
-      integer(c_int64_t), value :: n
-      real(c_double), intent(inout) :: phi
-      integer(c_int) :: res
-    end function rcp_phi
-
     ! A short static message for a status; non-NULL for any int.
     function rcp_strerror(status) bind(C, name="rcp_strerror") result(res)
       import :: c_int, c_ptr
@@ -241,172 +152,54 @@ module rcpack
       integer(c_int) :: res
     end function rcp_version
 
-    ! Pack like rcp_pack (same rods, f, validation and statuses, and the same phi
-    ! up to rounding) and report where each rod sits on the final periodic line
-    ! of length *line_length: rods[i] occupies [left_ends[i], left_ends[i] +
-    ! rods[i]], with rods[0] at 0 and every left end in [0, *line_length]. Where
-    ! the largest gap is not unique, the rod goes into the left-most one
-    ! (ALGORITHM.md section 2). left_ends must hold n doubles and may be rods
-    ! itself. O(n log n) time, about 40 bytes per rod of scratch memory.
-    ! RCP_ERANGE if the line length is not a finite double in the rods' units
-    ! (rcp_pack, which returns a ratio only, may still succeed).
-    function rcp_pack_positions(n, rods, f, left_ends, line_length, phi) bind(C, &
-        name="rcp_pack_positions") result(res)
-      import :: c_double, c_int, c_int64_t
+    ! Create an empty distribution in *out. RCP_ENULL if out is NULL.
+    function rcp_dist_create(out) bind(C, name="rcp_dist_create") result(res)
+      import :: c_int, c_ptr
       implicit none
-      integer(c_int64_t), value :: n
-      real(c_double), intent(in) :: rods(*)
-      real(c_double), value :: f
-      real(c_double), intent(inout) :: left_ends(*)
-      real(c_double), intent(inout) :: line_length
-      real(c_double), intent(inout) :: phi
+      type(c_ptr), intent(out) :: out
       integer(c_int) :: res
-    end function rcp_pack_positions
+    end function rcp_dist_create
 
-    ! For hosts that manage their own memory: rcp_pack_ws and rcp_phi_ws are
-    ! rcp_pack and rcp_phi with the gap structure (the only memory that grows
-    ! with n) in a workspace the caller owns, giving bit-identical phi.
-    !
-    ! rcp_workspace_size: *lwork = the number of doubles of workspace either
-    ! call needs for n rods (n/2 + n/8 + 18: 5 bytes per rod). RCP_ENULL if
-    ! lwork is NULL, RCP_EN_RANGE for n outside 1..RCPACK_MAX_RODS.
-    !
-    ! work must hold lwork >= that many doubles (RCP_EWORKSPACE otherwise,
-    ! checked before anything else is read) and must not overlap rods or phi;
-    ! its contents on entry do not matter and on return are unspecified. One
-    ! workspace serves any number of calls in turn (one at a time: concurrent
-    ! calls need one workspace each).
-    !
-    ! rcp_pack_ws allocates no memory at all (no malloc, no operator new, no
-    ! mmap; tests/test_workspace.cpp counts them). rcp_phi_ws allocates only the
-    ! distribution's rod CDF and quantile tables, which grow with the
-    ! distribution and like log n, never in proportion to n: measured 288 bytes
-    ! for two monodisperse components; one lognormal, sigma = 1: 15 KB at
-    ! n = 1e4, 29 KB at n = 8e6 (whose workspace is 40 MB); sigma = 3: 17 KB and
-    ! 38 KB; none of it mapped.
-    ! Statuses are those of rcp_pack and rcp_phi, plus RCP_ENULL for a NULL
-    ! work and RCP_EWORKSPACE.
-    function rcp_workspace_size(n, lwork) bind(C, name="rcp_workspace_size") result(res)
-      import :: c_int, c_int64_t
-      implicit none
-      integer(c_int64_t), value :: n
-      integer(c_int64_t), intent(inout) :: lwork
-      integer(c_int) :: res
-    end function rcp_workspace_size
-
-    ! rcp_pack with a caller-owned workspace: work must hold lwork doubles.
-    function rcp_pack_ws(n, rods, f, phi, work, lwork) bind(C, name="rcp_pack_ws") result(res)
-      import :: c_double, c_int, c_int64_t
-      implicit none
-      integer(c_int64_t), value :: n
-      real(c_double), intent(in) :: rods(*)
-      real(c_double), value :: f
-      real(c_double), intent(inout) :: phi
-      real(c_double), intent(inout) :: work(*)
-      integer(c_int64_t), value :: lwork
-      integer(c_int) :: res
-    end function rcp_pack_ws
-
-    ! rcp_phi with a caller-owned workspace: work must hold lwork doubles.
-    function rcp_phi_ws(d, n, phi, work, lwork) bind(C, name="rcp_phi_ws") result(res)
-      import :: c_double, c_int, c_int64_t, c_ptr
+    ! Free a distribution. NULL is a no-op.
+    subroutine rcp_dist_destroy(d) bind(C, name="rcp_dist_destroy")
+      import :: c_ptr
       implicit none
       type(c_ptr), value :: d
-      integer(c_int64_t), value :: n
-      real(c_double), intent(inout) :: phi
-      real(c_double), intent(inout) :: work(*)
-      integer(c_int64_t), value :: lwork
-      integer(c_int) :: res
-    end function rcp_phi_ws
+    end subroutine rcp_dist_destroy
 
-    ! The volume shares that maximise phi_RP (n rods, f = RCPACK_GAP_FRACTION) of
-    ! a mixture of k components with fixed sizes: component i is lognormal with
-    ! volume-weighted mean diameter d43[i] and log-width sigma[i] (sigma NULL:
-    ! all 0, monodisperse), as in rcp_dist_add_lognormal. The shares x are
-    ! searched in {x : lower[i] <= x[i] <= upper[i], sum x = 1}; lower NULL means
-    ! all 0, upper NULL all 1. shares_out must hold k doubles; on success it
-    ! holds the best shares found (each exactly within its bounds, summing to 1
-    ! up to rounding) and *phi_out their phi_RP, which rcp_phi of that mixture
-    ! reproduces exactly. *evaluations (if not NULL) receives the number of phi_RP
-    ! evaluations made, *simplex_size (if not NULL) the size of the final
-    ! Nelder-Mead simplex (gsl_multimin_fminimizer_size, in parameter units;
-    ! above 1e-4 where phi is flat along some direction, e.g. two equal sizes,
-    ! or the iteration budget ended a run). Outputs may alias inputs.
-    !
-    ! Method: GSL Nelder-Mead (nmsimplex2) on hyperspherical angles z, mapped
-    ! onto the bounded simplex (weights y_j = cos^2 z_j prod_{i<j} sin^2 z_i,
-    ! then x_i = lower_i + min(upper_i - lower_i, t y_i) with t such that
-    ! sum x = 1), so that zero shares are reached exactly. Deterministic: phi
-    ! at every point of a lattice on the weights (the finest with at most 60
-    ! points, or the k corners: k = 3 gives steps of 1/9), then Nelder-Mead from
-    ! the max(3, k') best lattice points that are not lattice neighbours of one
-    ! another (k' components with upper > lower), each run to a simplex size of
-    ! 1e-4, 300 iterations per dimension or 25 (dimension + 1) iterations
-    ! without improvement, then two restarts from the best point with half the
-    ! step. For k' > 3 the landscape is rugged and Nelder-Mead stalls on its
-    ! ridges, so the best point is then polished by pairwise transfers of
-    ! share between components (0.05 halving to 1e-5), after which no transfer
-    ! of 1e-5 between two components improves phi. The best point of all is
-    ! returned: phi_RP can have several local maxima in the shares; the global
-    ! one is likely, not guaranteed. Cost for k = 3 (measured over the 20 x 20
-    ! grid of bench/fig6): 387 evaluations of rcp_phi per call on average; 8
-    ! log-spaced sizes in [1, 100]: 16469 (bench/practical).
-    !
-    ! Statuses: RCP_ENULL (d43, shares_out or phi_out NULL); RCP_EINVAL (k < 1, a
-    ! component value as in rcp_dist_add_lognormal, a bound NaN, infinite,
-    ! outside [0, 1] or lower > upper, or bounds that admit no shares: sum lower
-    ! > 1 or sum upper < 1, beyond k ulps); RCP_ERANGE (k >
-    ! RCPACK_OPT_MAX_COMPONENTS, sigma > RCPACK_SIGMA_MAX, or d43 ratios beyond
-    ! RCPACK_DIAMETER_RATIO_MAX); RCP_EN_RANGE; RCP_ENOMEM; RCP_EUNSUPPORTED
-    ! (library built without GSL: the symbol exists in every build).
-    ! Thread-safe. GSL's error handler (default: abort) is switched off while
-    ! any call runs and restored after the last concurrent call returns; the
-    ! library links its own private copy of GSL where a static libgsl exists
-    ! (Debian's does), so the caller's GSL handler is never touched.
-    function rcp_optimize_shares(k, d43, sigma, lower, upper, n, shares_out, phi_out, &
-        evaluations, simplex_size) bind(C, name="rcp_optimize_shares") result(res)
-      import :: c_double, c_int, c_int64_t
+    ! A lognormal component: volume-weighted mean diameter d43 (> 0, finite),
+    ! log-width sigma (>= 0, finite; sigma = sqrt(ln(d43/d32)); at most
+    ! RCPACK_SIGMA_MAX). sigma == 0 is exactly a monodisperse component.
+    function rcp_dist_add_lognormal(d, d43, sigma, volume) bind(C, &
+        name="rcp_dist_add_lognormal") result(res)
+      import :: c_double, c_int, c_ptr
       implicit none
-      integer(c_int), value :: k
-      real(c_double), intent(in) :: d43(*)
-      real(c_double), intent(in) :: sigma(*)
-      real(c_double), intent(in) :: lower(*)
-      real(c_double), intent(in) :: upper(*)
-      integer(c_int64_t), value :: n
-      real(c_double), intent(inout) :: shares_out(*)
-      real(c_double), intent(inout) :: phi_out
-      integer(c_int64_t), intent(inout) :: evaluations
-      real(c_double), intent(inout) :: simplex_size
+      type(c_ptr), value :: d
+      real(c_double), value :: d43
+      real(c_double), value :: sigma
+      real(c_double), value :: volume
       integer(c_int) :: res
-    end function rcp_optimize_shares
+    end function rcp_dist_add_lognormal
 
-    ! Krieger-Dougherty relative viscosity (Eq. 1 of the paper):
-    ! *eta_r = (1 - phi/phi_max)^(-intrinsic_viscosity * phi_max), for
-    ! 0 <= phi < phi_max <= 1 and intrinsic_viscosity >= 0 (2.5 for spheres).
-    ! RCP_ENULL if eta_r is NULL; RCP_EINVAL for a NaN or infinite value,
-    ! phi < 0, phi_max <= 0 or > 1, or intrinsic_viscosity < 0; RCP_ERANGE for
-    ! phi >= phi_max (the viscosity diverges there) or a result that overflows.
-    function rcp_kd_viscosity(phi, phi_max, intrinsic_viscosity, eta_r) bind(C, &
-        name="rcp_kd_viscosity") result(res)
-      import :: c_double, c_int
+    ! A monodisperse component; identical to rcp_dist_add_lognormal(d, D, 0, v).
+    function rcp_dist_add_mono(d, diameter, volume) bind(C, name="rcp_dist_add_mono") result(res)
+      import :: c_double, c_int, c_ptr
       implicit none
-      real(c_double), value :: phi
-      real(c_double), value :: phi_max
-      real(c_double), value :: intrinsic_viscosity
-      real(c_double), intent(inout) :: eta_r
+      type(c_ptr), value :: d
+      real(c_double), value :: diameter
+      real(c_double), value :: volume
       integer(c_int) :: res
-    end function rcp_kd_viscosity
+    end function rcp_dist_add_mono
 
     ! A measured size distribution (laser diffraction, sieving): nclasses size
     ! classes [edges[k], edges[k+1]] (edges holds nclasses + 1 values, finite,
     ! > 0, strictly increasing: else RCP_EEDGES) with volume (= mass) fractions
-    ! volume_share[k] (finite, >= 0, summing to 1 within 0.5%: else
-    ! RCP_ESHARES; they are scaled to sum 1). Convention: inside a class the
-    ! volume density is uniform in ln D (as laser-diffraction software
-    ! assumes), so a class [a, b] with share p has p ln(D/a)/ln(b/a) of its
-    ! volume below D. Empty classes at either end are dropped; the remaining
-    ! edges may span at most RCPACK_DIAMETER_RATIO_MAX (else RCP_ERANGE).
-    ! nclasses < 1: RCP_ECOUNT.
+    ! volume_share[k] (finite, >= 0, summing to 1 within
+    ! RCPACK_SHARE_SUM_TOLERANCE: else RCP_ESHARES; they are scaled to sum 1).
+    ! Inside a class the volume density is uniform in ln D (as laser-
+    ! diffraction software assumes): a class [a, b] with share p has
+    ! p ln(D/a)/ln(b/a) of its volume below D. Empty classes at either end are
+    ! dropped. nclasses < 1 or > RCPACK_MAX_POINTS: RCP_ECOUNT.
     function rcp_dist_add_table(d, nclasses, edges, volume_share, volume) bind(C, &
         name="rcp_dist_add_table") result(res)
       import :: c_double, c_int, c_int64_t, c_ptr
@@ -423,11 +216,8 @@ module rcpack
     ! diameters[i] finite and > 0, with NUMBER weights weights[i] (finite,
     ! >= 0, not all 0; particle i stands for weights[i] particles), or
     ! weights == NULL: each diameter is one particle (else RCP_ESAMPLE). The
-    ! rod CDF is Eq. 30 over the points (sorted once, prefix sums: O(log n) per
-    ! evaluation, and closed-form rods when the mixture holds only samples and
-    ! monodisperse components). Diameters with weight > 0 may span at most
-    ! RCPACK_DIAMETER_RATIO_MAX (else RCP_ERANGE). n < 1: RCP_ECOUNT. The
-    ! distribution keeps its own copy (about 40 bytes per distinct diameter).
+    ! rod CDF is Eq. 30 over the points. n < 1 or > RCPACK_MAX_POINTS:
+    ! RCP_ECOUNT. The distribution keeps its own copy.
     function rcp_dist_add_sample(d, n, diameters, weights, volume) bind(C, &
         name="rcp_dist_add_sample") result(res)
       import :: c_double, c_int, c_int64_t, c_ptr
@@ -442,12 +232,10 @@ module rcpack
 
     ! Gates-Gaudin-Schuhmann / Fuller-Andreasen / Dinger-Funk power law by
     ! volume: the volume fraction passing D is (D^q - dmin^q)/(dmax^q - dmin^q)
-    ! for dmin <= D <= dmax (ln(D/dmin)/ln(dmax/dmin) for q = 0), i.e. volume
-    ! density proportional to D^(q-1); Fuller q = 0.5, Andreasen q = 0.37.
-    ! 0 < dmin < dmax finite, q finite (else RCP_EINVAL); |q| <=
-    ! RCPACK_POWER_EXPONENT_MAX and dmax/dmin <= RCPACK_DIAMETER_RATIO_MAX
-    ! (else RCP_ERANGE). dmin = 0 is not accepted: for q <= 1 the surface would
-    ! be infinite; give a small dmin instead.
+    ! for dmin <= D <= dmax (ln(D/dmin)/ln(dmax/dmin) for q = 0). 0 < dmin <
+    ! dmax finite, q finite (else RCP_EINVAL); |q| <= RCPACK_POWER_EXPONENT_MAX
+    ! and dmax/dmin <= RCPACK_DIAMETER_RATIO_MAX (else RCP_ERANGE). dmin = 0 is
+    ! not accepted (for q <= 1 the surface would be infinite).
     function rcp_dist_add_power_law(d, dmin, dmax, q, volume) bind(C, &
         name="rcp_dist_add_power_law") result(res)
       import :: c_double, c_int, c_ptr
@@ -460,12 +248,10 @@ module rcpack
       integer(c_int) :: res
     end function rcp_dist_add_power_law
 
-    ! Rosin-Rammler (RRSB, Weibull) by volume (= mass, as sieving measures it):
-    ! the volume fraction passing D is 1 - exp(-(D/d63)^uniformity), d63 > 0 the
-    ! size that 63.2% of the volume passes. uniformity must be > 1 (at or below
-    ! 1 the surface is infinite and the construction fails: RCP_EINVAL) and is
-    ! supported in [RCPACK_RR_UNIFORMITY_MIN, RCPACK_RR_UNIFORMITY_MAX] (else
-    ! RCP_ERANGE).
+    ! Rosin-Rammler (RRSB, Weibull) by volume: the volume fraction passing D is
+    ! 1 - exp(-(D/d63)^uniformity), d63 > 0. uniformity must be > 1 (else
+    ! RCP_EINVAL: the surface is infinite) and within [RCPACK_RR_UNIFORMITY_MIN,
+    ! RCPACK_RR_UNIFORMITY_MAX] (else RCP_ERANGE).
     function rcp_dist_add_rosin_rammler(d, d63, uniformity, volume) bind(C, &
         name="rcp_dist_add_rosin_rammler") result(res)
       import :: c_double, c_int, c_ptr
@@ -477,12 +263,10 @@ module rcpack
       integer(c_int) :: res
     end function rcp_dist_add_rosin_rammler
 
-    ! A Gaussian by NUMBER truncated at 0 (image-analysis counts): number density
-    ! proportional to exp(-(D - mean)^2 / (2 sd^2)) for D > 0, mean and sd those
-    ! of the parent normal (not of the truncated one). mean finite, sd > 0
-    ! finite (else RCP_EINVAL); 0 <= mean <= RCPACK_GAUSSIAN_MEAN_OVER_SD_MAX sd
-    ! (else RCP_ERANGE). (By volume a Gaussian reaching D = 0 would have
-    ! infinite surface.)
+    ! A Gaussian by NUMBER truncated at 0: number density proportional to
+    ! exp(-(D - mean)^2 / (2 sd^2)) for D > 0, mean and sd those of the parent
+    ! normal. mean finite, sd > 0 finite (else RCP_EINVAL); 0 <= mean <=
+    ! RCPACK_GAUSSIAN_MEAN_OVER_SD_MAX sd (else RCP_ERANGE).
     function rcp_dist_add_gaussian(d, mean, sd, volume) bind(C, &
         name="rcp_dist_add_gaussian") result(res)
       import :: c_double, c_int, c_ptr
@@ -494,19 +278,32 @@ module rcpack
       integer(c_int) :: res
     end function rcp_dist_add_gaussian
 
+    ! Expected number of rods of each component among n (1 <= n <=
+    ! RCPACK_MAX_RODS): n times its share of surface, volume / d32 normalised
+    ! over the components, rounded to the nearest integer (halves away from
+    ! zero), so the counts may miss n by up to half the number of components.
+    ! counts must hold one int64_t per component added, in the order added (0
+    ! for a component of zero volume). RCP_ENULL, RCP_EN_RANGE, RCP_EEMPTY.
+    function rcp_component_rods(d, n, counts) bind(C, name="rcp_component_rods") result(res)
+      import :: c_int, c_int64_t, c_ptr
+      implicit none
+      type(c_ptr), value :: d
+      integer(c_int64_t), value :: n
+      integer(c_int64_t), intent(inout) :: counts(*)
+      integer(c_int) :: res
+    end function rcp_component_rods
+
     ! Reads the size distribution in text[0..len-1] (bytes; need not be
     ! NUL-terminated) and adds it to d as one component of occluded volume
-    ! `volume` (>= 0, finite), as rcp_dist_add_table or rcp_dist_add_sample
-    ! would. format: RCP_PSD_AUTO or the kind the caller asserts; unit: as
-    ! above. info may be NULL; else info->struct_size must be at least the
-    ! size of this version of the struct (RCP_EINVAL otherwise, nothing
-    ! written). Statuses: RCP_ENULL (d or text NULL); RCP_EINVAL (len < 0, a
-    ! format or unit out of range, volume invalid, struct_size too small);
-    ! RCP_EFORMAT; RCP_EAMBIGUOUS; RCP_ESHARES (the values do not sum to 100 or
-    ! 1 within 0.5%: the message gives the sum); the statuses of
-    ! rcp_dist_add_table and rcp_dist_add_sample (RCP_ERANGE beyond
-    ! RCPACK_DIAMETER_RATIO_MAX, ...); RCP_ENOMEM. A refused call leaves d
-    ! unchanged. No I/O. Thread-safe for different d.
+    ! `volume`, as rcp_dist_add_table or rcp_dist_add_sample would. format:
+    ! RCP_PSD_AUTO or the kind the caller asserts; unit: as above. info may be
+    ! NULL; else info->struct_size must be at least the size of this version
+    ! of the struct (RCP_EINVAL otherwise, nothing written). Statuses:
+    ! RCP_ENULL (d or text NULL); RCP_EINVAL (len < 0, a format or unit out of
+    ! range, volume invalid, struct_size too small); RCP_EFORMAT;
+    ! RCP_EAMBIGUOUS; RCP_ESHARES (the values do not sum to 100 or 1 within
+    ! 0.5%: the message gives the sum); the statuses of rcp_dist_add_table and
+    ! rcp_dist_add_sample; RCP_ENOMEM. No I/O.
     function rcp_dist_add_psd(d, text, len, format, unit, volume, info) bind(C, &
         name="rcp_dist_add_psd") result(res)
       import :: c_char, c_double, c_int, c_int64_t, c_ptr, rcp_psd_info
@@ -554,41 +351,115 @@ module rcpack
       type(c_ptr) :: res
     end function rcp_unit_name
 
-    ! The N -> infinity limit of phi_RP (f = RCPACK_GAP_FRACTION) with an
-    ! absolute error estimate: *phi to within *err. phi_N is biased at finite N
-    ! (the error falls like N^-1.5 for monodisperse components, N^-0.9 at sigma
-    ! = 0.5, only N^-0.5 at sigma = 3), so the limit is extrapolated from a
-    ! ladder of rcp_phi calls. Returns RCP_SUCCESS as soon as *err <= tol, and
-    ! RCP_ENOTCONV when the next rung would exceed n_max: then *phi, *err and
-    ! *n_used still hold the best estimate: *err is +infinity if fewer than the
-    ! 8 rungs an error bar needs fit below n_max (then *phi is phi_N of the top
-    ! rung, or of n_max rods if not even N_0 <= n_max).
-    !
-    ! Ladder: N_0, N_0 sqrt 2 (rounded), 2 N_0, 2 sqrt 2 N_0, ... (each rung
-    ! exactly twice the one two below), while N <= n_max; *n_used is the largest
-    ! N used. All rungs together cost about 3.4 *n_used rods of rcp_phi (time;
-    ! memory is that of the top rung alone, about 5 bytes per rod). N_0 is the
-    ! larger of 1000 and the smallest N at which every component holding at
-    ! least 1e-6 of the volume expects at least 100 rods (rcp_component_rods):
-    ! a large component with little surface is represented before anything
-    ! counts as converged.
-    ! Extrapolation and error bar (libsrc/convergence.hpp): on each ratio-2
-    ! sub-ladder, Aitken's delta^2 and a variant whose ratio of successive
-    ! differences drifts linearly (the estimate); err = 2 x the larger of half
-    ! their difference and the change of the estimate over the last 4 rungs
-    ! (never below 2e-14).
-    ! Measured (tests/test_convergence.cpp, label long): over 33 distributions
-    ! (sigma = 0..3, the paper's Table 2 mixtures, bimodal monodisperse mixtures
-    ! of size ratio 2..1000, wider mixtures) and tolerances 1e-3..1e-12 with
-    ! n_max = 2^24, against limits from N up to 1.3e8 (tests/reference/), the
-    ! true error was at most err in 233 of 234 results and at most 1.36 err in
-    ! all; err is conservative, typically 20 times the true error.
-    !
-    ! Statuses (outputs untouched unless RCP_SUCCESS or RCP_ENOTCONV): RCP_ENULL
-    ! (any pointer NULL); RCP_EINVAL (tol NaN, infinite or <= 0); RCP_EN_RANGE
-    ! (n_max < 0 or > RCPACK_MAX_RODS; n_max = RCPACK_N_AUTO, below, lets the
-    ! library choose); RCP_EEMPTY; RCP_ENOMEM (a rung's memory;
-    ! n_max bounds it). Thread-safe.
+    ! The n rods of Eq. 24, L_i = F^-1((2n - 2i + 1) / (2n)), i = 1..n, written
+    ! to rods[0..n-1] in non-increasing order. rods must hold n doubles.
+    ! RCP_ENULL, RCP_EN_RANGE (n < 1 or > RCPACK_MAX_RODS), RCP_EEMPTY,
+    ! RCP_ERANGE (a rod not a normal double), RCP_ENOMEM.
+    function rcp_rods(d, n, rods) bind(C, name="rcp_rods") result(res)
+      import :: c_double, c_int, c_int64_t, c_ptr
+      implicit none
+      type(c_ptr), value :: d
+      integer(c_int64_t), value :: n
+      real(c_double), intent(inout) :: rods(*)
+      integer(c_int) :: res
+    end function rcp_rods
+
+    ! Pack n caller-supplied rods (finite, >= 0, non-increasing, not all zero)
+    ! with gap fraction f (>= 0, finite) and return the packing fraction.
+    ! RCP_ENULL, RCP_EN_RANGE, RCP_EBADROD, RCP_EUNSORTED, RCP_EZERORODS,
+    ! RCP_EINVAL (f), RCP_ERANGE (f so large the line length overflows),
+    ! RCP_ENOMEM.
+    function rcp_pack(n, rods, f, phi) bind(C, name="rcp_pack") result(res)
+      import :: c_double, c_int, c_int64_t
+      implicit none
+      integer(c_int64_t), value :: n
+      real(c_double), intent(in) :: rods(*)
+      real(c_double), value :: f
+      real(c_double), intent(inout) :: phi
+      integer(c_int) :: res
+    end function rcp_pack
+
+    ! phi_RP of the distribution with n rods and f = RCPACK_GAP_FRACTION:
+    ! bit for bit rcp_pack(n, rcp_rods(d, n), RCPACK_GAP_FRACTION), storing no
+    ! rods. Statuses of rcp_rods and rcp_pack. phi at fixed n is biased: see
+    ! section 5 for its limit.
+    function rcp_phi(d, n, phi) bind(C, name="rcp_phi") result(res)
+      import :: c_double, c_int, c_int64_t, c_ptr
+      implicit none
+      type(c_ptr), value :: d
+      integer(c_int64_t), value :: n
+      real(c_double), intent(inout) :: phi
+      integer(c_int) :: res
+    end function rcp_phi
+
+    ! Pack like rcp_pack (same rods, f, validation and statuses, and the same phi
+    ! up to rounding) and report where each rod sits on the final periodic line
+    ! of length *line_length: rods[i] occupies [left_ends[i], left_ends[i] +
+    ! rods[i]], with rods[0] at 0 and every left end in [0, *line_length]. Where
+    ! the largest gap is not unique, the rod goes into the left-most one
+    ! (docs/algorithm.md section 2). left_ends must hold n doubles and may be rods
+    ! itself. RCP_ERANGE if the line length is not a finite double in the rods'
+    ! units (rcp_pack, which returns a ratio only, may still succeed).
+    function rcp_pack_positions(n, rods, f, left_ends, line_length, phi) bind(C, &
+        name="rcp_pack_positions") result(res)
+      import :: c_double, c_int, c_int64_t
+      implicit none
+      integer(c_int64_t), value :: n
+      real(c_double), intent(in) :: rods(*)
+      real(c_double), value :: f
+      real(c_double), intent(inout) :: left_ends(*)
+      real(c_double), intent(inout) :: line_length
+      real(c_double), intent(inout) :: phi
+      integer(c_int) :: res
+    end function rcp_pack_positions
+
+    ! lwork = the doubles of workspace either call needs for n rods (n/2 + n/8
+    ! + 18: 5 bytes per rod). RCP_ENULL, RCP_EN_RANGE.
+    function rcp_workspace_size(n, lwork) bind(C, name="rcp_workspace_size") result(res)
+      import :: c_int, c_int64_t
+      implicit none
+      integer(c_int64_t), value :: n
+      integer(c_int64_t), intent(inout) :: lwork
+      integer(c_int) :: res
+    end function rcp_workspace_size
+
+    ! rcp_pack with a caller-owned workspace: work must hold lwork doubles.
+    function rcp_pack_ws(n, rods, f, phi, work, lwork) bind(C, name="rcp_pack_ws") result(res)
+      import :: c_double, c_int, c_int64_t
+      implicit none
+      integer(c_int64_t), value :: n
+      real(c_double), intent(in) :: rods(*)
+      real(c_double), value :: f
+      real(c_double), intent(inout) :: phi
+      real(c_double), intent(inout) :: work(*)
+      integer(c_int64_t), value :: lwork
+      integer(c_int) :: res
+    end function rcp_pack_ws
+
+    ! rcp_phi with a caller-owned workspace: work must hold lwork doubles.
+    function rcp_phi_ws(d, n, phi, work, lwork) bind(C, name="rcp_phi_ws") result(res)
+      import :: c_double, c_int, c_int64_t, c_ptr
+      implicit none
+      type(c_ptr), value :: d
+      integer(c_int64_t), value :: n
+      real(c_double), intent(inout) :: phi
+      real(c_double), intent(inout) :: work(*)
+      integer(c_int64_t), value :: lwork
+      integer(c_int) :: res
+    end function rcp_phi_ws
+
+    ! The limit with an absolute error estimate: *phi to within *err. Returns
+    ! RCP_SUCCESS as soon as *err <= tol, and RCP_ENOTCONV when the next rung
+    ! would exceed n_max: then *phi, *err and *n_used still hold the best
+    ! estimate (*err is +infinity if no rung with an error bar fits below
+    ! n_max; then *phi is phi_N of the top rung, or of n_max rods if not even
+    ! N_0 fits). *n_used is the largest N used. n_max = RCPACK_N_AUTO lets the
+    ! library choose the cap: rung 12 of the ladder (64 N_0), at least 2^26,
+    ! at most the rods whose gap structure fills half the memory this process
+    ! may use (physical memory or a smaller cgroup limit) and RCPACK_MAX_RODS.
+    ! Statuses (outputs untouched unless RCP_SUCCESS or RCP_ENOTCONV):
+    ! RCP_ENULL (any pointer NULL); RCP_EINVAL (tol NaN, infinite or <= 0);
+    ! RCP_EN_RANGE (n_max < 0 or > RCPACK_MAX_RODS); RCP_EEMPTY; RCP_ENOMEM.
     function rcp_phi_converged(d, tol, n_max, phi, err, n_used) bind(C, &
         name="rcp_phi_converged") result(res)
       import :: c_double, c_int, c_int64_t, c_ptr
@@ -604,10 +475,10 @@ module rcpack
 
     ! The ladder rcp_phi_converged would climb for d with this n_max (or
     ! RCPACK_N_AUTO): *n_start = N_0, *n_first_error = the first rung with an
-    ! error bar (rung 7, about 11.3 N_0; it may exceed the cap, and both may
-    ! exceed RCPACK_MAX_RODS), *n_cap = the largest N it may use. Any output
-    ! may be NULL. Cheap (no rods). RCP_ENULL (d), RCP_EN_RANGE (n_max < 0 or >
-    ! RCPACK_MAX_RODS), RCP_EEMPTY. Thread-safe.
+    ! error bar (it may exceed the cap, and both may exceed RCPACK_MAX_RODS),
+    ! *n_cap = the largest N it may use. Any output may be NULL. Cheap (no
+    ! rods). RCP_ENULL (d), RCP_EN_RANGE (n_max < 0 or > RCPACK_MAX_RODS),
+    ! RCP_EEMPTY.
     function rcp_phi_converged_plan(d, n_max, n_start, n_first_error, n_cap) bind(C, &
         name="rcp_phi_converged_plan") result(res)
       import :: c_int, c_int64_t, c_ptr
@@ -620,38 +491,74 @@ module rcpack
       integer(c_int) :: res
     end function rcp_phi_converged_plan
 
-    ! Expected number of rods of each component among n (1 <= n <=
-    ! RCPACK_MAX_RODS): n times its share of surface, v_i / d32_i normalised
-    ! over the components (d32 = d43 exp(-sigma^2)), rounded to the nearest
-    ! integer (halves away from zero), so the counts may miss n by up to half
-    ! the number of components. counts must hold one int64_t per component
-    ! added, in the order added (0 for a component of zero volume).
-    ! RCP_ENULL, RCP_EN_RANGE, RCP_EEMPTY; counts untouched on error.
-    function rcp_component_rods(d, n, counts) bind(C, name="rcp_component_rods") result(res)
-      import :: c_int, c_int64_t, c_ptr
-      implicit none
-      type(c_ptr), value :: d
-      integer(c_int64_t), value :: n
-      integer(c_int64_t), intent(inout) :: counts(*)
-      integer(c_int) :: res
-    end function rcp_component_rods
-
     ! The paper's fit of phi_RP for a single lognormal of width sigma, Eq. 27:
     ! 1 - 0.57 e^-s + 0.2135 e^(-0.57 s / 0.2135)
     !   + 0.0019 (cos(2 pi (1 - e^(-0.75 s^0.7 - 0.025 s^4))) - 1).
     ! NaN for sigma NaN or < 0. Fitted by the paper to phi_RP at N = 64,000
-    ! rods over sigma in (0, 3). Its error against the N -> infinity limit
-    ! (rcp_phi_converged, bench/error_vs_time, sigma = 0, 0.1, ..., 3): at most
-    ! 1.7e-4 for sigma <= 1.5 (largest at sigma = 0.2), -2.3e-4 at sigma = 2,
-    ! -8.7e-4 at 2.5 and -1.7e-3 at 3 (Eq. 27 low: it inherits the bias of
-    ! N = 64,000, itself -1.4e-3 at sigma = 3); against N = 64,000 it is within
-    ! 2.7e-4 everywhere. Outside (0, 3) it is an extrapolation.
+    ! over sigma in (0, 3); outside that range it is an extrapolation.
     function rcp_phi_lognormal_fit(sigma) bind(C, name="rcp_phi_lognormal_fit") result(res)
       import :: c_double
       implicit none
       real(c_double), value :: sigma
       real(c_double) :: res
     end function rcp_phi_lognormal_fit
+
+    ! The volume shares that maximise phi_RP (n rods, f = RCPACK_GAP_FRACTION) of
+    ! a mixture of k components with fixed sizes: component i is lognormal with
+    ! volume-weighted mean diameter d43[i] and log-width sigma[i] (sigma NULL:
+    ! all 0, monodisperse), as in rcp_dist_add_lognormal. The shares x are
+    ! searched in {x : lower[i] <= x[i] <= upper[i], sum x = 1}; lower NULL means
+    ! all 0, upper NULL all 1. shares_out must hold k doubles; on success it
+    ! holds the best shares found (each exactly within its bounds, summing to 1
+    ! up to rounding) and *phi_out their phi_RP, which rcp_phi of that mixture
+    ! reproduces exactly. *evaluations (if not NULL) receives the number of
+    ! phi_RP evaluations made, *simplex_size (if not NULL) the size of the final
+    ! Nelder-Mead simplex (in parameter units; above 1e-4 where phi is flat
+    ! along some direction). Outputs may alias inputs. Deterministic. phi_RP
+    ! can have several local maxima in the shares: the global one is likely,
+    ! not guaranteed (method: docs/c-api.md).
+    ! Statuses: RCP_ENULL (d43, shares_out or phi_out NULL); RCP_EINVAL (k < 1, a
+    ! component value as in rcp_dist_add_lognormal, a bound NaN, infinite,
+    ! outside [0, 1] or lower > upper, or bounds that admit no shares: sum lower
+    ! > 1 or sum upper < 1, beyond k ulps); RCP_ERANGE (k >
+    ! RCPACK_OPT_MAX_COMPONENTS, sigma > RCPACK_SIGMA_MAX, or d43 ratios beyond
+    ! RCPACK_DIAMETER_RATIO_MAX); RCP_EN_RANGE; RCP_ENOMEM; RCP_EUNSUPPORTED
+    ! (library built without GSL: the symbol exists in every build).
+    ! Thread-safe; the library's private GSL's error handler is switched off
+    ! while any call runs, and a caller's own GSL is never touched.
+    function rcp_optimize_shares(k, d43, sigma, lower, upper, n, shares_out, phi_out, &
+        evaluations, simplex_size) bind(C, name="rcp_optimize_shares") result(res)
+      import :: c_double, c_int, c_int64_t
+      implicit none
+      integer(c_int), value :: k
+      real(c_double), intent(in) :: d43(*)
+      real(c_double), intent(in) :: sigma(*)
+      real(c_double), intent(in) :: lower(*)
+      real(c_double), intent(in) :: upper(*)
+      integer(c_int64_t), value :: n
+      real(c_double), intent(inout) :: shares_out(*)
+      real(c_double), intent(inout) :: phi_out
+      integer(c_int64_t), intent(inout) :: evaluations
+      real(c_double), intent(inout) :: simplex_size
+      integer(c_int) :: res
+    end function rcp_optimize_shares
+
+    ! Krieger-Dougherty relative viscosity (Eq. 1 of the paper):
+    ! *eta_r = (1 - phi/phi_max)^(-intrinsic_viscosity * phi_max), for
+    ! 0 <= phi < phi_max <= 1 and intrinsic_viscosity >= 0 (2.5 for spheres).
+    ! RCP_ENULL if eta_r is NULL; RCP_EINVAL for a NaN or infinite value,
+    ! phi < 0, phi_max <= 0 or > 1, or intrinsic_viscosity < 0; RCP_ERANGE for
+    ! phi >= phi_max (the viscosity diverges there) or a result that overflows.
+    function rcp_kd_viscosity(phi, phi_max, intrinsic_viscosity, eta_r) bind(C, &
+        name="rcp_kd_viscosity") result(res)
+      import :: c_double, c_int
+      implicit none
+      real(c_double), value :: phi
+      real(c_double), value :: phi_max
+      real(c_double), value :: intrinsic_viscosity
+      real(c_double), intent(inout) :: eta_r
+      integer(c_int) :: res
+    end function rcp_kd_viscosity
 
     ! strlen(3), for the string helpers.
     function c_strlen(s) bind(C, name="strlen") result(n)

@@ -196,7 +196,7 @@ function kd_viscosity(phi::Real, phi_max::Real, intrinsic_viscosity::Real=2.5)
     return eta[]
 end
 
-# ---- Measured and parametric distributions (issue 8) ----------------------
+# ---- Measured and parametric distributions ----------------------
 export add_table!, add_sample!, add_power_law!, add_rosin_rammler!, add_gaussian!
 
 const RCP_EEDGES = Cint(-13)
@@ -251,9 +251,8 @@ function add_gaussian!(d::Dist, mean::Real, sd::Real, volume::Real=1.0)
           ccall((:rcp_dist_add_gaussian, librcpack), Cint, (Ptr{Cvoid}, Cdouble, Cdouble, Cdouble), d, mean, sd, volume))
     return d
 end
-# ---- end of issue 8 --------------------------------------------------------
 
-# ---- Error control (issue 5) ----
+# ---- Error control ----
 
 """The N -> infinity limit of phi_RP to within `tol`, extrapolated from a ladder
 of N up to `n_max` (RCPACK_N_AUTO: the library's automatic cap; rcp_phi_converged

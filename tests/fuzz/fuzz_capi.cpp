@@ -1,4 +1,4 @@
-// libFuzzer harness: random call sequences on the C API (issue 7). The input
+// libFuzzer harness: random call sequences on the C API. The input
 // is a byte program: each op byte picks a call, following bytes give its
 // arguments (doubles drawn from a table of edge values or raw bits). Any
 // crash, sanitizer report, leak or broken invariant (abort) is a finding.

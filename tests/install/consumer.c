@@ -15,6 +15,6 @@ int main(void) {
     rcp_dist_destroy(d);
     rcp_version(&major, NULL, NULL);
     printf("consumer: phi = %.12f, library %d\n", phi, major);
-    /* ALGORITHM.md section 3: sigma = 0.5, N = 16000. */
+    /* docs/algorithm.md section 3: sigma = 0.5, N = 16000. */
     return s == RCP_SUCCESS && fabs(phi - 0.707259088814) < 1e-9 && major == RCPACK_VERSION_MAJOR ? 0 : 1;
 }

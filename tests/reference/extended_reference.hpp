@@ -1,6 +1,6 @@
-// Slow, simple, independent reference for the rod-packing (RP) estimate (issue 3).
+// Slow, simple, independent reference for the rod-packing (RP) estimate.
 //
-// Written from /work/shared/reference/ALGORITHM.md and the paper
+// Written from docs/algorithm.md and the paper
 // (Farr 2013, Eqs. 24-26, 30-37) only; it shares no code with libsrc/.
 // Header-only; needs Boost.Math + Boost.Multiprecision headers (no Boost libraries
 // to link) and, if ref_rods(..., threads > 1) is used, std::thread.
@@ -58,7 +58,7 @@
 //             residual is correctly rounded to double. Throws std::invalid_argument on
 //             bad inputs, std::runtime_error if a result is not a finite normal double.
 //   ref_rods(c, n[, threads])  all n rods (descending); intended for small n.
-//   ref_pack(rods, f)  ALGORITHM.md section 2 in long double with a
+//   ref_pack(rods, f)  docs/algorithm.md section 2 in long double with a
 //             std::priority_queue<long double> of gap sizes; the rod sum and the line
 //             length (L1 (1 + f) plus every widening L (1 + 2f) - g) are
 //             Neumaier-compensated long double sums. Returns phi = sum(rods) / length.
@@ -72,7 +72,7 @@
 //     volume shares 1e-12, sigma 0..3; n in {1, 2, 3, 16000, 1e9}, i at both ends and
 //     the median).
 //   - phi(N = 16000) for sigma = 0, 0.5, 1: 0.643485469176955, 0.707259088813773,
-//     0.801351148959695 (ALGORITHM.md: ...177, ...814, ...960; |diff| <= 3.1e-13).
+//     0.801351148959695 (docs/algorithm.md section 3: ...177, ...814, ...960; |diff| <= 3.1e-13).
 //   - N = 1: phi = 1/(1 + f) to all long double digits; mono rods equal the
 //     correctly rounded D * sqrt(target) exactly (d 1e-9..1e9, n up to 1e9).
 //   - Cost (one core): ~2.3 ms per lognormal rod (~125 evaluations, 2 erfc each),
@@ -398,7 +398,7 @@ struct NeumaierLD {
 };
 }  // namespace detail
 
-// ALGORITHM.md section 2: rods (non-increasing, > 0) placed longest first into the
+// docs/algorithm.md section 2: rods (non-increasing, > 0) placed longest first into the
 // largest gap of a periodic line; gap >= f * shorter rod. Returns phi.
 inline long double ref_pack(const std::vector<double>& rods, long double f = 0.7654L) {
     if (rods.empty()) throw std::invalid_argument("rcref: no rods");

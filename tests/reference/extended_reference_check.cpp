@@ -4,7 +4,7 @@
 //       tests/reference/extended_reference_check.cpp   (one line)
 //   /tmp/extended_reference_check [threads] [--quick]
 //
-// Checks: ALGORITHM.md Table 1 (N = 16000) to 1e-11; N = 1 gives 1/(1+f); mono rods equal
+// Checks: docs/algorithm.md section 3, Table 1 (N = 16000) to 1e-11; N = 1 gives 1/(1+f); mono rods equal
 // the correctly rounded D sqrt(target); rods in Real agree with the same bisection in
 // cpp_bin_float_100 to 1e-30; timing. Exit status 0 if all pass. --quick skips Table 1
 // (which takes ~2 minutes single-threaded).

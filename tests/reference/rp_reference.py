@@ -2,7 +2,7 @@
 """Naive, independent reference implementation of the rod-packing (RP)
 random-close-packing estimate (Farr 2013; Farr & Groot 2009).
 
-Definition: /work/shared/reference/ALGORITHM.md.  Deliberately simple and slow;
+Definition: docs/algorithm.md.  Deliberately simple and slow;
 Python 3 standard library only.
 
 Usage:
@@ -146,7 +146,7 @@ def rods(mix, N):
 
 
 # ---------------------------------------------------------------------------
-# Packer (ALGORITHM.md section 2)
+# Packer (docs/algorithm.md section 2)
 # ---------------------------------------------------------------------------
 
 def pack(rod_list, f=F_GAP):

@@ -1,4 +1,4 @@
-// The stiff and extreme cases of issue 3, shared by the CTest test
+// The stiff and extreme cases of the numerics tests, shared by the CTest test
 // (tests/test_extended_reference.cpp) and the report (bench/stiff.cpp).
 #pragma once
 
