@@ -5,13 +5,13 @@
 find_package(Threads REQUIRED)
 include(GNUInstallDirs)
 
-add_library(rcpack_cli_args STATIC cli_args.c cli_text.c)
+add_library(rcpack_cli_args STATIC ${RCPACK_CLI_PARSER_SOURCES})
 target_include_directories(rcpack_cli_args PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rcpack_cli_args PUBLIC rcpack m)
 target_compile_options(rcpack_cli_args PRIVATE -Wall -Wextra -pedantic)
 set_target_properties(rcpack_cli_args PROPERTIES C_STANDARD 11 C_EXTENSIONS OFF)
 
-add_executable(rcpack_cli main.c cli_common.c cmd_design.c)
+add_executable(rcpack_cli ${RCPACK_CLI_SOURCES})
 target_link_libraries(rcpack_cli PRIVATE rcpack_cli_args rcpack Threads::Threads)
 target_compile_options(rcpack_cli PRIVATE -Wall -Wextra -pedantic)
 set_target_properties(rcpack_cli PROPERTIES

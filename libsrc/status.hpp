@@ -28,4 +28,8 @@ enum class Status : int {
     io_error = -20,    // a file could not be opened or read
 };
 
+// The last (most negative) status: capi/status.cpp checks that the public
+// header has every one.
+constexpr int kLastStatus = static_cast<int>(Status::io_error);
+
 }  // namespace rcpack

@@ -76,7 +76,7 @@ add_test(NAME julia_abi_via_ctypes
 # The command line: the argument parser driven directly (a table and
 # 200,000 fuzzed argument vectors, under ASan and UBSan where the compiler
 # has them), then the executable.
-add_executable(test_cli_parse test_cli_parse.c ${PROJECT_SOURCE_DIR}/cli/cli_args.c ${PROJECT_SOURCE_DIR}/cli/cli_text.c)
+add_executable(test_cli_parse test_cli_parse.c ${RCPACK_CLI_PARSER_SOURCES})
 target_include_directories(test_cli_parse PRIVATE ${PROJECT_SOURCE_DIR}/cli)
 target_link_libraries(test_cli_parse PRIVATE rcpack m)
 set_target_properties(test_cli_parse PROPERTIES C_STANDARD 11 C_EXTENSIONS OFF)

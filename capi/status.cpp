@@ -1,24 +1,21 @@
-// The extern "C" layer: argument checks, status codes, and a catch-all so
-// that no C++ exception crosses the ABI. All numerical work is in libsrc/.
-#include "capi_util.hpp"  // rcpack.h (exported), code(), guarded()
+// extern "C" layer of section 1 of rcpack.h, conventions and status:
+// rcp_strerror, rcp_version, and the one check that every kernel status
+// and limit equals the public one.
+#include "capi_util.hpp"  // rcpack.h (exported), code()
 
-#include <new>
-
-#include "distribution.hpp"
-#include "packer.hpp"
+#include "design.hpp"
+#include "psd_text.hpp"
 #include "rod_generator.hpp"
-#include "rod_packing.hpp"
+#include "shape.hpp"
 #include "status.hpp"
-
-#include "dist_handle.hpp"  // struct rcp_dist
 
 namespace {
 
 using rcpack::Status;
-
 using rcpack_capi::code;
-using rcpack_capi::guarded;
 
+// Every status, in the header's order: a kernel status the header lacks, or
+// one numbered differently, does not compile.
 static_assert(code(Status::ok) == RCP_SUCCESS, "status map");
 static_assert(code(Status::null_pointer) == RCP_ENULL, "status map");
 static_assert(code(Status::invalid_value) == RCP_EINVAL, "status map");
@@ -32,81 +29,32 @@ static_assert(code(Status::out_of_range) == RCP_ERANGE, "status map");
 static_assert(code(Status::internal_error) == RCP_EINTERNAL, "status map");
 static_assert(code(Status::unsupported) == RCP_EUNSUPPORTED, "status map");
 static_assert(code(Status::not_converged) == RCP_ENOTCONV, "status map");
-// Tables and samples.
 static_assert(code(Status::bad_edges) == RCP_EEDGES, "status map");
 static_assert(code(Status::bad_shares) == RCP_ESHARES, "status map");
 static_assert(code(Status::bad_sample) == RCP_ESAMPLE, "status map");
 static_assert(code(Status::bad_count) == RCP_ECOUNT, "status map");
+static_assert(code(Status::bad_workspace) == RCP_EWORKSPACE, "status map");
+static_assert(code(Status::bad_format) == RCP_EFORMAT, "status map");
+static_assert(code(Status::ambiguous) == RCP_EAMBIGUOUS, "status map");
+static_assert(code(Status::io_error) == RCP_EIO, "status map");
+static_assert(code(Status::io_error) == rcpack::kLastStatus, "a status added to the kernel needs a line here");
+
+// Constants and limits.
 static_assert(rcpack::kMaxRods == RCPACK_MAX_RODS, "max rods");
 static_assert(rcpack::kSigmaMax == RCPACK_SIGMA_MAX, "sigma max");
 static_assert(rcpack::kDiameterRatioMax == RCPACK_DIAMETER_RATIO_MAX, "ratio max");
+static_assert(rcpack::kMaxPoints == RCPACK_MAX_POINTS, "max points");
+static_assert(rcpack::kShareSumTolerance == RCPACK_SHARE_SUM_TOLERANCE, "share tolerance");
+static_assert(rcpack::kPsdScaleTolerance == RCPACK_SHARE_SUM_TOLERANCE, "file share tolerance");
+static_assert(rcpack::kRosinRammlerUniformityMin == RCPACK_RR_UNIFORMITY_MIN, "RR range");
+static_assert(rcpack::kRosinRammlerUniformityMax == RCPACK_RR_UNIFORMITY_MAX, "RR range");
+static_assert(rcpack::kPowerLawExponentMax == RCPACK_POWER_EXPONENT_MAX, "power-law range");
+static_assert(rcpack::kGaussianMeanOverSdMax == RCPACK_GAUSSIAN_MEAN_OVER_SD_MAX, "Gaussian range");
+static_assert(rcpack::kDesignMaxComponents == RCPACK_OPT_MAX_COMPONENTS, "optimizer components");
 
 }  // namespace
 
 extern "C" {
-
-int rcp_dist_create(rcp_dist** out) {
-    if (!out) return RCP_ENULL;
-    rcp_dist* d = new (std::nothrow) rcp_dist;
-    if (!d) return RCP_ENOMEM;
-    *out = d;
-    return RCP_SUCCESS;
-}
-
-void rcp_dist_destroy(rcp_dist* d) { delete d; }
-
-int rcp_dist_add_lognormal(rcp_dist* d, double d43, double sigma, double volume) {
-    if (!d) return RCP_ENULL;
-    return guarded([&] { return d->dist.add(rcpack::Component{d43, sigma, volume}); });
-}
-
-int rcp_dist_add_mono(rcp_dist* d, double diameter, double volume) {
-    return rcp_dist_add_lognormal(d, diameter, 0.0, volume);
-}
-
-int rcp_rods(const rcp_dist* d, int64_t n, double* rods) {
-    if (!d || !rods) return RCP_ENULL;
-    return guarded([&] { return rcpack::rods_of(d->dist, n, rods); });
-}
-
-int rcp_pack(int64_t n, const double* rods, double f, double* phi) {
-    if (!rods || !phi) return RCP_ENULL;
-    if (n < 1 || n > RCPACK_MAX_RODS) return RCP_EN_RANGE;
-    return guarded([&] { return rcpack::pack_rods(n, rods, f, *phi); });
-}
-
-int rcp_phi(const rcp_dist* d, int64_t n, double* phi) {
-    if (!d || !phi) return RCP_ENULL;
-    return guarded([&] { return rcpack::phi_of(d->dist, n, RCPACK_GAP_FRACTION, *phi); });
-}
-
-int rcp_workspace_size(int64_t n, int64_t* lwork) {
-    if (!lwork) return RCP_ENULL;
-    if (n < 1 || n > RCPACK_MAX_RODS) return RCP_EN_RANGE;
-    *lwork = rcpack::Packer::workspace_doubles(n);
-    return RCP_SUCCESS;
-}
-
-// The workspace checks of rcp_pack_ws and rcp_phi_ws, in the order of the
-// header: pointers, n, then lwork.
-static int check_workspace(int64_t n, const double* work, int64_t lwork) {
-    if (!work) return RCP_ENULL;
-    if (n < 1 || n > RCPACK_MAX_RODS) return RCP_EN_RANGE;
-    if (lwork < rcpack::Packer::workspace_doubles(n)) return RCP_EWORKSPACE;
-    return RCP_SUCCESS;
-}
-
-int rcp_pack_ws(int64_t n, const double* rods, double f, double* phi, double* work, int64_t lwork) {
-    if (!rods || !phi) return RCP_ENULL;
-    if (const int s = check_workspace(n, work, lwork); s != RCP_SUCCESS) return s;
-    return guarded([&] { return rcpack::pack_rods(n, rods, f, *phi, work); });
-}
-
-int rcp_phi_ws(const rcp_dist* d, int64_t n, double* phi, double* work, int64_t lwork) {
-    if (!d || !phi) return RCP_ENULL;
-    if (const int s = check_workspace(n, work, lwork); s != RCP_SUCCESS) return s;
-    return guarded([&] { return rcpack::phi_of(d->dist, n, RCPACK_GAP_FRACTION, *phi, work); });
-}
 
 const char* rcp_strerror(int status) {
     switch (status) {
@@ -123,7 +71,6 @@ const char* rcp_strerror(int status) {
         case RCP_EINTERNAL: return "internal error (please report)";
         case RCP_EUNSUPPORTED: return "not supported by this build (the optimizer needs GSL)";
         case RCP_ENOTCONV: return "tolerance not reached within n_max (best estimate returned)";
-        // Tables and samples.
         case RCP_EEDGES: return "size-class edges are not finite, positive and strictly increasing";
         case RCP_ESHARES: return "volume shares are not finite and non-negative, or do not sum to 1 within 0.5%";
         case RCP_ESAMPLE: return "a sample diameter is not finite and positive, or a weight is negative, not finite, or all are 0";

@@ -1,6 +1,7 @@
-// extern "C" layer of error control: rcp_phi_converged,
-// rcp_component_rods, rcp_phi_lognormal_fit. Argument checks and status
-// codes; the kernel is libsrc/convergence.cpp.
+// extern "C" layer of section 5 of rcpack.h, the limit N -> infinity:
+// rcp_phi_converged (and its automatic cap), rcp_phi_converged_plan,
+// rcp_phi_lognormal_fit. Argument checks and status codes; the kernel is
+// libsrc/convergence.cpp.
 #include "capi_util.hpp"  // rcpack.h (exported), code(), guarded()
 
 #include <unistd.h>
@@ -97,11 +98,6 @@ int rcp_phi_converged_plan(const rcp_dist* d, int64_t n_max, int64_t* n_start, i
         if (n_cap) *n_cap = cap;
         return rcpack::Status::ok;
     });
-}
-
-int rcp_component_rods(const rcp_dist* d, int64_t n, int64_t* counts) {
-    if (!d || !counts) return RCP_ENULL;
-    return guarded([&] { return rcpack::component_rods(d->dist, n, counts); });
 }
 
 double rcp_phi_lognormal_fit(double sigma) { return rcpack::lognormal_fit(sigma); }

@@ -1,7 +1,8 @@
-// extern "C" layer of the size-distribution reader: rcp_dist_add_psd (a
-// buffer), rcp_dist_add_psd_file (the one place that reads a file), and the
-// names of formats and units. The parsing is libsrc/psd_text.cpp; the
-// classes or the sample go in through the table and sample kernels.
+// extern "C" layer of the size-distribution files of section 2 of
+// rcpack.h: rcp_dist_add_psd (a buffer), rcp_dist_add_psd_file (the one
+// place that reads a file), and the names of formats and units. The parsing
+// is libsrc/psd_text.cpp; the classes or the sample go in through the table
+// and sample kernels.
 #include "capi_util.hpp"  // rcpack.h (exported), code(), guarded()
 
 #include <cerrno>
@@ -38,9 +39,6 @@ static_assert(RCP_UNIT_NM == static_cast<int>(SizeUnit::nm), "unit map");
 static_assert(RCP_UNIT_UM == static_cast<int>(SizeUnit::um), "unit map");
 static_assert(RCP_UNIT_MM == static_cast<int>(SizeUnit::mm), "unit map");
 static_assert(RCP_UNIT_MM + 1 == rcpack::kSizeUnitCount, "unit map");
-static_assert(rcpack_capi::code(Status::bad_format) == RCP_EFORMAT, "status map");
-static_assert(rcpack_capi::code(Status::ambiguous) == RCP_EAMBIGUOUS, "status map");
-static_assert(rcpack_capi::code(Status::io_error) == RCP_EIO, "status map");
 
 // The size of the first version of rcp_psd_info: what a caller must provide.
 // Later versions only append fields, so this number never changes.

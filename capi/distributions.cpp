@@ -1,27 +1,22 @@
-// extern "C" layer of the component kinds beyond the lognormal: tables, samples and parametric
-// components. Argument checks and status codes; the kernels are
-// libsrc/shape.cpp (the shapes) and libsrc/distribution.cpp (the mixture).
+// extern "C" layer of section 2 of rcpack.h, distributions: the handle,
+// every component kind, and the rods each component expects. Argument
+// checks and status codes; the kernels are libsrc/distribution.cpp (the
+// mixture), libsrc/shape.cpp (the kinds beyond the lognormal) and
+// libsrc/convergence.cpp (surface shares).
 #include "capi_util.hpp"  // rcpack.h (exported), code(), guarded()
 
 #include <cmath>
+#include <new>
 
 #include "component.hpp"
-#include "distribution.hpp"
-#include "shape.hpp"
-
+#include "convergence.hpp"
 #include "dist_handle.hpp"  // struct rcp_dist
+#include "shape.hpp"
 
 namespace {
 
 using rcpack::Status;
 using rcpack_capi::guarded;
-
-static_assert(rcpack::kMaxPoints == RCPACK_MAX_POINTS, "max points");
-static_assert(rcpack::kShareSumTolerance == RCPACK_SHARE_SUM_TOLERANCE, "share tolerance");
-static_assert(rcpack::kRosinRammlerUniformityMin == RCPACK_RR_UNIFORMITY_MIN, "RR range");
-static_assert(rcpack::kRosinRammlerUniformityMax == RCPACK_RR_UNIFORMITY_MAX, "RR range");
-static_assert(rcpack::kPowerLawExponentMax == RCPACK_POWER_EXPONENT_MAX, "power-law range");
-static_assert(rcpack::kGaussianMeanOverSdMax == RCPACK_GAUSSIAN_MEAN_OVER_SD_MAX, "Gaussian range");
 
 // Validates the volume before the (possibly costly) shape is made; adds it.
 template <class Make>
@@ -37,6 +32,26 @@ int add_shape(rcp_dist* d, double volume, Make&& make) {
 }  // namespace
 
 extern "C" {
+
+int rcp_dist_create(rcp_dist** out) {
+    if (!out) return RCP_ENULL;
+    rcp_dist* d = new (std::nothrow) rcp_dist;
+    if (!d) return RCP_ENOMEM;
+    *out = d;
+    return RCP_SUCCESS;
+}
+
+void rcp_dist_destroy(rcp_dist* d) { delete d; }
+
+int rcp_dist_add_lognormal(rcp_dist* d, double d43, double sigma, double volume) {
+    if (!d) return RCP_ENULL;
+    return guarded([&] { return d->dist.add(rcpack::Component{d43, sigma, volume}); });
+}
+
+int rcp_dist_add_mono(rcp_dist* d, double diameter, double volume) {
+    return rcp_dist_add_lognormal(d, diameter, 0.0, volume);
+}
+
 
 int rcp_dist_add_table(rcp_dist* d, int64_t nclasses, const double* edges, const double* volume_share,
                        double volume) {
@@ -62,6 +77,12 @@ int rcp_dist_add_rosin_rammler(rcp_dist* d, double d63, double uniformity, doubl
 int rcp_dist_add_gaussian(rcp_dist* d, double mean, double sd, double volume) {
     if (!d) return RCP_ENULL;
     return add_shape(d, volume, [&](rcpack::ShapePtr& s) { return rcpack::make_gaussian(mean, sd, s); });
+}
+
+
+int rcp_component_rods(const rcp_dist* d, int64_t n, int64_t* counts) {
+    if (!d || !counts) return RCP_ENULL;
+    return guarded([&] { return rcpack::component_rods(d->dist, n, counts); });
 }
 
 }  // extern "C"

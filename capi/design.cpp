@@ -1,6 +1,7 @@
-// extern "C" wrappers of design: the composition optimizer (libsrc/design,
-// built only where GSL was found: RCPACK_HAVE_GSL) and the Krieger-Dougherty
-// viscosity. Argument checks here, numerical work in libsrc/.
+// extern "C" layer of section 6 of rcpack.h, design and viscosity: the
+// composition optimizer (libsrc/design.cpp, built only where GSL was
+// found: RCPACK_HAVE_GSL) and the Krieger-Dougherty viscosity
+// (libsrc/viscosity.cpp). Argument checks here, numerical work in libsrc/.
 #include "capi_util.hpp"  // rcpack.h (exported), code(), guarded()
 
 #include <vector>
@@ -16,12 +17,7 @@ namespace {
 using rcpack::Status;
 using rcpack_capi::code;
 using rcpack_capi::guarded;
-static_assert(code(Status::unsupported) == RCP_EUNSUPPORTED, "status map");
 }  // namespace
-
-#if RCPACK_HAVE_GSL
-static_assert(rcpack::kDesignMaxComponents == RCPACK_OPT_MAX_COMPONENTS, "max components");
-#endif
 
 extern "C" {
 
