@@ -40,7 +40,7 @@
 //     chance; without it, errors of 4 err.
 // Constants chosen on ladders to N = 1.3e8 and 2e7 (windows 2..5, safety
 // 1..3, model weights 0 to 1 compared); the coverage they give is checked by
-// tests/test_convergence.cpp against tests/reference/convergence_limits.csv.
+// tests/api/test_convergence.cpp against tests/reference/convergence_limits.csv.
 #pragma once
 
 #include <cstdint>

@@ -1,6 +1,6 @@
 // convergence_limits: the N -> infinity limits of phi_RP for the cases of
 // tests/reference/convergence_cases.hpp, written as the CSV that
-// tests/test_convergence.cpp checks rcp_phi_converged against.
+// tests/api/test_convergence.cpp checks rcp_phi_converged against.
 //
 //   convergence_limits [out.csv (default: stdout)] [kmax (default 17)] [name filter]
 //

@@ -1,5 +1,5 @@
 // The stiff and extreme cases of the numerics tests, shared by the CTest test
-// (tests/test_extended_reference.cpp) and the report (bench/stiff.cpp).
+// (tests/reference/test_extended_reference.cpp) and the report (bench/stiff.cpp).
 #pragma once
 
 #include <cstdint>

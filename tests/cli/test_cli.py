@@ -296,7 +296,7 @@ class BadArguments(unittest.TestCase):
 def limit(name):
     """N -> infinity limit of phi_RP from tests/reference/convergence_limits.csv."""
     here = os.path.dirname(os.path.abspath(__file__))
-    with open(os.path.join(here, "reference", "convergence_limits.csv")) as f:
+    with open(os.path.join(here, "..", "reference", "convergence_limits.csv")) as f:
         for line in f:
             if line.startswith(name + ","):
                 return float(line.split(",")[1])

@@ -1,5 +1,5 @@
 /* A header in rcpack.h's style exercising every kind of declaration the
- * Fortran generator supports (tests/test_gen_fortran.py). */
+ * Fortran generator supports (tests/bindings/test_gen_fortran.py). */
 #ifndef SYNTHETIC_H
 #define SYNTHETIC_H
 

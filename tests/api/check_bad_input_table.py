@@ -11,5 +11,5 @@ try:
 except IndexError:
     sys.exit("README.md has no <!-- bad-input-table --> section")
 if got != want:
-    sys.exit("README bad-input table differs from tests/test_bad_input.cpp; regenerate with:\n  %s --markdown" % prog)
+    sys.exit("README bad-input table differs from tests/api/test_bad_input.cpp; regenerate with:\n  %s --markdown" % prog)
 print("README bad-input table matches the tested rows")

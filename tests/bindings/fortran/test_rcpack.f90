@@ -59,7 +59,7 @@ program test_rcpack
              'positions inside [0, line]')
   call check(abs(sum(rods) / line - phi_pos) < 1e-12_c_double, 'phi = sum(rods) / line')
 
-  ! Hand-worked (tests/test_positions.cpp): rods 2, 2, .5, .5, .5 with f = 1/2.
+  ! Hand-worked (tests/api/test_positions.cpp): rods 2, 2, .5, .5, .5 with f = 1/2.
   call check(rcp_pack_positions(5_c_int64_t, [2.0_c_double, 2.0_c_double, 0.5_c_double, 0.5_c_double, &
              0.5_c_double], 0.5_c_double, left, line, phi_pos) == RCP_SUCCESS, 'hand-worked positions')
   call check(all(left(1:5) == [0.0_c_double, 3.75_c_double, 3.0_c_double, 6.0_c_double, 2.25_c_double]) &

@@ -19,7 +19,7 @@ import sys
 import unittest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(HERE)
+ROOT = os.path.dirname(os.path.dirname(HERE))
 JULIA = os.path.join(ROOT, "capi", "julia", "RCPack.jl")
 HEADER = os.path.join(ROOT, "include", "rcpack.h")
 sys.path.insert(0, os.path.join(ROOT, "capi", "fortran"))
@@ -199,7 +199,7 @@ class LibraryThroughJuliaSignatures(unittest.TestCase):
                                                      ctypes.byref(line), ctypes.byref(q)), 0)
         self.assertAlmostEqual(q.value, p.value, delta=1e-13)
         self.assertAlmostEqual(math.fsum(rods) / line.value, q.value, delta=1e-13)
-        # hand-worked (tests/test_positions.cpp)
+        # hand-worked (tests/api/test_positions.cpp)
         hand = (ctypes.c_double * 5)(2, 2, 0.5, 0.5, 0.5)
         self.assertEqual(self.lib.rcp_pack_positions(5, hand, 0.5, left, ctypes.byref(line), ctypes.byref(q)), 0)
         self.assertEqual(list(left[:5]), [0.0, 3.75, 3.0, 6.0, 2.25])

@@ -2,7 +2,7 @@
 // bad tables, samples and parameters (and that a rejected call changes
 // nothing), the tabulated lognormal, a narrow class, a sample of 1e6
 // diameters, mixtures of every kind, a randomized sweep. The file reader is
-// tests/test_psd_text.cpp.
+// tests/api/test_psd_text.cpp.
 #include <gtest/gtest.h>
 
 #include <cmath>

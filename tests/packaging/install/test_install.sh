@@ -1,7 +1,7 @@
 #!/bin/sh
 # CTest install_consumers: `cmake --install` into a temporary prefix, check
 # the layout (SONAME, header, Fortran source, rcpack.pc, CMake package), build
-# tests/install/consumer.c against it through pkg-config and through
+# tests/packaging/install/consumer.c against it through pkg-config and through
 # find_package(rcpack), run both, run the installed CLI; then move the prefix
 # and do it again (the .pc file and the CMake package are relocatable).
 # Usage: test_install.sh CMAKE BUILD_DIR SOURCE_DIR WORK_DIR C_COMPILER
@@ -33,13 +33,13 @@ consume() {
   echo "$tag: pkg-config --cflags --libs rcpack: $flags"
   check test "$(PKG_CONFIG_PATH="$libdir/pkgconfig" pkg-config --modversion rcpack)" = "0.1.0"
   # shellcheck disable=SC2086
-  "$cc" -std=c99 -Wall -Werror "$src/tests/install/consumer.c" $flags -lm -Wl,-rpath,"$libdir" \
+  "$cc" -std=c99 -Wall -Werror "$src/tests/packaging/install/consumer.c" $flags -lm -Wl,-rpath,"$libdir" \
     -o "$work/consumer_pc_$tag"
   "$work/consumer_pc_$tag"
 
   # 2. find_package(rcpack)
   rm -rf "$work/cmake_$tag"
-  "$cmake" -S "$src/tests/install" -B "$work/cmake_$tag" -DCMAKE_PREFIX_PATH="$p" \
+  "$cmake" -S "$src/tests/packaging/install" -B "$work/cmake_$tag" -DCMAKE_PREFIX_PATH="$p" \
     -DCMAKE_C_COMPILER="$cc" >"$work/cmake_$tag.log"
   "$cmake" --build "$work/cmake_$tag" >>"$work/cmake_$tag.log"
   "$work/cmake_$tag/consumer"

@@ -1,4 +1,4 @@
-/* The functions of synthetic.h, for tests/test_gen_fortran.py. */
+/* The functions of synthetic.h, for tests/bindings/test_gen_fortran.py. */
 #include "synthetic.h"
 
 #include <stdlib.h>
