@@ -16,7 +16,7 @@ endif()
 add_executable(scaling scaling.cpp)
 target_link_libraries(scaling PRIVATE rcpack)
 
-# Issue 3 report: rods against the extended-precision reference.
+# Numerics report: rods of the stiff cases against the extended-precision reference.
 if(RCPACK_EXTENDED_TESTS)
   add_executable(stiff stiff.cpp)
   target_include_directories(stiff PRIVATE ${PROJECT_SOURCE_DIR}/tests)
@@ -24,13 +24,13 @@ if(RCPACK_EXTENDED_TESTS)
   target_link_libraries(stiff PRIVATE rcpack Threads::Threads)
 endif()
 
-# Issue 7 soak run (not a CTest test: .ci/run runs it under ASan + LSan).
+# Soak run (not a CTest test: .ci/run runs it under ASan + LSan).
 add_executable(soak soak.cpp)
 target_link_libraries(soak PRIVATE rcpack)
 
-# ---- Issue 9: inverse design: figures, sweeps, benchmarks --------------------
-# OpenMP and MPI are optional here; the tests that need them (tests/, issue 9
-# section) are skipped only if the package is missing.
+# ---- Design: figures, sweeps, benchmarks --------------------------------------
+# OpenMP and MPI are optional here; the tests that need them
+# (tests/reference, fig6_*_identical) are skipped only if the package is missing.
 find_package(OpenMP COMPONENTS CXX)
 find_package(MPI COMPONENTS CXX)
 add_executable(fig6 fig6.cpp)
@@ -42,7 +42,7 @@ if(MPI_CXX_FOUND)
   target_link_libraries(fig6 PRIVATE MPI::MPI_CXX)
   target_compile_definitions(fig6 PRIVATE RCPACK_WITH_MPI=1)
 endif()
-# Figures and timings (README, "Inverse design"); OpenMP where it helps.
+# Figures and timings (docs/design.md); OpenMP where it helps.
 foreach(prog optimize_time fig5 fig1_2 practical packed_line)
   add_executable(${prog} ${prog}.cpp)
   target_link_libraries(${prog} PRIVATE rcpack)
@@ -50,11 +50,11 @@ foreach(prog optimize_time fig5 fig1_2 practical packed_line)
     target_link_libraries(${prog} PRIVATE OpenMP::OpenMP_CXX)
   endif()
 endforeach()
-# ---- end of issue 9 section --------------------------------------------------
-
-# ---- Issue 5: error against run time, Eq. 27 against the limits --------------
+# ---- The limit: error against run time, Eq. 27 against the limits --------------
 add_executable(error_vs_time error_vs_time.cpp)
 target_link_libraries(error_vs_time PRIVATE rcpack)
 target_compile_definitions(error_vs_time PRIVATE
   RCPACK_LIMITS_CSV="${PROJECT_SOURCE_DIR}/tests/reference/convergence_limits.csv")
-# ---- end of issue 5 section --------------------------------------------------
+
+# The command line's default against fixed N: bench/cli_default.py (Python,
+# run by hand: docs/command-line.md).

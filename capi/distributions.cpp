@@ -1,7 +1,7 @@
 // extern "C" layer of section 2 of rcpack.h, distributions: the handle,
 // every component kind, and the rods each component expects. Argument
 // checks and status codes; the kernels are libsrc/distribution.cpp (the
-// mixture), libsrc/shape.cpp (the kinds beyond the lognormal) and
+// mixture), libsrc/shape*.cpp (the component kinds beyond the lognormal) and
 // libsrc/convergence.cpp (surface shares).
 #include "capi_util.hpp"  // rcpack.h (exported), code(), guarded()
 

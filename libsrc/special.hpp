@@ -1,4 +1,4 @@
-// Special functions for the parametric size distributions (shape.cpp), each
+// Special functions for the parametric size distributions (shape_*.cpp), each
 // evaluated as a sum or product of non-negative terms wherever a textbook
 // form would cancel. Long double where a difference of positive numbers
 // remains (at most ~11 bits are lost there, long double carries 11 more).

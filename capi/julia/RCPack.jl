@@ -196,7 +196,7 @@ function kd_viscosity(phi::Real, phi_max::Real, intrinsic_viscosity::Real=2.5)
     return eta[]
 end
 
-# ---- Measured and parametric distributions ----------------------
+# ---- Component kinds beyond the lognormal ----
 export add_table!, add_sample!, add_power_law!, add_rosin_rammler!, add_gaussian!
 
 const RCP_EEDGES = Cint(-13)

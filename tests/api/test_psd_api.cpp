@@ -1,4 +1,4 @@
-// Measured and parametric components through the public API: statuses of
+// The component kinds beyond the lognormal through the public API: statuses of
 // bad tables, samples and parameters (and that a rejected call changes
 // nothing), the tabulated lognormal, a narrow class, a sample of 1e6
 // diameters, mixtures of every kind, a randomized sweep. The file reader is
