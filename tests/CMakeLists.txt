@@ -12,20 +12,20 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 include(GoogleTest)
 set(TESTS ${CMAKE_CURRENT_SOURCE_DIR})
 
-# A GoogleTest program of the C API: rcpack_api_test(name SOURCES...).
-function(rcpack_api_test name)
+# A GoogleTest program: of the C API (rcpack_api_test: links librcpack) or
+# white-box (rcpack_unit_test: links the kernels, rcpack_core).
+function(rcpack_gtest name library)
   add_executable(${name} ${ARGN})
   target_include_directories(${name} PRIVATE ${TESTS}/common ${TESTS})
-  target_link_libraries(${name} PRIVATE rcpack GTest::gtest_main Threads::Threads)
+  target_link_libraries(${name} PRIVATE ${library} GTest::gtest_main Threads::Threads)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
-# A white-box GoogleTest program of the kernels.
-function(rcpack_unit_test name)
-  add_executable(${name} ${ARGN})
-  target_include_directories(${name} PRIVATE ${TESTS}/common ${TESTS})
-  target_link_libraries(${name} PRIVATE rcpack_core GTest::gtest_main Threads::Threads)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
-endfunction()
+macro(rcpack_api_test name)
+  rcpack_gtest(${name} rcpack ${ARGN})
+endmacro()
+macro(rcpack_unit_test name)
+  rcpack_gtest(${name} rcpack_core ${ARGN})
+endmacro()
 
 # ---- unit: the kernels --------------------------------------------------------
 rcpack_unit_test(rcpack_kernel_tests unit/test_fast_paths.cpp)

@@ -335,16 +335,11 @@ end
 
 psd_message(info::rcp_psd_info) = String(UInt8[c for c in info.message if c != 0x00])
 
-"""Reads the size distribution in the file at `path` (the export of a laser-
-diffraction, sieve or image-analysis program) with the library's reader and
-adds it to `d` as one component of `volume`. `format` and `unit` decide what
-the file does not (RCP_PSD_*, RCP_UNIT_*). Returns what was read (kind, rows,
-size range in micrometres, unit, sum of values before normalisation); throws
-PsdReadError naming the line and column of a refused file."""
-function read_psd!(d::Dist, path::AbstractString; volume::Real=1.0, format::Integer=RCP_PSD_AUTO,
-                   unit::Integer=RCP_UNIT_NONE)
+# Calls f(info) (a ccall of the reader), throws PsdReadError on a refusal,
+# else returns what was read.
+function psd_call(f)
     info = rcp_psd_info()
-    s = ccall((:rcp_dist_add_psd_file, librcpack), Cint, (Ptr{Cvoid}, Cstring, Cint, Cint, Cdouble, Ref{rcp_psd_info}), d, path, Cint(format), Cint(unit), volume, info)
+    s = f(info)
     s == RCP_SUCCESS || throw(PsdReadError(s, info.line, info.column, psd_message(info)))
     kind = unsafe_string(ccall((:rcp_psd_kind_name, librcpack), Cstring, (Cint,), info.kind))
     u = unsafe_string(ccall((:rcp_unit_name, librcpack), Cstring, (Cint,), info.unit))
@@ -352,14 +347,21 @@ function read_psd!(d::Dist, path::AbstractString; volume::Real=1.0, format::Inte
             value_sum=info.value_sum, full_scale=info.full_scale)
 end
 
+"""Reads the size distribution in the file at `path` (the export of a laser-
+diffraction, sieve or image-analysis program) with the library's reader and
+adds it to `d` as one component of `volume`. `format` and `unit` decide what
+the file does not (RCP_PSD_*, RCP_UNIT_*). Returns what was read (kind, rows,
+size range in micrometres, unit, sum of values before normalisation); throws
+PsdReadError naming the line and column of a refused file."""
+read_psd!(d::Dist, path::AbstractString; volume::Real=1.0, format::Integer=RCP_PSD_AUTO,
+          unit::Integer=RCP_UNIT_NONE) =
+    psd_call(info -> ccall((:rcp_dist_add_psd_file, librcpack), Cint, (Ptr{Cvoid}, Cstring, Cint, Cint, Cdouble, Ref{rcp_psd_info}), d, path, Cint(format), Cint(unit), volume, info))
+
 """As read_psd!, for the text of a file already in memory."""
 function read_psd_text!(d::Dist, text::AbstractString; volume::Real=1.0, format::Integer=RCP_PSD_AUTO,
                         unit::Integer=RCP_UNIT_NONE)
-    info = rcp_psd_info()
     bytes = Vector{UInt8}(codeunits(text))
-    s = ccall((:rcp_dist_add_psd, librcpack), Cint, (Ptr{Cvoid}, Ptr{UInt8}, Int64, Cint, Cint, Cdouble, Ref{rcp_psd_info}), d, bytes, Int64(length(bytes)), Cint(format), Cint(unit), volume, info)
-    s == RCP_SUCCESS || throw(PsdReadError(s, info.line, info.column, psd_message(info)))
-    return d
+    return psd_call(info -> ccall((:rcp_dist_add_psd, librcpack), Cint, (Ptr{Cvoid}, Ptr{UInt8}, Int64, Cint, Cint, Cdouble, Ref{rcp_psd_info}), d, bytes, Int64(length(bytes)), Cint(format), Cint(unit), volume, info))
 end
 
 """The library's message for a status."""

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "distribution.hpp"
+#include "kernel_util.hpp"
 #include "packer.hpp"
 #include "rod_cdf.hpp"
 #include "rod_generator.hpp"
@@ -80,13 +81,6 @@ struct Case {
     std::int64_t n;
 };
 
-std::vector<double> generate(const rcpack::RodCdf& cdf, std::int64_t n, bool table) {
-    rcpack::RodGenerator g;
-    EXPECT_EQ(rcpack::RodGenerator::create(cdf, n, g, table), Status::ok);
-    std::vector<double> r(static_cast<std::size_t>(n));
-    EXPECT_EQ(g.next(r.data(), n), Status::ok);
-    return r;
-}
 
 // Table rods equal exact per-rod solves to 1e-13 relative, over single
 // lognormals, mixtures with monodisperse kinks and widely separated sizes.

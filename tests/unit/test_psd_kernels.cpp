@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "distribution.hpp"
+#include "kernel_util.hpp"
 #include "quantile.hpp"
 #include "rod_cdf.hpp"
 #include "rod_generator.hpp"
@@ -256,13 +257,6 @@ TEST(PsdKernels, BracketsAreBounds) {
     }
 }
 
-std::vector<double> generate(const rcpack::RodCdf& cdf, std::int64_t n, bool table) {
-    rcpack::RodGenerator g;
-    EXPECT_EQ(rcpack::RodGenerator::create(cdf, n, g, table), Status::ok);
-    std::vector<double> r(static_cast<std::size_t>(n));
-    EXPECT_EQ(g.next(r.data(), n), Status::ok);
-    return r;
-}
 
 // Rod i solved on its own, from the brackets (no extrapolated guess).
 double exact_rod(const rcpack::RodCdf& cdf, std::int64_t n, std::int64_t i) {
