@@ -1,8 +1,8 @@
-// Every public function of the core (and the workspace calls) against every class of bad input
-//. The table below is the single source: this program checks each
+// Every public function against every class of bad input. The table below
+// is the single source: this program checks each
 // row (the status, and that nothing was lost: the distribution's phi and the
-// caller's outputs are as before), and `--markdown` prints it for the README,
-// where tests/check_bad_input_table.py keeps the two identical.
+// caller's outputs are as before), and `--markdown` prints it for docs/c-api.md,
+// where tests/api/check_bad_input_table.py keeps the two identical.
 #include <gtest/gtest.h>
 
 #include <cmath>

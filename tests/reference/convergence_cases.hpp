@@ -1,5 +1,5 @@
-// The distributions on which rcp_phi_converged's error bar is checked
-//, shared by tests/reference/limits.cpp (which computes their
+// The distributions on which rcp_phi_converged's error bar is checked,
+// shared by tests/reference/limits.cpp (which computes their
 // N -> infinity limits), tests/api/test_convergence.cpp and bench/error_vs_time.
 // A case is a mixture of up to three components (d43, sigma, volume); sigma 0
 // is monodisperse. Names are stable: limits.csv is keyed by them.
