@@ -7,9 +7,11 @@ project(rcpack VERSION 0.1.0 LANGUAGES C CXX)
 # bench/stiff against the extended-precision reference (quad-precision
 # templates that compile slowly; the sanitizer builds turn them off).
 # RCPACK_WITH_GSL: the composition optimizer where GSL is found.
+# RCPACK_LONG_TESTS: register the long tests (CTest label long).
 set(RCPACK_SANITIZE "" CACHE STRING "-fsanitize= list for every target (empty: none)")
 option(RCPACK_EXTENDED_TESTS "Build the tests against the extended-precision reference" ON)
 option(RCPACK_WITH_GSL "Build the composition optimizer if GSL is found" ON)
+option(RCPACK_LONG_TESTS "Register the long tests (CTest label long)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -201,6 +201,9 @@ if(RCPACK_EXTENDED_TESTS)
   target_link_libraries(extended_reference_check PRIVATE Boost::headers Threads::Threads)
   add_test(NAME extended_reference_self_check COMMAND extended_reference_check 2 --quick)
 endif()
+# The naive Python implementation of docs/algorithm.md against rcpack phi.
+add_test(NAME python_reference
+  COMMAND Python3::Interpreter ${TESTS}/reference/check_rp_reference.py $<TARGET_FILE:rcpack_cli>)
 # convergence_limits (reference/limits.cpp) made reference/convergence_limits.csv;
 # it took 21 minutes, so it is built here but not run by ctest.
 add_executable(convergence_limits reference/limits.cpp)
@@ -208,7 +211,6 @@ target_include_directories(convergence_limits PRIVATE ${TESTS}/reference)
 target_link_libraries(convergence_limits PRIVATE rcpack rcpack_core)
 # The long coverage check of the limit's error bar (7 minutes on the 2-core
 # machine): cmake -DRCPACK_LONG_TESTS=ON, then ctest -L long.
-option(RCPACK_LONG_TESTS "Register the long tests (CTest label long)" OFF)
 if(RCPACK_LONG_TESTS)
   rcpack_api_test(rcpack_convergence_long_tests api/test_convergence.cpp)
   target_compile_definitions(rcpack_convergence_long_tests PRIVATE RCPACK_COVERAGE_LONG=1
