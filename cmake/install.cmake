@@ -50,3 +50,32 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/rcpackConfigVersion.cmake
   COMPATIBILITY SameMajorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/rcpackConfig.cmake ${PROJECT_BINARY_DIR}/rcpackConfigVersion.cmake
   DESTINATION ${RCPACK_CMAKE_DIR})
+
+# The Python package (python/rcpack) into the site-packages of the
+# interpreter that has numpy (RCPACK_PYTHON, found in tests/ or given), with
+# _install.py naming the installed library, written at install time so that
+# `cmake --install --prefix P` points it at P.
+find_package(Python3 COMPONENTS Interpreter)
+set(RCPACK_PYTHON_CANDIDATES ${Python3_EXECUTABLE} /usr/bin/python3)
+if(NOT RCPACK_PYTHON)
+  foreach(py ${RCPACK_PYTHON_CANDIDATES})
+    execute_process(COMMAND ${py} -c "import numpy" RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
+    if(rc EQUAL 0)
+      set(RCPACK_PYTHON ${py} CACHE FILEPATH "Python interpreter (with numpy) for the rcpack package")
+      break()
+    endif()
+  endforeach()
+endif()
+if(RCPACK_PYTHON)
+  execute_process(COMMAND ${RCPACK_PYTHON} -c
+    "import sys; v = '%d.%d' % sys.version_info[:2]; print('lib/python%s/%s' % (v, 'dist-packages' if any(p.endswith('dist-packages') for p in sys.path) else 'site-packages'))"
+    OUTPUT_VARIABLE rcpack_py_dir OUTPUT_STRIP_TRAILING_WHITESPACE)
+  set(RCPACK_PYTHON_DIR ${rcpack_py_dir} CACHE STRING "Where the Python package goes, relative to the prefix")
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/python/rcpack DESTINATION ${RCPACK_PYTHON_DIR}
+          PATTERN "__pycache__" EXCLUDE PATTERN "_install.py" EXCLUDE)
+  install(CODE "file(WRITE \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${RCPACK_PYTHON_DIR}/rcpack/_install.py\"
+    \"# Written by cmake --install: the library this package uses.\\nLIBRARY = '\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/librcpack.so.${PROJECT_VERSION_MAJOR}'\\n\")")
+  message(STATUS "rcpack: Python package with ${RCPACK_PYTHON} into <prefix>/${RCPACK_PYTHON_DIR}")
+else()
+  message(STATUS "rcpack: no Python interpreter with numpy: the Python package is not installed (apt-get install python3-numpy)")
+endif()

@@ -130,6 +130,24 @@ add_test(NAME julia_abi_via_ctypes
   COMMAND Python3::Interpreter ${TESTS}/bindings/test_ctypes.py $<TARGET_FILE:rcpack>
     LibraryThroughJuliaSignatures)
 
+# Python (python/rcpack over the C ABI): with the interpreter that has numpy
+# (RCPACK_PYTHON, cmake/install.cmake), under pytest where it has it.
+if(RCPACK_PYTHON)
+  execute_process(COMMAND ${RCPACK_PYTHON} -c "import pytest" RESULT_VARIABLE rcpack_no_pytest OUTPUT_QUIET ERROR_QUIET)
+  if(rcpack_no_pytest EQUAL 0)
+    set(rcpack_py_runner -m pytest -q -p no:cacheprovider)
+  else()
+    set(rcpack_py_runner)
+  endif()
+  add_test(NAME python_package
+    COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_SOURCE_DIR}/python RCPACK_LIBRARY=$<TARGET_FILE:rcpack>
+      RCPACK_CLI=$<TARGET_FILE:rcpack_cli> RCPACK_DATA=${TESTS}/data RCPACK_BUILD=${PROJECT_BINARY_DIR}
+      PYTHONDONTWRITEBYTECODE=1 ${RCPACK_PYTHON} ${rcpack_py_runner} ${TESTS}/bindings/test_python.py)
+else()
+  add_test(NAME python_package COMMAND ${CMAKE_COMMAND} -E echo "skipped: no Python with numpy (apt-get install python3-numpy)")
+  set_tests_properties(python_package PROPERTIES SKIP_REGULAR_EXPRESSION "skipped:")
+endif()
+
 # ---- cli: the command line ----------------------------------------------------------
 # The argument parser driven directly (a table and 200,000 fuzzed argument
 # vectors, under ASan and UBSan where the compiler has them), then the

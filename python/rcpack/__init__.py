@@ -1,0 +1,378 @@
+"""rcpack: the random close packing fraction of polydisperse hard spheres.
+
+A Python interface (ctypes, numpy) to librcpack, the C library that computes
+the rod-packing (RP) estimate of Farr & Groot (2009), as applied to lognormal
+distributions and their mixtures by Farr (2013). The definition is
+docs/algorithm.md of the rcpack sources; the C contract of every call is in
+include/rcpack.h.
+
+    >>> import rcpack
+    >>> d = rcpack.Distribution().add_lognormal(1.0, 0.3, 0.5).add_mono(2.0, 0.5)
+    >>> round(d.phi(16000), 6)                      # phi_RP at N = 16000 rods
+    0.702365
+    >>> phi, err, n = d.phi_converged(1e-6)         # the N -> infinity limit
+
+    >>> m = rcpack.read_psd("powder.csv")           # a laser-diffraction export
+    >>> rcpack.kd_viscosity(0.55, m.phi_converged()[0])
+
+Every refused call raises rcpack.Error (a ValueError) with the library's
+status code (.status, negative) and message, and changes nothing.
+The library is found through the environment variable RCPACK_LIBRARY (a
+path to librcpack.so) when set, else next to this package once installed
+(cmake --install), else by the system's loader.
+"""
+import ctypes
+import ctypes.util
+import os
+
+import numpy as np
+
+__all__ = ["Distribution", "Error", "NotConverged", "PsdInfo", "pack", "pack_positions", "optimize_shares",
+           "kd_viscosity", "read_psd", "phi_lognormal_fit", "strerror", "version", "GAP_FRACTION",
+           "MAX_RODS", "N_AUTO", "FORMATS", "UNITS"]
+
+
+def _load():
+    path = os.environ.get("RCPACK_LIBRARY")
+    if path:
+        return ctypes.CDLL(path)
+    here = os.path.dirname(os.path.abspath(__file__))
+    try:
+        from . import _install  # written by cmake --install
+        if os.path.exists(_install.LIBRARY):
+            return ctypes.CDLL(_install.LIBRARY)
+    except ImportError:
+        pass
+    for name in ("librcpack.so.0", "librcpack.so"):
+        if os.path.exists(os.path.join(here, name)):
+            return ctypes.CDLL(os.path.join(here, name))
+    found = ctypes.util.find_library("rcpack")
+    try:
+        return ctypes.CDLL(found or "librcpack.so.0")
+    except OSError as e:
+        raise ImportError("rcpack: librcpack not found (set RCPACK_LIBRARY to the path of librcpack.so): %s"
+                          % e) from None
+
+
+_lib = _load()
+
+# ---- Constants (include/rcpack.h, section 1) ----------------------------------
+GAP_FRACTION = 0.7654   #: f of the RP packing
+MAX_RODS = 1 << 40      #: largest number of rods any call accepts
+N_AUTO = 0              #: n_max for phi_converged: the library chooses the cap
+SUCCESS, ENOTCONV = 0, -12
+#: The formats of a size-distribution file (RCP_PSD_*), by name.
+FORMATS = {"auto": 0, "classes": 1, "lower-edges": 2, "upper-edges": 3, "undersize": 4, "oversize": 5, "sample": 6}
+#: The units of size (RCP_UNIT_*), by name.
+UNITS = {None: 0, "none": 0, "nm": 1, "um": 2, "mm": 3}
+
+_c_int, _c_i64, _c_dbl, _c_p = ctypes.c_int, ctypes.c_int64, ctypes.c_double, ctypes.c_void_p
+_P_dbl, _P_i64, _P_int = ctypes.POINTER(_c_dbl), ctypes.POINTER(_c_i64), ctypes.POINTER(_c_int)
+
+
+class PsdInfo(ctypes.Structure):
+    """What the size-distribution reader found (the C struct rcp_psd_info)."""
+    _fields_ = [("struct_size", _c_i64), ("kind", _c_int), ("unit", _c_int), ("rows", _c_i64), ("line", _c_i64),
+                ("column", _c_int), ("reserved", _c_int), ("size_min", _c_dbl), ("size_max", _c_dbl),
+                ("value_sum", _c_dbl), ("full_scale", _c_dbl), ("message", ctypes.c_char * 256)]
+
+    @property
+    def format(self):
+        """The kind of table read: 'classes', 'undersize', ... (see FORMATS)."""
+        return _lib.rcp_psd_kind_name(self.kind).decode()
+
+    @property
+    def unit_name(self):
+        """The unit of the sizes: 'nm', 'um', 'mm', or 'none' (taken as they are)."""
+        return _lib.rcp_unit_name(self.unit).decode()
+
+    def __repr__(self):
+        return ("PsdInfo(format=%r, rows=%d, unit=%r, size_min=%g, size_max=%g, value_sum=%g, full_scale=%g)"
+                % (self.format, self.rows, self.unit_name, self.size_min, self.size_max, self.value_sum,
+                   self.full_scale))
+
+
+_SIGNATURES = {
+    "rcp_dist_create": (_c_int, [ctypes.POINTER(_c_p)]),
+    "rcp_dist_destroy": (None, [_c_p]),
+    "rcp_dist_add_lognormal": (_c_int, [_c_p, _c_dbl, _c_dbl, _c_dbl]),
+    "rcp_dist_add_mono": (_c_int, [_c_p, _c_dbl, _c_dbl]),
+    "rcp_dist_add_table": (_c_int, [_c_p, _c_i64, _P_dbl, _P_dbl, _c_dbl]),
+    "rcp_dist_add_sample": (_c_int, [_c_p, _c_i64, _P_dbl, _P_dbl, _c_dbl]),
+    "rcp_dist_add_power_law": (_c_int, [_c_p, _c_dbl, _c_dbl, _c_dbl, _c_dbl]),
+    "rcp_dist_add_rosin_rammler": (_c_int, [_c_p, _c_dbl, _c_dbl, _c_dbl]),
+    "rcp_dist_add_gaussian": (_c_int, [_c_p, _c_dbl, _c_dbl, _c_dbl]),
+    "rcp_component_rods": (_c_int, [_c_p, _c_i64, _P_i64]),
+    "rcp_dist_add_psd": (_c_int, [_c_p, ctypes.c_char_p, _c_i64, _c_int, _c_int, _c_dbl, ctypes.POINTER(PsdInfo)]),
+    "rcp_dist_add_psd_file": (_c_int, [_c_p, ctypes.c_char_p, _c_int, _c_int, _c_dbl, ctypes.POINTER(PsdInfo)]),
+    "rcp_psd_kind_name": (ctypes.c_char_p, [_c_int]),
+    "rcp_unit_name": (ctypes.c_char_p, [_c_int]),
+    "rcp_rods": (_c_int, [_c_p, _c_i64, _P_dbl]),
+    "rcp_pack": (_c_int, [_c_i64, _P_dbl, _c_dbl, _P_dbl]),
+    "rcp_phi": (_c_int, [_c_p, _c_i64, _P_dbl]),
+    "rcp_pack_positions": (_c_int, [_c_i64, _P_dbl, _c_dbl, _P_dbl, _P_dbl, _P_dbl]),
+    "rcp_phi_converged": (_c_int, [_c_p, _c_dbl, _c_i64, _P_dbl, _P_dbl, _P_i64]),
+    "rcp_phi_converged_plan": (_c_int, [_c_p, _c_i64, _P_i64, _P_i64, _P_i64]),
+    "rcp_phi_lognormal_fit": (_c_dbl, [_c_dbl]),
+    "rcp_optimize_shares": (_c_int, [_c_int, _P_dbl, _P_dbl, _P_dbl, _P_dbl, _c_i64, _P_dbl, _P_dbl, _P_i64, _P_dbl]),
+    "rcp_kd_viscosity": (_c_int, [_c_dbl, _c_dbl, _c_dbl, _P_dbl]),
+    "rcp_strerror": (ctypes.c_char_p, [_c_int]),
+    "rcp_version": (_c_int, [_P_int, _P_int, _P_int]),
+}
+for _name, (_res, _args) in _SIGNATURES.items():
+    _f = getattr(_lib, _name)
+    _f.restype, _f.argtypes = _res, _args
+
+
+class Error(ValueError):
+    """A call the library refused: .status (negative, an RCP_E* code of
+    include/rcpack.h), .function and the library's message. Nothing was
+    changed by the call."""
+
+    def __init__(self, function, status, message=None):
+        self.function, self.status = function, status
+        self.message = message or strerror(status)
+        super().__init__("%s: %s (status %d)" % (function, self.message, status))
+
+
+class NotConverged(Error):
+    """phi_converged did not reach its tolerance within n_max rods. The best
+    estimate is still there: .phi, .err (inf without an error bar), .n_used."""
+
+    def __init__(self, phi, err, n_used, tol, n_max):
+        self.phi, self.err, self.n_used = phi, err, n_used
+        super().__init__("rcp_phi_converged", ENOTCONV,
+                         "tolerance %g not reached with N up to %d (error estimate %.2g; best estimate %.8f)"
+                         % (tol, n_max, err, phi))
+
+
+def _check(function, status):
+    if status != SUCCESS:
+        raise Error(function, status)
+
+
+def _doubles(name, values, n=None):
+    """A C-contiguous float64 copy of an array-like (checked: 1-D, length n)."""
+    a = np.ascontiguousarray(np.asarray(values, dtype=np.float64))
+    if a.ndim != 1:
+        raise ValueError("%s: expected a 1-D array of numbers, got shape %s" % (name, a.shape))
+    if n is not None and a.size != n:
+        raise ValueError("%s: expected %d values, got %d" % (name, n, a.size))
+    return a
+
+
+def _ptr(a, ctype=_c_dbl):
+    return a.ctypes.data_as(ctypes.POINTER(ctype)) if a is not None else None
+
+
+def _n(name, n):
+    if isinstance(n, float) and n.is_integer():
+        n = int(n)
+    if not isinstance(n, (int, np.integer)) or isinstance(n, bool):
+        raise TypeError("%s: the number of rods must be an integer, got %r" % (name, n))
+    return int(n)
+
+
+class Distribution:
+    """A size distribution: a mixture of components (rcp_dist). The add_*
+    methods return the distribution, so that calls chain; each component's
+    `volume` (>= 0) weights it against the others (only ratios matter)."""
+
+    def __init__(self):
+        h = _c_p()
+        _check("rcp_dist_create", _lib.rcp_dist_create(ctypes.byref(h)))
+        self._h = h
+        self._components = 0
+        self.psd_info = []  #: a PsdInfo for each size-distribution file added, in order
+
+    def __del__(self):
+        h, self._h = getattr(self, "_h", None), None
+        if h:
+            _lib.rcp_dist_destroy(h)
+
+    def __len__(self):
+        """The number of components added."""
+        return self._components
+
+    def _add(self, function, status):
+        _check(function, status)
+        self._components += 1
+        return self
+
+    def add_lognormal(self, d43, sigma, volume=1.0):
+        """A lognormal component: volume-weighted mean diameter d43 > 0,
+        log-width sigma >= 0 (sigma^2 = ln(d43/d32); 0: monodisperse)."""
+        return self._add("rcp_dist_add_lognormal", _lib.rcp_dist_add_lognormal(self._h, d43, sigma, volume))
+
+    def add_mono(self, d, volume=1.0):
+        """A monodisperse component of diameter d > 0."""
+        return self._add("rcp_dist_add_mono", _lib.rcp_dist_add_mono(self._h, d, volume))
+
+    def add_table(self, edges, volume_share, volume=1.0):
+        """Measured size classes [edges[k], edges[k+1]] (len(edges) =
+        len(volume_share) + 1, increasing) with volume fractions summing to 1
+        within 0.5%; inside a class the volume is uniform in ln D."""
+        s = _doubles("volume_share", volume_share)
+        e = _doubles("edges", edges, s.size + 1)
+        return self._add("rcp_dist_add_table",
+                         _lib.rcp_dist_add_table(self._h, s.size, _ptr(e), _ptr(s), volume))
+
+    def add_sample(self, diameters, weights=None, volume=1.0):
+        """A set of particle diameters, with number weights (None: one
+        particle each)."""
+        d = _doubles("diameters", diameters)
+        w = None if weights is None else _doubles("weights", weights, d.size)
+        return self._add("rcp_dist_add_sample",
+                         _lib.rcp_dist_add_sample(self._h, d.size, _ptr(d), _ptr(w), volume))
+
+    def add_power_law(self, dmin, dmax, q, volume=1.0):
+        """A power law by volume: (D^q - dmin^q)/(dmax^q - dmin^q) passes D."""
+        return self._add("rcp_dist_add_power_law", _lib.rcp_dist_add_power_law(self._h, dmin, dmax, q, volume))
+
+    def add_rosin_rammler(self, d63, uniformity, volume=1.0):
+        """Rosin-Rammler by volume: 1 - exp(-(D/d63)^uniformity) passes D."""
+        return self._add("rcp_dist_add_rosin_rammler",
+                         _lib.rcp_dist_add_rosin_rammler(self._h, d63, uniformity, volume))
+
+    def add_gaussian(self, mean, sd, volume=1.0):
+        """A Gaussian by number truncated at 0 (mean, sd of the parent normal)."""
+        return self._add("rcp_dist_add_gaussian", _lib.rcp_dist_add_gaussian(self._h, mean, sd, volume))
+
+    def _add_psd(self, function, call):
+        info = PsdInfo()
+        info.struct_size = ctypes.sizeof(PsdInfo)
+        s = call(ctypes.byref(info))
+        if s != SUCCESS:
+            raise Error(function, s, info.message.decode(errors="replace") or None)
+        self.psd_info.append(info)
+        return self._add(function, s)
+
+    def add_psd_file(self, path, volume=1.0, format="auto", unit=None):
+        """A measured size distribution from the file at path (the export of a
+        laser-diffraction, sieve or image-analysis program), read by the
+        library's reader; format and unit decide what the file does not (see
+        FORMATS, UNITS). What was read: self.psd_info[-1]."""
+        fmt, u = _format_unit(format, unit)
+        p = os.fsencode(path)
+        return self._add_psd("rcp_dist_add_psd_file",
+                             lambda info: _lib.rcp_dist_add_psd_file(self._h, p, fmt, u, volume, info))
+
+    def add_psd_text(self, text, volume=1.0, format="auto", unit=None):
+        """As add_psd_file, for the file's text (str or bytes) in memory."""
+        fmt, u = _format_unit(format, unit)
+        b = text.encode() if isinstance(text, str) else bytes(text)
+        return self._add_psd("rcp_dist_add_psd",
+                             lambda info: _lib.rcp_dist_add_psd(self._h, b, len(b), fmt, u, volume, info))
+
+    def phi(self, n):
+        """phi_RP with n rods (f = GAP_FRACTION), as the paper reports it.
+        Biased at finite n: phi_converged gives the limit."""
+        out = _c_dbl()
+        _check("rcp_phi", _lib.rcp_phi(self._h, _n("phi", n), ctypes.byref(out)))
+        return out.value
+
+    def phi_converged(self, tol=1e-4, n_max=None):
+        """The N -> infinity limit of phi_RP to an absolute error tol: returns
+        (phi, err, n_used). n_max: the largest N allowed (None: the library
+        chooses, N_AUTO). Raises NotConverged (with the best estimate) if tol
+        is not reached."""
+        nm = N_AUTO if n_max is None else _n("phi_converged", n_max)
+        p, e, nu = _c_dbl(), _c_dbl(), _c_i64()
+        s = _lib.rcp_phi_converged(self._h, tol, nm, ctypes.byref(p), ctypes.byref(e), ctypes.byref(nu))
+        if s == ENOTCONV:
+            cap = _c_i64()
+            _lib.rcp_phi_converged_plan(self._h, nm, None, None, ctypes.byref(cap))
+            raise NotConverged(p.value, e.value, nu.value, tol, cap.value)
+        _check("rcp_phi_converged", s)
+        return p.value, e.value, nu.value
+
+    def rods(self, n):
+        """The n rods of Eq. 24, longest first: a float64 array of shape (n,)."""
+        n = _n("rods", n)
+        if not 1 <= n <= MAX_RODS:
+            raise Error("rcp_rods", -3)
+        out = np.empty(n, dtype=np.float64)
+        _check("rcp_rods", _lib.rcp_rods(self._h, n, _ptr(out)))
+        return out
+
+    def component_rods(self, n):
+        """The rods each component expects among n (n times its share of
+        surface, rounded): an int64 array, one per component in order."""
+        out = np.zeros(max(self._components, 1), dtype=np.int64)
+        _check("rcp_component_rods", _lib.rcp_component_rods(self._h, _n("component_rods", n), _ptr(out, _c_i64)))
+        return out[: self._components]
+
+
+def _format_unit(format, unit):
+    if format not in FORMATS:
+        raise ValueError("format %r: expected one of %s" % (format, ", ".join(FORMATS)))
+    if unit not in UNITS:
+        raise ValueError("unit %r: expected one of nm, um, mm or None" % (unit,))
+    return FORMATS[format], UNITS[unit]
+
+
+def read_psd(path, volume=1.0, format="auto", unit=None):
+    """A Distribution of the one measured size distribution in the file at
+    path, read by the library's reader (the same one the command line uses).
+    What was read: the result's psd_info[0]."""
+    return Distribution().add_psd_file(path, volume, format, unit)
+
+
+def pack(rods, f=GAP_FRACTION):
+    """phi of caller-supplied rods (finite, >= 0, non-increasing, not all 0)."""
+    r = _doubles("rods", rods)
+    out = _c_dbl()
+    _check("rcp_pack", _lib.rcp_pack(r.size, _ptr(r), f, ctypes.byref(out)))
+    return out.value
+
+
+def pack_positions(rods, f=GAP_FRACTION):
+    """Pack like pack() and say where each rod sits on the periodic line:
+    returns (left_ends, line_length, phi), left_ends an array like rods."""
+    r = _doubles("rods", rods)
+    left = np.empty_like(r)
+    line, phi = _c_dbl(), _c_dbl()
+    _check("rcp_pack_positions",
+           _lib.rcp_pack_positions(r.size, _ptr(r), f, _ptr(left), ctypes.byref(line), ctypes.byref(phi)))
+    return left, line.value, phi.value
+
+
+def optimize_shares(d43, sigma=None, lower=None, upper=None, n=16000):
+    """The volume shares that maximise phi_RP of components of fixed sizes
+    (lognormal d43[i], sigma[i]; sigma None: monodisperse), within bounds.
+    Returns (shares, phi, evaluations, simplex_size)."""
+    d = _doubles("d43", d43)
+    k = d.size
+    s = None if sigma is None else _doubles("sigma", sigma, k)
+    lo = None if lower is None else _doubles("lower", lower, k)
+    hi = None if upper is None else _doubles("upper", upper, k)
+    shares = np.empty(k, dtype=np.float64)
+    phi, ev, size = _c_dbl(), _c_i64(), _c_dbl()
+    _check("rcp_optimize_shares",
+           _lib.rcp_optimize_shares(k, _ptr(d), _ptr(s), _ptr(lo), _ptr(hi), _n("optimize_shares", n), _ptr(shares),
+                                    ctypes.byref(phi), ctypes.byref(ev), ctypes.byref(size)))
+    return shares, phi.value, ev.value, size.value
+
+
+def kd_viscosity(phi, phi_max, intrinsic_viscosity=2.5):
+    """Krieger-Dougherty relative viscosity (1 - phi/phi_max)^(-[eta] phi_max)."""
+    out = _c_dbl()
+    _check("rcp_kd_viscosity", _lib.rcp_kd_viscosity(phi, phi_max, intrinsic_viscosity, ctypes.byref(out)))
+    return out.value
+
+
+def phi_lognormal_fit(sigma):
+    """The paper's fit (Eq. 27) of phi_RP for one lognormal of width sigma."""
+    return _lib.rcp_phi_lognormal_fit(sigma)
+
+
+def strerror(status):
+    """The library's message for a status code."""
+    return _lib.rcp_strerror(status).decode()
+
+
+def version():
+    """The library's version, (major, minor, patch)."""
+    a, b, c = _c_int(), _c_int(), _c_int()
+    _lib.rcp_version(ctypes.byref(a), ctypes.byref(b), ctypes.byref(c))
+    return a.value, b.value, c.value
