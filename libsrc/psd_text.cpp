@@ -325,6 +325,9 @@ ColumnWords read_words(string_view s) {
             cur += 'u';  // micro sign or Greek mu: "µm" reads as "um"
             cur_raw += 'u';
             ++i;
+        } else if (c == 0xB5) {  // the micro sign in Latin-1 / Windows-1252 exports
+            cur += 'u';
+            cur_raw += 'u';
         } else {
             flush();
             if (c == '%') {

@@ -246,6 +246,7 @@ TEST(PsdText, UnitsConvertSoThatFilesInDifferentUnitsMix) {
     const char* um = "Lower (\xC2\xB5m),Upper (\xC2\xB5m),%\n10,20,40\n20,40,60\n";
     const char* um_greek = "Lower (\xCE\xBCm),Upper (\xCE\xBCm),%\n10,20,40\n20,40,60\n";
     const char* nm = "Lower [nm];Upper [nm];Volume %\n10000;20000;40\n20000;40000;60\n";
+    const char* um_latin1 = "Lower (\xB5m),Upper (\xB5m),%\n10,20,40\n20,40,60\n";  // Windows-1252
     auto mix = [](const char* a, const char* b, int unit_b = RCP_UNIT_NONE) {
         DistPtr d = make_dist({});
         rcp_psd_info info = new_info();
@@ -259,6 +260,7 @@ TEST(PsdText, UnitsConvertSoThatFilesInDifferentUnitsMix) {
     EXPECT_NEAR(mix(mm, um), ref, 1e-12);
     EXPECT_NEAR(mix(mm, um_greek), ref, 1e-12);
     EXPECT_NEAR(mix(mm, nm), ref, 1e-12);
+    EXPECT_NEAR(mix(mm, um_latin1), ref, 1e-12);
     EXPECT_NEAR(mix(mm, "10,20,40\n20,40,60\n", RCP_UNIT_UM), ref, 1e-12);  // the unit given for a bare file
     // Unconverted, the mixture would differ: the test can fail.
     EXPECT_GT(std::fabs(mix(mm, "0.01,0.02,40\n0.02,0.04,60\n") - ref), 1e-3);
