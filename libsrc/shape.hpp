@@ -1,6 +1,8 @@
-// Size distributions beyond the lognormal: a measured table of size
-// classes, an empirical sample, and parametric laws (power law, Rosin-Rammler,
-// Gaussian truncated at 0). Each is one component of a mixture: a Shape knows
+// The component kinds beyond the lognormal (rcpack.h section 2): a measured
+// table of size classes, an empirical sample, and parametric laws (power law,
+// Rosin-Rammler, Gaussian truncated at 0). Shape is the interface every such
+// kind implements, one file each (shape_*.cpp); it is one component of a
+// mixture and knows
 // its rod CDF (Eq. 25 with its own P(D)), F and Q = 1 - F each evaluated
 // directly, the density dF/dL, brackets, and the kinks of F.
 //
