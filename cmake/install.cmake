@@ -21,7 +21,9 @@ install(FILES ${PROJECT_SOURCE_DIR}/capi/julia/RCPack.jl DESTINATION ${RCPACK_JU
 install(TARGETS rcpack_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # pkg-config: paths relative to the .pc file (${pcfiledir}), so that
-# `cmake --install --prefix P` gives a correct file for any P.
+# `cmake --install --prefix P` gives a correct file for any P. Libs carries
+# an rpath, so that a program linked with `pkg-config --libs rcpack` finds
+# the library wherever the prefix is, without LD_LIBRARY_PATH or ldconfig.
 foreach(kind LIBDIR INCLUDEDIR DATADIR)
   if(IS_ABSOLUTE "${CMAKE_INSTALL_${kind}}")
     set(RCPACK_PC_${kind} "${CMAKE_INSTALL_${kind}}")

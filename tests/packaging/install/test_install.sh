@@ -33,16 +33,16 @@ consume() {
   echo "$tag: pkg-config --cflags --libs rcpack: $flags"
   check test "$(PKG_CONFIG_PATH="$libdir/pkgconfig" pkg-config --modversion rcpack)" = "0.1.0"
   # shellcheck disable=SC2086
-  "$cc" -std=c99 -Wall -Werror "$src/tests/packaging/install/consumer.c" $flags -lm -Wl,-rpath,"$libdir" \
-    -o "$work/consumer_pc_$tag"
-  "$work/consumer_pc_$tag"
+  "$cc" -std=c99 -Wall -Werror "$src/tests/packaging/install/consumer.c" $flags -lm -o "$work/consumer_pc_$tag"
+  # From a fresh environment (no LD_LIBRARY_PATH): the rpath of the .pc's Libs.
+  env -i PATH=/usr/bin:/bin "$work/consumer_pc_$tag"
 
   # 2. find_package(rcpack)
   rm -rf "$work/cmake_$tag"
   "$cmake" -S "$src/tests/packaging/install" -B "$work/cmake_$tag" -DCMAKE_PREFIX_PATH="$p" \
     -DCMAKE_C_COMPILER="$cc" >"$work/cmake_$tag.log"
   "$cmake" --build "$work/cmake_$tag" >>"$work/cmake_$tag.log"
-  "$work/cmake_$tag/consumer"
+  env -i PATH=/usr/bin:/bin "$work/cmake_$tag/consumer"
 
   # 3. the installed command line (RPATH $ORIGIN/../lib)
   out=$("$p/bin/rcpack" phi --lognormal 1,0.5,1 -n 16000)
