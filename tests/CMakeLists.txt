@@ -126,6 +126,10 @@ endforeach()
 # those signatures (dlopen by path, no header) gives the reference values.
 add_test(NAME julia_module_matches_header
   COMMAND Python3::Interpreter ${TESTS}/bindings/test_ctypes.py $<TARGET_FILE:rcpack> JuliaMatchesHeader)
+add_test(NAME julia_syntax
+  COMMAND sh ${TESTS}/bindings/julia/check_julia_syntax.sh ${PROJECT_SOURCE_DIR}/capi/julia/RCPack.jl
+    ${CMAKE_CURRENT_BINARY_DIR}/julia_syntax)
+set_tests_properties(julia_syntax PROPERTIES SKIP_REGULAR_EXPRESSION "skipped:" TIMEOUT 600)
 add_test(NAME julia_abi_via_ctypes
   COMMAND Python3::Interpreter ${TESTS}/bindings/test_ctypes.py $<TARGET_FILE:rcpack>
     LibraryThroughJuliaSignatures)
