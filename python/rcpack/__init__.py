@@ -185,10 +185,10 @@ class Distribution:
         self._components = 0
         self.psd_info = []  #: a PsdInfo for each size-distribution file added, in order
 
-    def __del__(self):
+    def __del__(self, _destroy=_lib.rcp_dist_destroy):  # bound now: module globals may be gone at exit
         h, self._h = getattr(self, "_h", None), None
         if h:
-            _lib.rcp_dist_destroy(h)
+            _destroy(h)
 
     def __len__(self):
         """The number of components added."""
