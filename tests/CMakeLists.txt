@@ -108,7 +108,7 @@ add_test(NAME fortran_module_up_to_date
     --output ${PROJECT_SOURCE_DIR}/capi/fortran/rcpack.f90 --check)
 add_test(NAME fortran_generator
   COMMAND Python3::Interpreter ${TESTS}/bindings/test_gen_fortran.py ${CMAKE_CURRENT_BINARY_DIR}/gen_fortran_work)
-set(fortran_programs core:test_rcpack)
+set(fortran_programs core:test_rcpack openmp:test_openmp:-fopenmp)
 if(RCPACK_HAVE_GSL)
   list(APPEND fortran_programs design:test_design)
 endif()
@@ -116,10 +116,15 @@ foreach(part ${fortran_programs})
   string(REPLACE ":" ";" part ${part})
   list(GET part 0 name)
   list(GET part 1 source)
+  set(flags)
+  list(LENGTH part nparts)
+  if(nparts GREATER 2)
+    list(SUBLIST part 2 -1 flags)
+  endif()
   add_test(NAME fortran_program_${name}
     COMMAND sh ${TESTS}/bindings/fortran/run_fortran_program.sh ${GFORTRAN_EXECUTABLE}
       ${PROJECT_SOURCE_DIR}/capi/fortran/rcpack.f90 ${TESTS}/bindings/fortran/${source}.f90
-      $<TARGET_FILE_DIR:rcpack> ${CMAKE_CURRENT_BINARY_DIR}/fortran_${name})
+      $<TARGET_FILE_DIR:rcpack> ${CMAKE_CURRENT_BINARY_DIR}/fortran_${name} ${flags})
 endforeach()
 # Julia (not installable here): RCPack.jl's ccall signatures, constants and
 # structs match rcpack.h, and the library called through ctypes with exactly

@@ -592,6 +592,7 @@ def check_names(h):
     """Fortran names: case-insensitive, <= 63 characters, start with a letter."""
     seen = {}
     names = [c.name for c in h.constants] + [f.name for f in h.functions] + [st[0] for st in h.structs] + \
+        [f.name + suffix for f in h.functions if int64_values(f) for suffix in ("_c64", "_int")] + \
         [f.name + "_f" for f in h.functions if f.ret.base == "char"] + ["c_strlen"]
     for name in names:
         if len(name) > 63 or not re.match(r"^[A-Za-z]\w*$", name):
@@ -613,8 +614,19 @@ def result_name(fn):
     return r
 
 
-def interface_body(fn, handles, bind, indent):
-    """Lines of one interface body (bind=True) or the head of a helper."""
+def int64_values(fn):
+    """The by-value int64_t parameters of fn: a generic with a default-integer
+    specific is made for such a function. Not where fn takes a const char *
+    (character text(*)): a generic would refuse the scalar strings that a
+    specific accepts by sequence association."""
+    if any(p.ctype.pointers == 1 and p.ctype.base == "char" for p in fn.params):
+        return []
+    return [p for p in fn.params if p.ctype.pointers == 0 and p.ctype.base == "int64_t"]
+
+
+def interface_body(fn, handles, bind, indent, fname=None):
+    """Lines of one interface body (bind=True) or the head of a helper; fname:
+    the Fortran name of the specific (default: the C name)."""
     res, kinds = fortran_result(fn, handles)
     decls = []
     for p in fn.params:
@@ -625,7 +637,8 @@ def interface_body(fn, handles, bind, indent):
     lines = []
     if bind:
         kw = "function" if res else "subroutine"
-        head = "%s%s %s(%s) bind(C, name=\"%s\")" % (indent, kw, fn.name, args, fn.name)
+        fname = fname or fn.name
+        head = "%s%s %s(%s) bind(C, name=\"%s\")" % (indent, kw, fname, args, fn.name)
         if res:
             head += " result(%s)" % result_name(fn)
         lines += wrap(head, indent)
@@ -634,7 +647,7 @@ def interface_body(fn, handles, bind, indent):
         lines += [indent + "  " + d for d in decls]
         if res:
             lines.append(indent + "  %s :: %s" % (res, result_name(fn)))
-        lines.append(indent + "end %s %s" % (kw, fn.name))
+        lines.append(indent + "end %s %s" % (kw, fname))
     return lines, decls
 
 
@@ -651,8 +664,9 @@ def generate(h, header_name, module="rcpack"):
     w("! fortran_module_up_to_date fails when this file and the header differ.")
     w("!")
     w("! Every C function of the header, under the same name (bind(C)). Handles")
-    w("! are type(c_ptr); int64_t arguments are integer(c_int64_t), so pass e.g.")
-    w("! 16000_c_int64_t; const double * arguments are arrays rods(*); output")
+    w("! are type(c_ptr); an int64_t argument by value takes integer(c_int64_t)")
+    w("! or a default integer (a generic interface, rcp_phi(d, 16000, phi); its")
+    w("! bind(C) specific is <name>_c64); const double * arguments are arrays rods(*); output")
     w("! arguments keep their value when a call returns an error status.")
     w("! Each function returning const char * has a helper <name>_f returning")
     w("! a Fortran string, e.g. rcp_strerror_f(status).")
@@ -684,6 +698,8 @@ def generate(h, header_name, module="rcpack"):
     w("  ! ---- Functions")
     w("  interface")
     for fn in h.functions:
+        if int64_values(fn):
+            continue
         out.extend(comment_lines(fn.doc, "    "))
         lines, _ = interface_body(fn, h.handles, True, "    ")
         out.extend(lines)
@@ -697,7 +713,42 @@ def generate(h, header_name, module="rcpack"):
     w("    end function c_strlen")
     w("  end interface")
     w("")
+    w("  ! ---- Functions with int64_t arguments: generic, with a specific that")
+    w("  ! takes default integers for them (converted exactly to int64_t).")
+    for fn in h.functions:
+        if not int64_values(fn):
+            continue
+        out.extend(comment_lines(fn.doc, "  "))
+        w("  interface %s" % fn.name)
+        lines, _ = interface_body(fn, h.handles, True, "    ", fn.name + "_c64")
+        out.extend(lines)
+        w("    module procedure %s_int" % fn.name)
+        w("  end interface %s" % fn.name)
+        w("  private :: %s_int" % fn.name)
+        w("")
     w("contains")
+    for fn in h.functions:
+        ints = int64_values(fn)
+        if not ints:
+            continue
+        res, _ = fortran_result(fn, h.handles)
+        _, decls = interface_body(fn, h.handles, False, "  ")
+        names = {p.name for p in ints}
+        args = ", ".join(p.name for p in fn.params)
+        kw = "function" if res else "subroutine"
+        w("")
+        w("  ! %s with default-integer %s." % (fn.name, ", ".join(sorted(names))))
+        head = "  %s %s_int(%s)" % (kw, fn.name, args) + (" result(%s)" % result_name(fn) if res else "")
+        out.extend(wrap(head, "  "))
+        w("    implicit none")
+        for p, d in zip(fn.params, decls):
+            w("    " + ("integer, intent(in) :: %s" % p.name if p.name in names else d))
+        if res:
+            w("    %s :: %s" % (res, result_name(fn)))
+        call_args = ", ".join("int(%s, c_int64_t)" % p.name if p.name in names else p.name for p in fn.params)
+        call = "%s_c64(%s)" % (fn.name, call_args)
+        out.extend(wrap("    %s = %s" % (result_name(fn), call) if res else "    call " + call, "    "))
+        w("  end %s %s_int" % (kw, fn.name))
     for fn in h.functions:
         if not (fn.ret.pointers == 1 and fn.ret.base == "char"):
             continue

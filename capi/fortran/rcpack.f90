@@ -5,8 +5,9 @@
 ! fortran_module_up_to_date fails when this file and the header differ.
 !
 ! Every C function of the header, under the same name (bind(C)). Handles
-! are type(c_ptr); int64_t arguments are integer(c_int64_t), so pass e.g.
-! 16000_c_int64_t; const double * arguments are arrays rods(*); output
+! are type(c_ptr); an int64_t argument by value takes integer(c_int64_t)
+! or a default integer (a generic interface, rcp_phi(d, 16000, phi); its
+! bind(C) specific is <name>_c64); const double * arguments are arrays rods(*); output
 ! arguments keep their value when a call returns an error status.
 ! Each function returning const char * has a helper <name>_f returning
 ! a Fortran string, e.g. rcp_strerror_f(status).
@@ -191,45 +192,6 @@ module rcpack
       integer(c_int) :: res
     end function rcp_dist_add_mono
 
-    ! A measured size distribution (laser diffraction, sieving): nclasses size
-    ! classes [edges[k], edges[k+1]] (edges holds nclasses + 1 values, finite,
-    ! > 0, strictly increasing: else RCP_EEDGES) with volume (= mass) fractions
-    ! volume_share[k] (finite, >= 0, summing to 1 within
-    ! RCPACK_SHARE_SUM_TOLERANCE: else RCP_ESHARES; they are scaled to sum 1).
-    ! Inside a class the volume density is uniform in ln D (as laser-
-    ! diffraction software assumes): a class [a, b] with share p has
-    ! p ln(D/a)/ln(b/a) of its volume below D. Empty classes at either end are
-    ! dropped. nclasses < 1 or > RCPACK_MAX_POINTS: RCP_ECOUNT.
-    function rcp_dist_add_table(d, nclasses, edges, volume_share, volume) bind(C, &
-        name="rcp_dist_add_table") result(res)
-      import :: c_double, c_int, c_int64_t, c_ptr
-      implicit none
-      type(c_ptr), value :: d
-      integer(c_int64_t), value :: nclasses
-      real(c_double), intent(in) :: edges(*)
-      real(c_double), intent(in) :: volume_share(*)
-      real(c_double), value :: volume
-      integer(c_int) :: res
-    end function rcp_dist_add_table
-
-    ! An empirical set of n particle diameters (image analysis, a DEM run):
-    ! diameters[i] finite and > 0, with NUMBER weights weights[i] (finite,
-    ! >= 0, not all 0; particle i stands for weights[i] particles), or
-    ! weights == NULL: each diameter is one particle (else RCP_ESAMPLE). The
-    ! rod CDF is Eq. 30 over the points. n < 1 or > RCPACK_MAX_POINTS:
-    ! RCP_ECOUNT. The distribution keeps its own copy.
-    function rcp_dist_add_sample(d, n, diameters, weights, volume) bind(C, &
-        name="rcp_dist_add_sample") result(res)
-      import :: c_double, c_int, c_int64_t, c_ptr
-      implicit none
-      type(c_ptr), value :: d
-      integer(c_int64_t), value :: n
-      real(c_double), intent(in) :: diameters(*)
-      real(c_double), intent(in) :: weights(*)
-      real(c_double), value :: volume
-      integer(c_int) :: res
-    end function rcp_dist_add_sample
-
     ! Gates-Gaudin-Schuhmann / Fuller-Andreasen / Dinger-Funk power law by
     ! volume: the volume fraction passing D is (D^q - dmin^q)/(dmax^q - dmin^q)
     ! for dmin <= D <= dmax (ln(D/dmin)/ln(dmax/dmin) for q = 0). 0 < dmin <
@@ -277,21 +239,6 @@ module rcpack
       real(c_double), value :: volume
       integer(c_int) :: res
     end function rcp_dist_add_gaussian
-
-    ! Expected number of rods of each component among n (1 <= n <=
-    ! RCPACK_MAX_RODS): n times its share of surface, volume / d32 normalised
-    ! over the components, rounded to the nearest integer (halves away from
-    ! zero), so the counts may miss n by up to half the number of components.
-    ! counts must hold one int64_t per component added, in the order added (0
-    ! for a component of zero volume). RCP_ENULL, RCP_EN_RANGE, RCP_EEMPTY.
-    function rcp_component_rods(d, n, counts) bind(C, name="rcp_component_rods") result(res)
-      import :: c_int, c_int64_t, c_ptr
-      implicit none
-      type(c_ptr), value :: d
-      integer(c_int64_t), value :: n
-      integer(c_int64_t), intent(inout) :: counts(*)
-      integer(c_int) :: res
-    end function rcp_component_rods
 
     ! Reads the size distribution in text[0..len-1] (bytes; need not be
     ! NUL-terminated) and adds it to d as one component of occluded volume
@@ -351,146 +298,6 @@ module rcpack
       type(c_ptr) :: res
     end function rcp_unit_name
 
-    ! The n rods of Eq. 24, L_i = F^-1((2n - 2i + 1) / (2n)), i = 1..n, written
-    ! to rods[0..n-1] in non-increasing order. rods must hold n doubles.
-    ! RCP_ENULL, RCP_EN_RANGE (n < 1 or > RCPACK_MAX_RODS), RCP_EEMPTY,
-    ! RCP_ERANGE (a rod not a normal double), RCP_ENOMEM.
-    function rcp_rods(d, n, rods) bind(C, name="rcp_rods") result(res)
-      import :: c_double, c_int, c_int64_t, c_ptr
-      implicit none
-      type(c_ptr), value :: d
-      integer(c_int64_t), value :: n
-      real(c_double), intent(inout) :: rods(*)
-      integer(c_int) :: res
-    end function rcp_rods
-
-    ! Pack n caller-supplied rods (finite, >= 0, non-increasing, not all zero)
-    ! with gap fraction f (>= 0, finite) and return the packing fraction.
-    ! RCP_ENULL, RCP_EN_RANGE, RCP_EBADROD, RCP_EUNSORTED, RCP_EZERORODS,
-    ! RCP_EINVAL (f), RCP_ERANGE (f so large the line length overflows),
-    ! RCP_ENOMEM.
-    function rcp_pack(n, rods, f, phi) bind(C, name="rcp_pack") result(res)
-      import :: c_double, c_int, c_int64_t
-      implicit none
-      integer(c_int64_t), value :: n
-      real(c_double), intent(in) :: rods(*)
-      real(c_double), value :: f
-      real(c_double), intent(inout) :: phi
-      integer(c_int) :: res
-    end function rcp_pack
-
-    ! phi_RP of the distribution with n rods and f = RCPACK_GAP_FRACTION:
-    ! bit for bit rcp_pack(n, rcp_rods(d, n), RCPACK_GAP_FRACTION), storing no
-    ! rods. Statuses of rcp_rods and rcp_pack. phi at fixed n is biased: see
-    ! section 5 for its limit.
-    function rcp_phi(d, n, phi) bind(C, name="rcp_phi") result(res)
-      import :: c_double, c_int, c_int64_t, c_ptr
-      implicit none
-      type(c_ptr), value :: d
-      integer(c_int64_t), value :: n
-      real(c_double), intent(inout) :: phi
-      integer(c_int) :: res
-    end function rcp_phi
-
-    ! Pack like rcp_pack (same rods, f, validation and statuses, and the same phi
-    ! up to rounding) and report where each rod sits on the final periodic line
-    ! of length *line_length: rods[i] occupies [left_ends[i], left_ends[i] +
-    ! rods[i]], with rods[0] at 0 and every left end in [0, *line_length]. Where
-    ! the largest gap is not unique, the rod goes into the left-most one
-    ! (docs/algorithm.md section 2). left_ends must hold n doubles and may be rods
-    ! itself. RCP_ERANGE if the line length is not a finite double in the rods'
-    ! units (rcp_pack, which returns a ratio only, may still succeed).
-    function rcp_pack_positions(n, rods, f, left_ends, line_length, phi) bind(C, &
-        name="rcp_pack_positions") result(res)
-      import :: c_double, c_int, c_int64_t
-      implicit none
-      integer(c_int64_t), value :: n
-      real(c_double), intent(in) :: rods(*)
-      real(c_double), value :: f
-      real(c_double), intent(inout) :: left_ends(*)
-      real(c_double), intent(inout) :: line_length
-      real(c_double), intent(inout) :: phi
-      integer(c_int) :: res
-    end function rcp_pack_positions
-
-    ! lwork = the doubles of workspace either call needs for n rods (n/2 + n/8
-    ! + 18: 5 bytes per rod). RCP_ENULL, RCP_EN_RANGE.
-    function rcp_workspace_size(n, lwork) bind(C, name="rcp_workspace_size") result(res)
-      import :: c_int, c_int64_t
-      implicit none
-      integer(c_int64_t), value :: n
-      integer(c_int64_t), intent(inout) :: lwork
-      integer(c_int) :: res
-    end function rcp_workspace_size
-
-    ! rcp_pack with a caller-owned workspace: work must hold lwork doubles.
-    function rcp_pack_ws(n, rods, f, phi, work, lwork) bind(C, name="rcp_pack_ws") result(res)
-      import :: c_double, c_int, c_int64_t
-      implicit none
-      integer(c_int64_t), value :: n
-      real(c_double), intent(in) :: rods(*)
-      real(c_double), value :: f
-      real(c_double), intent(inout) :: phi
-      real(c_double), intent(inout) :: work(*)
-      integer(c_int64_t), value :: lwork
-      integer(c_int) :: res
-    end function rcp_pack_ws
-
-    ! rcp_phi with a caller-owned workspace: work must hold lwork doubles.
-    function rcp_phi_ws(d, n, phi, work, lwork) bind(C, name="rcp_phi_ws") result(res)
-      import :: c_double, c_int, c_int64_t, c_ptr
-      implicit none
-      type(c_ptr), value :: d
-      integer(c_int64_t), value :: n
-      real(c_double), intent(inout) :: phi
-      real(c_double), intent(inout) :: work(*)
-      integer(c_int64_t), value :: lwork
-      integer(c_int) :: res
-    end function rcp_phi_ws
-
-    ! The limit with an absolute error estimate: *phi to within *err. Returns
-    ! RCP_SUCCESS as soon as *err <= tol, and RCP_ENOTCONV when the next rung
-    ! would exceed n_max: then *phi, *err and *n_used still hold the best
-    ! estimate (*err is +infinity if no rung with an error bar fits below
-    ! n_max; then *phi is phi_N of the top rung, or of n_max rods if not even
-    ! N_0 fits). *n_used is the largest N used. n_max = RCPACK_N_AUTO lets the
-    ! library choose the cap: rung 12 of the ladder (64 N_0), at least 2^26,
-    ! at most the rods whose gap structure fills half the memory this process
-    ! may use (physical memory or a smaller cgroup limit) and RCPACK_MAX_RODS.
-    ! Statuses (outputs untouched unless RCP_SUCCESS or RCP_ENOTCONV):
-    ! RCP_ENULL (any pointer NULL); RCP_EINVAL (tol NaN, infinite or <= 0);
-    ! RCP_EN_RANGE (n_max < 0 or > RCPACK_MAX_RODS); RCP_EEMPTY; RCP_ENOMEM.
-    function rcp_phi_converged(d, tol, n_max, phi, err, n_used) bind(C, &
-        name="rcp_phi_converged") result(res)
-      import :: c_double, c_int, c_int64_t, c_ptr
-      implicit none
-      type(c_ptr), value :: d
-      real(c_double), value :: tol
-      integer(c_int64_t), value :: n_max
-      real(c_double), intent(inout) :: phi
-      real(c_double), intent(inout) :: err
-      integer(c_int64_t), intent(inout) :: n_used
-      integer(c_int) :: res
-    end function rcp_phi_converged
-
-    ! The ladder rcp_phi_converged would climb for d with this n_max (or
-    ! RCPACK_N_AUTO): *n_start = N_0, *n_first_error = the first rung with an
-    ! error bar (it may exceed the cap, and both may exceed RCPACK_MAX_RODS),
-    ! *n_cap = the largest N it may use. Any output may be NULL. Cheap (no
-    ! rods). RCP_ENULL (d), RCP_EN_RANGE (n_max < 0 or > RCPACK_MAX_RODS),
-    ! RCP_EEMPTY.
-    function rcp_phi_converged_plan(d, n_max, n_start, n_first_error, n_cap) bind(C, &
-        name="rcp_phi_converged_plan") result(res)
-      import :: c_int, c_int64_t, c_ptr
-      implicit none
-      type(c_ptr), value :: d
-      integer(c_int64_t), value :: n_max
-      integer(c_int64_t), intent(inout) :: n_start
-      integer(c_int64_t), intent(inout) :: n_first_error
-      integer(c_int64_t), intent(inout) :: n_cap
-      integer(c_int) :: res
-    end function rcp_phi_converged_plan
-
     ! The paper's fit of phi_RP for a single lognormal of width sigma, Eq. 27:
     ! 1 - 0.57 e^-s + 0.2135 e^(-0.57 s / 0.2135)
     !   + 0.0019 (cos(2 pi (1 - e^(-0.75 s^0.7 - 0.025 s^4))) - 1).
@@ -502,46 +309,6 @@ module rcpack
       real(c_double), value :: sigma
       real(c_double) :: res
     end function rcp_phi_lognormal_fit
-
-    ! The volume shares that maximise phi_RP (n rods, f = RCPACK_GAP_FRACTION) of
-    ! a mixture of k components with fixed sizes: component i is lognormal with
-    ! volume-weighted mean diameter d43[i] and log-width sigma[i] (sigma NULL:
-    ! all 0, monodisperse), as in rcp_dist_add_lognormal. The shares x are
-    ! searched in {x : lower[i] <= x[i] <= upper[i], sum x = 1}; lower NULL means
-    ! all 0, upper NULL all 1. shares_out must hold k doubles; on success it
-    ! holds the best shares found (each exactly within its bounds, summing to 1
-    ! up to rounding) and *phi_out their phi_RP, which rcp_phi of that mixture
-    ! reproduces exactly. *evaluations (if not NULL) receives the number of
-    ! phi_RP evaluations made, *simplex_size (if not NULL) the size of the final
-    ! Nelder-Mead simplex (in parameter units; above 1e-4 where phi is flat
-    ! along some direction). Outputs may alias inputs. Deterministic. phi_RP
-    ! can have several local maxima in the shares: the global one is likely,
-    ! not guaranteed (method: docs/c-api.md).
-    ! Statuses: RCP_ENULL (d43, shares_out or phi_out NULL); RCP_EINVAL (k < 1, a
-    ! component value as in rcp_dist_add_lognormal, a bound NaN, infinite,
-    ! outside [0, 1] or lower > upper, or bounds that admit no shares: sum lower
-    ! > 1 or sum upper < 1, beyond k ulps); RCP_ERANGE (k >
-    ! RCPACK_OPT_MAX_COMPONENTS, sigma > RCPACK_SIGMA_MAX, or d43 ratios beyond
-    ! RCPACK_DIAMETER_RATIO_MAX); RCP_EN_RANGE; RCP_ENOMEM; RCP_EUNSUPPORTED
-    ! (library built without GSL: the symbol exists in every build).
-    ! Thread-safe; the library's private GSL's error handler is switched off
-    ! while any call runs, and a caller's own GSL is never touched.
-    function rcp_optimize_shares(k, d43, sigma, lower, upper, n, shares_out, phi_out, &
-        evaluations, simplex_size) bind(C, name="rcp_optimize_shares") result(res)
-      import :: c_double, c_int, c_int64_t
-      implicit none
-      integer(c_int), value :: k
-      real(c_double), intent(in) :: d43(*)
-      real(c_double), intent(in) :: sigma(*)
-      real(c_double), intent(in) :: lower(*)
-      real(c_double), intent(in) :: upper(*)
-      integer(c_int64_t), value :: n
-      real(c_double), intent(inout) :: shares_out(*)
-      real(c_double), intent(inout) :: phi_out
-      integer(c_int64_t), intent(inout) :: evaluations
-      real(c_double), intent(inout) :: simplex_size
-      integer(c_int) :: res
-    end function rcp_optimize_shares
 
     ! Krieger-Dougherty relative viscosity (Eq. 1 of the paper):
     ! *eta_r = (1 - phi/phi_max)^(-intrinsic_viscosity * phi_max), for
@@ -569,7 +336,451 @@ module rcpack
     end function c_strlen
   end interface
 
+  ! ---- Functions with int64_t arguments: generic, with a specific that
+  ! takes default integers for them (converted exactly to int64_t).
+  ! A measured size distribution (laser diffraction, sieving): nclasses size
+  ! classes [edges[k], edges[k+1]] (edges holds nclasses + 1 values, finite,
+  ! > 0, strictly increasing: else RCP_EEDGES) with volume (= mass) fractions
+  ! volume_share[k] (finite, >= 0, summing to 1 within
+  ! RCPACK_SHARE_SUM_TOLERANCE: else RCP_ESHARES; they are scaled to sum 1).
+  ! Inside a class the volume density is uniform in ln D (as laser-
+  ! diffraction software assumes): a class [a, b] with share p has
+  ! p ln(D/a)/ln(b/a) of its volume below D. Empty classes at either end are
+  ! dropped. nclasses < 1 or > RCPACK_MAX_POINTS: RCP_ECOUNT.
+  interface rcp_dist_add_table
+    function rcp_dist_add_table_c64(d, nclasses, edges, volume_share, volume) bind(C, &
+        name="rcp_dist_add_table") result(res)
+      import :: c_double, c_int, c_int64_t, c_ptr
+      implicit none
+      type(c_ptr), value :: d
+      integer(c_int64_t), value :: nclasses
+      real(c_double), intent(in) :: edges(*)
+      real(c_double), intent(in) :: volume_share(*)
+      real(c_double), value :: volume
+      integer(c_int) :: res
+    end function rcp_dist_add_table_c64
+    module procedure rcp_dist_add_table_int
+  end interface rcp_dist_add_table
+  private :: rcp_dist_add_table_int
+
+  ! An empirical set of n particle diameters (image analysis, a DEM run):
+  ! diameters[i] finite and > 0, with NUMBER weights weights[i] (finite,
+  ! >= 0, not all 0; particle i stands for weights[i] particles), or
+  ! weights == NULL: each diameter is one particle (else RCP_ESAMPLE). The
+  ! rod CDF is Eq. 30 over the points. n < 1 or > RCPACK_MAX_POINTS:
+  ! RCP_ECOUNT. The distribution keeps its own copy.
+  interface rcp_dist_add_sample
+    function rcp_dist_add_sample_c64(d, n, diameters, weights, volume) bind(C, &
+        name="rcp_dist_add_sample") result(res)
+      import :: c_double, c_int, c_int64_t, c_ptr
+      implicit none
+      type(c_ptr), value :: d
+      integer(c_int64_t), value :: n
+      real(c_double), intent(in) :: diameters(*)
+      real(c_double), intent(in) :: weights(*)
+      real(c_double), value :: volume
+      integer(c_int) :: res
+    end function rcp_dist_add_sample_c64
+    module procedure rcp_dist_add_sample_int
+  end interface rcp_dist_add_sample
+  private :: rcp_dist_add_sample_int
+
+  ! Expected number of rods of each component among n (1 <= n <=
+  ! RCPACK_MAX_RODS): n times its share of surface, volume / d32 normalised
+  ! over the components, rounded to the nearest integer (halves away from
+  ! zero), so the counts may miss n by up to half the number of components.
+  ! counts must hold one int64_t per component added, in the order added (0
+  ! for a component of zero volume). RCP_ENULL, RCP_EN_RANGE, RCP_EEMPTY.
+  interface rcp_component_rods
+    function rcp_component_rods_c64(d, n, counts) bind(C, name="rcp_component_rods") result(res)
+      import :: c_int, c_int64_t, c_ptr
+      implicit none
+      type(c_ptr), value :: d
+      integer(c_int64_t), value :: n
+      integer(c_int64_t), intent(inout) :: counts(*)
+      integer(c_int) :: res
+    end function rcp_component_rods_c64
+    module procedure rcp_component_rods_int
+  end interface rcp_component_rods
+  private :: rcp_component_rods_int
+
+  ! The n rods of Eq. 24, L_i = F^-1((2n - 2i + 1) / (2n)), i = 1..n, written
+  ! to rods[0..n-1] in non-increasing order. rods must hold n doubles.
+  ! RCP_ENULL, RCP_EN_RANGE (n < 1 or > RCPACK_MAX_RODS), RCP_EEMPTY,
+  ! RCP_ERANGE (a rod not a normal double), RCP_ENOMEM.
+  interface rcp_rods
+    function rcp_rods_c64(d, n, rods) bind(C, name="rcp_rods") result(res)
+      import :: c_double, c_int, c_int64_t, c_ptr
+      implicit none
+      type(c_ptr), value :: d
+      integer(c_int64_t), value :: n
+      real(c_double), intent(inout) :: rods(*)
+      integer(c_int) :: res
+    end function rcp_rods_c64
+    module procedure rcp_rods_int
+  end interface rcp_rods
+  private :: rcp_rods_int
+
+  ! Pack n caller-supplied rods (finite, >= 0, non-increasing, not all zero)
+  ! with gap fraction f (>= 0, finite) and return the packing fraction.
+  ! RCP_ENULL, RCP_EN_RANGE, RCP_EBADROD, RCP_EUNSORTED, RCP_EZERORODS,
+  ! RCP_EINVAL (f), RCP_ERANGE (f so large the line length overflows),
+  ! RCP_ENOMEM.
+  interface rcp_pack
+    function rcp_pack_c64(n, rods, f, phi) bind(C, name="rcp_pack") result(res)
+      import :: c_double, c_int, c_int64_t
+      implicit none
+      integer(c_int64_t), value :: n
+      real(c_double), intent(in) :: rods(*)
+      real(c_double), value :: f
+      real(c_double), intent(inout) :: phi
+      integer(c_int) :: res
+    end function rcp_pack_c64
+    module procedure rcp_pack_int
+  end interface rcp_pack
+  private :: rcp_pack_int
+
+  ! phi_RP of the distribution with n rods and f = RCPACK_GAP_FRACTION:
+  ! bit for bit rcp_pack(n, rcp_rods(d, n), RCPACK_GAP_FRACTION), storing no
+  ! rods. Statuses of rcp_rods and rcp_pack. phi at fixed n is biased: see
+  ! section 5 for its limit.
+  interface rcp_phi
+    function rcp_phi_c64(d, n, phi) bind(C, name="rcp_phi") result(res)
+      import :: c_double, c_int, c_int64_t, c_ptr
+      implicit none
+      type(c_ptr), value :: d
+      integer(c_int64_t), value :: n
+      real(c_double), intent(inout) :: phi
+      integer(c_int) :: res
+    end function rcp_phi_c64
+    module procedure rcp_phi_int
+  end interface rcp_phi
+  private :: rcp_phi_int
+
+  ! Pack like rcp_pack (same rods, f, validation and statuses, and the same phi
+  ! up to rounding) and report where each rod sits on the final periodic line
+  ! of length *line_length: rods[i] occupies [left_ends[i], left_ends[i] +
+  ! rods[i]], with rods[0] at 0 and every left end in [0, *line_length]. Where
+  ! the largest gap is not unique, the rod goes into the left-most one
+  ! (docs/algorithm.md section 2). left_ends must hold n doubles and may be rods
+  ! itself. RCP_ERANGE if the line length is not a finite double in the rods'
+  ! units (rcp_pack, which returns a ratio only, may still succeed).
+  interface rcp_pack_positions
+    function rcp_pack_positions_c64(n, rods, f, left_ends, line_length, phi) bind(C, &
+        name="rcp_pack_positions") result(res)
+      import :: c_double, c_int, c_int64_t
+      implicit none
+      integer(c_int64_t), value :: n
+      real(c_double), intent(in) :: rods(*)
+      real(c_double), value :: f
+      real(c_double), intent(inout) :: left_ends(*)
+      real(c_double), intent(inout) :: line_length
+      real(c_double), intent(inout) :: phi
+      integer(c_int) :: res
+    end function rcp_pack_positions_c64
+    module procedure rcp_pack_positions_int
+  end interface rcp_pack_positions
+  private :: rcp_pack_positions_int
+
+  ! lwork = the doubles of workspace either call needs for n rods (n/2 + n/8
+  ! + 18: 5 bytes per rod). RCP_ENULL, RCP_EN_RANGE.
+  interface rcp_workspace_size
+    function rcp_workspace_size_c64(n, lwork) bind(C, name="rcp_workspace_size") result(res)
+      import :: c_int, c_int64_t
+      implicit none
+      integer(c_int64_t), value :: n
+      integer(c_int64_t), intent(inout) :: lwork
+      integer(c_int) :: res
+    end function rcp_workspace_size_c64
+    module procedure rcp_workspace_size_int
+  end interface rcp_workspace_size
+  private :: rcp_workspace_size_int
+
+  ! rcp_pack with a caller-owned workspace: work must hold lwork doubles.
+  interface rcp_pack_ws
+    function rcp_pack_ws_c64(n, rods, f, phi, work, lwork) bind(C, name="rcp_pack_ws") result(res)
+      import :: c_double, c_int, c_int64_t
+      implicit none
+      integer(c_int64_t), value :: n
+      real(c_double), intent(in) :: rods(*)
+      real(c_double), value :: f
+      real(c_double), intent(inout) :: phi
+      real(c_double), intent(inout) :: work(*)
+      integer(c_int64_t), value :: lwork
+      integer(c_int) :: res
+    end function rcp_pack_ws_c64
+    module procedure rcp_pack_ws_int
+  end interface rcp_pack_ws
+  private :: rcp_pack_ws_int
+
+  ! rcp_phi with a caller-owned workspace: work must hold lwork doubles.
+  interface rcp_phi_ws
+    function rcp_phi_ws_c64(d, n, phi, work, lwork) bind(C, name="rcp_phi_ws") result(res)
+      import :: c_double, c_int, c_int64_t, c_ptr
+      implicit none
+      type(c_ptr), value :: d
+      integer(c_int64_t), value :: n
+      real(c_double), intent(inout) :: phi
+      real(c_double), intent(inout) :: work(*)
+      integer(c_int64_t), value :: lwork
+      integer(c_int) :: res
+    end function rcp_phi_ws_c64
+    module procedure rcp_phi_ws_int
+  end interface rcp_phi_ws
+  private :: rcp_phi_ws_int
+
+  ! The limit with an absolute error estimate: *phi to within *err. Returns
+  ! RCP_SUCCESS as soon as *err <= tol, and RCP_ENOTCONV when the next rung
+  ! would exceed n_max: then *phi, *err and *n_used still hold the best
+  ! estimate (*err is +infinity if no rung with an error bar fits below
+  ! n_max; then *phi is phi_N of the top rung, or of n_max rods if not even
+  ! N_0 fits). *n_used is the largest N used. n_max = RCPACK_N_AUTO lets the
+  ! library choose the cap: rung 12 of the ladder (64 N_0), at least 2^26,
+  ! at most the rods whose gap structure fills half the memory this process
+  ! may use (physical memory or a smaller cgroup limit) and RCPACK_MAX_RODS.
+  ! Statuses (outputs untouched unless RCP_SUCCESS or RCP_ENOTCONV):
+  ! RCP_ENULL (any pointer NULL); RCP_EINVAL (tol NaN, infinite or <= 0);
+  ! RCP_EN_RANGE (n_max < 0 or > RCPACK_MAX_RODS); RCP_EEMPTY; RCP_ENOMEM.
+  interface rcp_phi_converged
+    function rcp_phi_converged_c64(d, tol, n_max, phi, err, n_used) bind(C, &
+        name="rcp_phi_converged") result(res)
+      import :: c_double, c_int, c_int64_t, c_ptr
+      implicit none
+      type(c_ptr), value :: d
+      real(c_double), value :: tol
+      integer(c_int64_t), value :: n_max
+      real(c_double), intent(inout) :: phi
+      real(c_double), intent(inout) :: err
+      integer(c_int64_t), intent(inout) :: n_used
+      integer(c_int) :: res
+    end function rcp_phi_converged_c64
+    module procedure rcp_phi_converged_int
+  end interface rcp_phi_converged
+  private :: rcp_phi_converged_int
+
+  ! The ladder rcp_phi_converged would climb for d with this n_max (or
+  ! RCPACK_N_AUTO): *n_start = N_0, *n_first_error = the first rung with an
+  ! error bar (it may exceed the cap, and both may exceed RCPACK_MAX_RODS),
+  ! *n_cap = the largest N it may use. Any output may be NULL. Cheap (no
+  ! rods). RCP_ENULL (d), RCP_EN_RANGE (n_max < 0 or > RCPACK_MAX_RODS),
+  ! RCP_EEMPTY.
+  interface rcp_phi_converged_plan
+    function rcp_phi_converged_plan_c64(d, n_max, n_start, n_first_error, n_cap) bind(C, &
+        name="rcp_phi_converged_plan") result(res)
+      import :: c_int, c_int64_t, c_ptr
+      implicit none
+      type(c_ptr), value :: d
+      integer(c_int64_t), value :: n_max
+      integer(c_int64_t), intent(inout) :: n_start
+      integer(c_int64_t), intent(inout) :: n_first_error
+      integer(c_int64_t), intent(inout) :: n_cap
+      integer(c_int) :: res
+    end function rcp_phi_converged_plan_c64
+    module procedure rcp_phi_converged_plan_int
+  end interface rcp_phi_converged_plan
+  private :: rcp_phi_converged_plan_int
+
+  ! The volume shares that maximise phi_RP (n rods, f = RCPACK_GAP_FRACTION) of
+  ! a mixture of k components with fixed sizes: component i is lognormal with
+  ! volume-weighted mean diameter d43[i] and log-width sigma[i] (sigma NULL:
+  ! all 0, monodisperse), as in rcp_dist_add_lognormal. The shares x are
+  ! searched in {x : lower[i] <= x[i] <= upper[i], sum x = 1}; lower NULL means
+  ! all 0, upper NULL all 1. shares_out must hold k doubles; on success it
+  ! holds the best shares found (each exactly within its bounds, summing to 1
+  ! up to rounding) and *phi_out their phi_RP, which rcp_phi of that mixture
+  ! reproduces exactly. *evaluations (if not NULL) receives the number of
+  ! phi_RP evaluations made, *simplex_size (if not NULL) the size of the final
+  ! Nelder-Mead simplex (in parameter units; above 1e-4 where phi is flat
+  ! along some direction). Outputs may alias inputs. Deterministic. phi_RP
+  ! can have several local maxima in the shares: the global one is likely,
+  ! not guaranteed (method: docs/c-api.md).
+  ! Statuses: RCP_ENULL (d43, shares_out or phi_out NULL); RCP_EINVAL (k < 1, a
+  ! component value as in rcp_dist_add_lognormal, a bound NaN, infinite,
+  ! outside [0, 1] or lower > upper, or bounds that admit no shares: sum lower
+  ! > 1 or sum upper < 1, beyond k ulps); RCP_ERANGE (k >
+  ! RCPACK_OPT_MAX_COMPONENTS, sigma > RCPACK_SIGMA_MAX, or d43 ratios beyond
+  ! RCPACK_DIAMETER_RATIO_MAX); RCP_EN_RANGE; RCP_ENOMEM; RCP_EUNSUPPORTED
+  ! (library built without GSL: the symbol exists in every build).
+  ! Thread-safe; the library's private GSL's error handler is switched off
+  ! while any call runs, and a caller's own GSL is never touched.
+  interface rcp_optimize_shares
+    function rcp_optimize_shares_c64(k, d43, sigma, lower, upper, n, shares_out, phi_out, &
+        evaluations, simplex_size) bind(C, name="rcp_optimize_shares") result(res)
+      import :: c_double, c_int, c_int64_t
+      implicit none
+      integer(c_int), value :: k
+      real(c_double), intent(in) :: d43(*)
+      real(c_double), intent(in) :: sigma(*)
+      real(c_double), intent(in) :: lower(*)
+      real(c_double), intent(in) :: upper(*)
+      integer(c_int64_t), value :: n
+      real(c_double), intent(inout) :: shares_out(*)
+      real(c_double), intent(inout) :: phi_out
+      integer(c_int64_t), intent(inout) :: evaluations
+      real(c_double), intent(inout) :: simplex_size
+      integer(c_int) :: res
+    end function rcp_optimize_shares_c64
+    module procedure rcp_optimize_shares_int
+  end interface rcp_optimize_shares
+  private :: rcp_optimize_shares_int
+
 contains
+
+  ! rcp_dist_add_table with default-integer nclasses.
+  function rcp_dist_add_table_int(d, nclasses, edges, volume_share, volume) result(res)
+    implicit none
+    type(c_ptr), value :: d
+    integer, intent(in) :: nclasses
+    real(c_double), intent(in) :: edges(*)
+    real(c_double), intent(in) :: volume_share(*)
+    real(c_double), value :: volume
+    integer(c_int) :: res
+    res = rcp_dist_add_table_c64(d, int(nclasses, c_int64_t), edges, volume_share, volume)
+  end function rcp_dist_add_table_int
+
+  ! rcp_dist_add_sample with default-integer n.
+  function rcp_dist_add_sample_int(d, n, diameters, weights, volume) result(res)
+    implicit none
+    type(c_ptr), value :: d
+    integer, intent(in) :: n
+    real(c_double), intent(in) :: diameters(*)
+    real(c_double), intent(in) :: weights(*)
+    real(c_double), value :: volume
+    integer(c_int) :: res
+    res = rcp_dist_add_sample_c64(d, int(n, c_int64_t), diameters, weights, volume)
+  end function rcp_dist_add_sample_int
+
+  ! rcp_component_rods with default-integer n.
+  function rcp_component_rods_int(d, n, counts) result(res)
+    implicit none
+    type(c_ptr), value :: d
+    integer, intent(in) :: n
+    integer(c_int64_t), intent(inout) :: counts(*)
+    integer(c_int) :: res
+    res = rcp_component_rods_c64(d, int(n, c_int64_t), counts)
+  end function rcp_component_rods_int
+
+  ! rcp_rods with default-integer n.
+  function rcp_rods_int(d, n, rods) result(res)
+    implicit none
+    type(c_ptr), value :: d
+    integer, intent(in) :: n
+    real(c_double), intent(inout) :: rods(*)
+    integer(c_int) :: res
+    res = rcp_rods_c64(d, int(n, c_int64_t), rods)
+  end function rcp_rods_int
+
+  ! rcp_pack with default-integer n.
+  function rcp_pack_int(n, rods, f, phi) result(res)
+    implicit none
+    integer, intent(in) :: n
+    real(c_double), intent(in) :: rods(*)
+    real(c_double), value :: f
+    real(c_double), intent(inout) :: phi
+    integer(c_int) :: res
+    res = rcp_pack_c64(int(n, c_int64_t), rods, f, phi)
+  end function rcp_pack_int
+
+  ! rcp_phi with default-integer n.
+  function rcp_phi_int(d, n, phi) result(res)
+    implicit none
+    type(c_ptr), value :: d
+    integer, intent(in) :: n
+    real(c_double), intent(inout) :: phi
+    integer(c_int) :: res
+    res = rcp_phi_c64(d, int(n, c_int64_t), phi)
+  end function rcp_phi_int
+
+  ! rcp_pack_positions with default-integer n.
+  function rcp_pack_positions_int(n, rods, f, left_ends, line_length, phi) result(res)
+    implicit none
+    integer, intent(in) :: n
+    real(c_double), intent(in) :: rods(*)
+    real(c_double), value :: f
+    real(c_double), intent(inout) :: left_ends(*)
+    real(c_double), intent(inout) :: line_length
+    real(c_double), intent(inout) :: phi
+    integer(c_int) :: res
+    res = rcp_pack_positions_c64(int(n, c_int64_t), rods, f, left_ends, line_length, phi)
+  end function rcp_pack_positions_int
+
+  ! rcp_workspace_size with default-integer n.
+  function rcp_workspace_size_int(n, lwork) result(res)
+    implicit none
+    integer, intent(in) :: n
+    integer(c_int64_t), intent(inout) :: lwork
+    integer(c_int) :: res
+    res = rcp_workspace_size_c64(int(n, c_int64_t), lwork)
+  end function rcp_workspace_size_int
+
+  ! rcp_pack_ws with default-integer lwork, n.
+  function rcp_pack_ws_int(n, rods, f, phi, work, lwork) result(res)
+    implicit none
+    integer, intent(in) :: n
+    real(c_double), intent(in) :: rods(*)
+    real(c_double), value :: f
+    real(c_double), intent(inout) :: phi
+    real(c_double), intent(inout) :: work(*)
+    integer, intent(in) :: lwork
+    integer(c_int) :: res
+    res = rcp_pack_ws_c64(int(n, c_int64_t), rods, f, phi, work, int(lwork, c_int64_t))
+  end function rcp_pack_ws_int
+
+  ! rcp_phi_ws with default-integer lwork, n.
+  function rcp_phi_ws_int(d, n, phi, work, lwork) result(res)
+    implicit none
+    type(c_ptr), value :: d
+    integer, intent(in) :: n
+    real(c_double), intent(inout) :: phi
+    real(c_double), intent(inout) :: work(*)
+    integer, intent(in) :: lwork
+    integer(c_int) :: res
+    res = rcp_phi_ws_c64(d, int(n, c_int64_t), phi, work, int(lwork, c_int64_t))
+  end function rcp_phi_ws_int
+
+  ! rcp_phi_converged with default-integer n_max.
+  function rcp_phi_converged_int(d, tol, n_max, phi, err, n_used) result(res)
+    implicit none
+    type(c_ptr), value :: d
+    real(c_double), value :: tol
+    integer, intent(in) :: n_max
+    real(c_double), intent(inout) :: phi
+    real(c_double), intent(inout) :: err
+    integer(c_int64_t), intent(inout) :: n_used
+    integer(c_int) :: res
+    res = rcp_phi_converged_c64(d, tol, int(n_max, c_int64_t), phi, err, n_used)
+  end function rcp_phi_converged_int
+
+  ! rcp_phi_converged_plan with default-integer n_max.
+  function rcp_phi_converged_plan_int(d, n_max, n_start, n_first_error, n_cap) result(res)
+    implicit none
+    type(c_ptr), value :: d
+    integer, intent(in) :: n_max
+    integer(c_int64_t), intent(inout) :: n_start
+    integer(c_int64_t), intent(inout) :: n_first_error
+    integer(c_int64_t), intent(inout) :: n_cap
+    integer(c_int) :: res
+    res = rcp_phi_converged_plan_c64(d, int(n_max, c_int64_t), n_start, n_first_error, n_cap)
+  end function rcp_phi_converged_plan_int
+
+  ! rcp_optimize_shares with default-integer n.
+  function rcp_optimize_shares_int(k, d43, sigma, lower, upper, n, shares_out, phi_out, &
+      evaluations, simplex_size) result(res)
+    implicit none
+    integer(c_int), value :: k
+    real(c_double), intent(in) :: d43(*)
+    real(c_double), intent(in) :: sigma(*)
+    real(c_double), intent(in) :: lower(*)
+    real(c_double), intent(in) :: upper(*)
+    integer, intent(in) :: n
+    real(c_double), intent(inout) :: shares_out(*)
+    real(c_double), intent(inout) :: phi_out
+    integer(c_int64_t), intent(inout) :: evaluations
+    real(c_double), intent(inout) :: simplex_size
+    integer(c_int) :: res
+    res = rcp_optimize_shares_c64(k, d43, sigma, lower, upper, int(n, c_int64_t), shares_out, &
+        phi_out, evaluations, simplex_size)
+  end function rcp_optimize_shares_int
 
   ! rcp_strerror as a Fortran string ('' for a NULL result).
   function rcp_strerror_f(status) result(str)

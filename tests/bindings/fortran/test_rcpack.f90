@@ -22,6 +22,9 @@ program test_rcpack
              'add_lognormal')
   phi = sentinel
   call check(rcp_phi(d, 16000_c_int64_t, phi) == RCP_SUCCESS, 'rcp_phi')
+  ! Default-kind integers work through the generic interfaces: the same phi.
+  phi_pack = sentinel
+  call check(rcp_phi(d, 16000, phi_pack) == RCP_SUCCESS .and. phi_pack == phi, 'rcp_phi(d, 16000, phi)')
   ! docs/algorithm.md section 3: sigma = 0.5, N = 16000
   call check(abs(phi - 0.707259088814_c_double) < 1e-9_c_double, 'phi(0.5, 16000) = 0.707259088814')
   print '(a, f15.12)', 'phi(sigma=0.5, N=16000) = ', phi

@@ -30,6 +30,9 @@ program test_synthetic
   call check(abs(syn_sum(3_c_int64_t, [1.0_c_double, 2.0_c_double, 4.0_c_double]) - 7.0_c_double) &
              < 1e-15_c_double, 'double result, const array')
   call check(syn_twice(2_c_int64_t**40) == 2_c_int64_t**41, 'int64 result and argument')
+  call check(syn_twice(21) == 42_c_int64_t, 'default-integer argument through the generic')
+  call check(abs(syn_sum(3, [1.0_c_double, 2.0_c_double, 4.0_c_double]) - 7.0_c_double) < 1e-15_c_double, &
+             'default-integer n with an array')
   call check(syn_ints(3_c_int64_t, [1_c_int64_t, 2_c_int64_t, 2_c_int64_t**35], outv, ivals, 3.9_c_double, &
              2_c_int) == 0, 'syn_ints')
   call check(all(outv == [5_c_int64_t, 7_c_int64_t, 2_c_int64_t**36 + 3_c_int64_t]), 'int64 arrays')
