@@ -494,10 +494,13 @@ def is_array_out(fn, p):
     return re.search(r"\b%s\s+must\s+hold\b" % re.escape(p.name), fn.doc) is not None
 
 
-def fortran_param(fn, p, handles):
-    """(declaration, kinds used) of one dummy argument."""
+def fortran_param(fn, p, handles, as_pointer=False):
+    """(declaration, kinds used) of one dummy argument; as_pointer: a
+    type(c_ptr), value (an optional argument's bind(C) form)."""
     t = p.ctype
     name = p.name
+    if as_pointer:
+        return "type(c_ptr), value :: %s" % name, {"c_ptr"}
     if t.pointers == 0:
         if t.base in SCALAR_TYPES:
             k = SCALAR_TYPES[t.base]
@@ -592,7 +595,8 @@ def check_names(h):
     """Fortran names: case-insensitive, <= 63 characters, start with a letter."""
     seen = {}
     names = [c.name for c in h.constants] + [f.name for f in h.functions] + [st[0] for st in h.structs] + \
-        [f.name + suffix for f in h.functions if int64_values(f) for suffix in ("_c64", "_int")] + \
+        [sp for f in h.functions if generic(f, h.handles) for sp in specifics(f, h.handles)] + \
+        [f.name + "_c" for f in h.functions if generic(f, h.handles) and optional_params(f, h.handles)] + \
         [f.name + "_f" for f in h.functions if f.ret.base == "char"] + ["c_strlen"]
     for name in names:
         if len(name) > 63 or not re.match(r"^[A-Za-z]\w*$", name):
@@ -614,23 +618,67 @@ def result_name(fn):
     return r
 
 
+def optional_params(fn, handles):
+    """The pointer parameters of fn that C accepts as NULL, from the header's
+    words: "P NULL", "P == NULL", "*P (if not NULL)", "P may be NULL", or
+    "Any output/pointer may be NULL" (every non-handle pointer). They become
+    optional dummies of a module procedure (absent: NULL)."""
+    doc = " ".join(fn.doc.split())
+    doc = re.sub(r"RCP_ENULL \([^)]*\)", "", doc)  # "RCP_ENULL (d or phi NULL)": required ones
+    ptrs = [p for p in fn.params if p.ctype.pointers == 1 and p.ctype.base not in handles
+            and p.ctype.base not in ("void", "char")]
+    if re.search(r"\bAny (output|pointer) may be NULL\b", doc):
+        return ptrs
+    out = []
+    for p in ptrs:
+        n = re.escape(p.name)
+        if re.search(r"(?<![\w*])\*?%s (?:== NULL|NULL\b|may be NULL\b|\(if not NULL\))" % n, doc):
+            out.append(p)
+    return out
+
+
+def generic(fn, handles):
+    """Whether fn becomes a generic interface (int64_t by value, or optional
+    arguments), never where it takes a string."""
+    return not has_char_param(fn) and bool(int64_values(fn) or optional_params(fn, handles))
+
+
+def specifics(fn, handles):
+    """The specific names of fn's generic: <name>_c64 (int64_t as in C) and
+    <name>_int (default integers) where it has int64_t by value, else
+    <name>_opt (optional arguments only)."""
+    if int64_values(fn):
+        return [fn.name + "_c64", fn.name + "_int"]
+    return [fn.name + "_opt"]
+
+
+def d_is_array(fn, p, handles):
+    t = p.ctype
+    return t.pointers == 1 and t.base in SCALAR_TYPES and (t.const or is_array_out(fn, p))
+
+
+def has_char_param(fn):
+    return any(p.ctype.pointers == 1 and p.ctype.base == "char" for p in fn.params)
+
+
 def int64_values(fn):
     """The by-value int64_t parameters of fn: a generic with a default-integer
     specific is made for such a function. Not where fn takes a const char *
     (character text(*)): a generic would refuse the scalar strings that a
     specific accepts by sequence association."""
-    if any(p.ctype.pointers == 1 and p.ctype.base == "char" for p in fn.params):
+    if has_char_param(fn):
         return []
     return [p for p in fn.params if p.ctype.pointers == 0 and p.ctype.base == "int64_t"]
 
 
-def interface_body(fn, handles, bind, indent, fname=None):
+def interface_body(fn, handles, bind, indent, fname=None, pointers=()):
     """Lines of one interface body (bind=True) or the head of a helper; fname:
-    the Fortran name of the specific (default: the C name)."""
+    the Fortran name of the specific (default: the C name); pointers: names
+    of the parameters declared type(c_ptr), value."""
     res, kinds = fortran_result(fn, handles)
     decls = []
     for p in fn.params:
-        d, k = fortran_param(fn, p, handles)
+        d, k = fortran_param(fn, p, handles, p.name in pointers)
         decls.append(d)
         kinds |= k
     args = ", ".join(p.name for p in fn.params)
@@ -674,7 +722,7 @@ def generate(h, header_name, module="rcpack"):
     w("! Compile: gfortran -c %s.f90; link your program with -l%s." % (module, module))
     w("module %s" % module)
     w("  use, intrinsic :: iso_c_binding, only: c_int, c_int64_t, c_double, c_ptr, c_char, &")
-    w("      c_size_t, c_associated, c_f_pointer")
+    w("      c_size_t, c_associated, c_f_pointer, c_loc, c_null_ptr")
     w("  implicit none")
     w("  private :: c_strlen")
     w("")
@@ -698,7 +746,7 @@ def generate(h, header_name, module="rcpack"):
     w("  ! ---- Functions")
     w("  interface")
     for fn in h.functions:
-        if int64_values(fn):
+        if generic(fn, h.handles):
             continue
         out.extend(comment_lines(fn.doc, "    "))
         lines, _ = interface_body(fn, h.handles, True, "    ")
@@ -713,42 +761,82 @@ def generate(h, header_name, module="rcpack"):
     w("    end function c_strlen")
     w("  end interface")
     w("")
-    w("  ! ---- Functions with int64_t arguments: generic, with a specific that")
-    w("  ! takes default integers for them (converted exactly to int64_t).")
+    w("  ! ---- Generic functions: those with int64_t arguments by value (a")
+    w("  ! specific <name>_int takes default integers, converted exactly) and")
+    w("  ! those with arguments C accepts as NULL (optional: absent is NULL).")
     for fn in h.functions:
-        if not int64_values(fn):
+        if not generic(fn, h.handles):
             continue
+        opts = [p.name for p in optional_params(fn, h.handles)]
         out.extend(comment_lines(fn.doc, "  "))
         w("  interface %s" % fn.name)
-        lines, _ = interface_body(fn, h.handles, True, "    ", fn.name + "_c64")
-        out.extend(lines)
-        w("    module procedure %s_int" % fn.name)
+        if opts:
+            w("    module procedure %s" % ", ".join(specifics(fn, h.handles)))
+        else:
+            lines, _ = interface_body(fn, h.handles, True, "    ", fn.name + "_c64")
+            out.extend(lines)
+            w("    module procedure %s_int" % fn.name)
         w("  end interface %s" % fn.name)
-        w("  private :: %s_int" % fn.name)
+        w("  private :: %s" % ", ".join(p for p in specifics(fn, h.handles) if not p.endswith("_c64") or opts))
+        w("")
+    # The bind(C) bodies of functions with optional arguments, NULL-able
+    # parameters as type(c_ptr).
+    bodies = [fn for fn in h.functions if generic(fn, h.handles) and optional_params(fn, h.handles)]
+    if bodies:
+        w("  interface")
+        for fn in bodies:
+            opts = [p.name for p in optional_params(fn, h.handles)]
+            lines, _ = interface_body(fn, h.handles, True, "    ", fn.name + "_c", opts)
+            out.extend(lines)
+        w("  end interface")
+        w("  private :: %s" % ", ".join(fn.name + "_c" for fn in bodies))
         w("")
     w("contains")
     for fn in h.functions:
-        ints = int64_values(fn)
-        if not ints:
+        if not generic(fn, h.handles):
             continue
+        opts = {p.name for p in optional_params(fn, h.handles)}
+        ints = {p.name for p in int64_values(fn)}
         res, _ = fortran_result(fn, h.handles)
         _, decls = interface_body(fn, h.handles, False, "  ")
-        names = {p.name for p in ints}
         args = ", ".join(p.name for p in fn.params)
         kw = "function" if res else "subroutine"
-        w("")
-        w("  ! %s with default-integer %s." % (fn.name, ", ".join(sorted(names))))
-        head = "  %s %s_int(%s)" % (kw, fn.name, args) + (" result(%s)" % result_name(fn) if res else "")
-        out.extend(wrap(head, "  "))
-        w("    implicit none")
-        for p, d in zip(fn.params, decls):
-            w("    " + ("integer, intent(in) :: %s" % p.name if p.name in names else d))
-        if res:
-            w("    %s :: %s" % (res, result_name(fn)))
-        call_args = ", ".join("int(%s, c_int64_t)" % p.name if p.name in names else p.name for p in fn.params)
-        call = "%s_c64(%s)" % (fn.name, call_args)
-        out.extend(wrap("    %s = %s" % (result_name(fn), call) if res else "    call " + call, "    "))
-        w("  end %s %s_int" % (kw, fn.name))
+        for spec in specifics(fn, h.handles):
+            default_int = spec.endswith("_int")
+            if not opts and not default_int:
+                continue  # the bind(C) body itself
+            w("")
+            what = []
+            if default_int:
+                what.append("default-integer " + ", ".join(sorted(ints)))
+            if opts:
+                what.append("optional " + ", ".join(p.name for p in fn.params if p.name in opts))
+            w("  ! %s with %s." % (fn.name, "; ".join(what)))
+            head = "  %s %s(%s)" % (kw, spec, args) + (" result(%s)" % result_name(fn) if res else "")
+            out.extend(wrap(head, "  "))
+            w("    implicit none")
+            for p, d in zip(fn.params, decls):
+                if default_int and p.name in ints:
+                    d = "integer, intent(in) :: %s" % p.name
+                elif p.name in opts:
+                    d = d.replace(" :: ", ", optional, target :: ", 1)
+                w("    " + d)
+            if res:
+                w("    %s :: %s" % (res, result_name(fn)))
+            for p in fn.params:
+                if p.name in opts:
+                    w("    type(c_ptr) :: p_%s" % p.name)
+            for p in fn.params:
+                if p.name in opts:
+                    loc = "%s(1)" % p.name if d_is_array(fn, p, h.handles) else p.name
+                    w("    p_%s = c_null_ptr" % p.name)
+                    w("    if (present(%s)) p_%s = c_loc(%s)" % (p.name, p.name, loc))
+            target = fn.name + ("_c" if opts else "_c64")
+            call_args = ", ".join("int(%s, c_int64_t)" % p.name if default_int and p.name in ints
+                                  else "p_" + p.name if p.name in opts else p.name for p in fn.params)
+            call = "%s(%s)" % (target, call_args)
+            out.extend(wrap("    %s = %s" % (result_name(fn), call) if res else "    call " + call, "    "))
+            w("  end %s %s" % (kw, spec))
     for fn in h.functions:
         if not (fn.ret.pointers == 1 and fn.ret.base == "char"):
             continue

@@ -15,7 +15,7 @@
 ! Compile: gfortran -c rcpack.f90; link your program with -lrcpack.
 module rcpack
   use, intrinsic :: iso_c_binding, only: c_int, c_int64_t, c_double, c_ptr, c_char, &
-      c_size_t, c_associated, c_f_pointer
+      c_size_t, c_associated, c_f_pointer, c_loc, c_null_ptr
   implicit none
   private :: c_strlen
 
@@ -141,17 +141,6 @@ module rcpack
       integer(c_int), value :: status
       type(c_ptr) :: res
     end function rcp_strerror
-
-    ! Library version (may differ from the RCPACK_VERSION_* of the header used to
-    ! compile the caller). Any pointer may be NULL. Always RCP_SUCCESS.
-    function rcp_version(major, minor, patch) bind(C, name="rcp_version") result(res)
-      import :: c_int
-      implicit none
-      integer(c_int), intent(inout) :: major
-      integer(c_int), intent(inout) :: minor
-      integer(c_int), intent(inout) :: patch
-      integer(c_int) :: res
-    end function rcp_version
 
     ! Create an empty distribution in *out. RCP_ENULL if out is NULL.
     function rcp_dist_create(out) bind(C, name="rcp_dist_create") result(res)
@@ -336,8 +325,16 @@ module rcpack
     end function c_strlen
   end interface
 
-  ! ---- Functions with int64_t arguments: generic, with a specific that
-  ! takes default integers for them (converted exactly to int64_t).
+  ! ---- Generic functions: those with int64_t arguments by value (a
+  ! specific <name>_int takes default integers, converted exactly) and
+  ! those with arguments C accepts as NULL (optional: absent is NULL).
+  ! Library version (may differ from the RCPACK_VERSION_* of the header used to
+  ! compile the caller). Any pointer may be NULL. Always RCP_SUCCESS.
+  interface rcp_version
+    module procedure rcp_version_opt
+  end interface rcp_version
+  private :: rcp_version_opt
+
   ! A measured size distribution (laser diffraction, sieving): nclasses size
   ! classes [edges[k], edges[k+1]] (edges holds nclasses + 1 values, finite,
   ! > 0, strictly increasing: else RCP_EEDGES) with volume (= mass) fractions
@@ -370,20 +367,9 @@ module rcpack
   ! rod CDF is Eq. 30 over the points. n < 1 or > RCPACK_MAX_POINTS:
   ! RCP_ECOUNT. The distribution keeps its own copy.
   interface rcp_dist_add_sample
-    function rcp_dist_add_sample_c64(d, n, diameters, weights, volume) bind(C, &
-        name="rcp_dist_add_sample") result(res)
-      import :: c_double, c_int, c_int64_t, c_ptr
-      implicit none
-      type(c_ptr), value :: d
-      integer(c_int64_t), value :: n
-      real(c_double), intent(in) :: diameters(*)
-      real(c_double), intent(in) :: weights(*)
-      real(c_double), value :: volume
-      integer(c_int) :: res
-    end function rcp_dist_add_sample_c64
-    module procedure rcp_dist_add_sample_int
+    module procedure rcp_dist_add_sample_c64, rcp_dist_add_sample_int
   end interface rcp_dist_add_sample
-  private :: rcp_dist_add_sample_int
+  private :: rcp_dist_add_sample_c64, rcp_dist_add_sample_int
 
   ! Expected number of rods of each component among n (1 <= n <=
   ! RCPACK_MAX_RODS): n times its share of surface, volume / d32 normalised
@@ -565,20 +551,9 @@ module rcpack
   ! rods). RCP_ENULL (d), RCP_EN_RANGE (n_max < 0 or > RCPACK_MAX_RODS),
   ! RCP_EEMPTY.
   interface rcp_phi_converged_plan
-    function rcp_phi_converged_plan_c64(d, n_max, n_start, n_first_error, n_cap) bind(C, &
-        name="rcp_phi_converged_plan") result(res)
-      import :: c_int, c_int64_t, c_ptr
-      implicit none
-      type(c_ptr), value :: d
-      integer(c_int64_t), value :: n_max
-      integer(c_int64_t), intent(inout) :: n_start
-      integer(c_int64_t), intent(inout) :: n_first_error
-      integer(c_int64_t), intent(inout) :: n_cap
-      integer(c_int) :: res
-    end function rcp_phi_converged_plan_c64
-    module procedure rcp_phi_converged_plan_int
+    module procedure rcp_phi_converged_plan_c64, rcp_phi_converged_plan_int
   end interface rcp_phi_converged_plan
-  private :: rcp_phi_converged_plan_int
+  private :: rcp_phi_converged_plan_c64, rcp_phi_converged_plan_int
 
   ! The volume shares that maximise phi_RP (n rods, f = RCPACK_GAP_FRACTION) of
   ! a mixture of k components with fixed sizes: component i is lognormal with
@@ -604,27 +579,80 @@ module rcpack
   ! Thread-safe; the library's private GSL's error handler is switched off
   ! while any call runs, and a caller's own GSL is never touched.
   interface rcp_optimize_shares
-    function rcp_optimize_shares_c64(k, d43, sigma, lower, upper, n, shares_out, phi_out, &
+    module procedure rcp_optimize_shares_c64, rcp_optimize_shares_int
+  end interface rcp_optimize_shares
+  private :: rcp_optimize_shares_c64, rcp_optimize_shares_int
+
+  interface
+    function rcp_version_c(major, minor, patch) bind(C, name="rcp_version") result(res)
+      import :: c_int, c_ptr
+      implicit none
+      type(c_ptr), value :: major
+      type(c_ptr), value :: minor
+      type(c_ptr), value :: patch
+      integer(c_int) :: res
+    end function rcp_version_c
+    function rcp_dist_add_sample_c(d, n, diameters, weights, volume) bind(C, &
+        name="rcp_dist_add_sample") result(res)
+      import :: c_double, c_int, c_int64_t, c_ptr
+      implicit none
+      type(c_ptr), value :: d
+      integer(c_int64_t), value :: n
+      real(c_double), intent(in) :: diameters(*)
+      type(c_ptr), value :: weights
+      real(c_double), value :: volume
+      integer(c_int) :: res
+    end function rcp_dist_add_sample_c
+    function rcp_phi_converged_plan_c(d, n_max, n_start, n_first_error, n_cap) bind(C, &
+        name="rcp_phi_converged_plan") result(res)
+      import :: c_int, c_int64_t, c_ptr
+      implicit none
+      type(c_ptr), value :: d
+      integer(c_int64_t), value :: n_max
+      type(c_ptr), value :: n_start
+      type(c_ptr), value :: n_first_error
+      type(c_ptr), value :: n_cap
+      integer(c_int) :: res
+    end function rcp_phi_converged_plan_c
+    function rcp_optimize_shares_c(k, d43, sigma, lower, upper, n, shares_out, phi_out, &
         evaluations, simplex_size) bind(C, name="rcp_optimize_shares") result(res)
-      import :: c_double, c_int, c_int64_t
+      import :: c_double, c_int, c_int64_t, c_ptr
       implicit none
       integer(c_int), value :: k
       real(c_double), intent(in) :: d43(*)
-      real(c_double), intent(in) :: sigma(*)
-      real(c_double), intent(in) :: lower(*)
-      real(c_double), intent(in) :: upper(*)
+      type(c_ptr), value :: sigma
+      type(c_ptr), value :: lower
+      type(c_ptr), value :: upper
       integer(c_int64_t), value :: n
       real(c_double), intent(inout) :: shares_out(*)
       real(c_double), intent(inout) :: phi_out
-      integer(c_int64_t), intent(inout) :: evaluations
-      real(c_double), intent(inout) :: simplex_size
+      type(c_ptr), value :: evaluations
+      type(c_ptr), value :: simplex_size
       integer(c_int) :: res
-    end function rcp_optimize_shares_c64
-    module procedure rcp_optimize_shares_int
-  end interface rcp_optimize_shares
-  private :: rcp_optimize_shares_int
+    end function rcp_optimize_shares_c
+  end interface
+  private :: rcp_version_c, rcp_dist_add_sample_c, rcp_phi_converged_plan_c, rcp_optimize_shares_c
 
 contains
+
+  ! rcp_version with optional major, minor, patch.
+  function rcp_version_opt(major, minor, patch) result(res)
+    implicit none
+    integer(c_int), intent(inout), optional, target :: major
+    integer(c_int), intent(inout), optional, target :: minor
+    integer(c_int), intent(inout), optional, target :: patch
+    integer(c_int) :: res
+    type(c_ptr) :: p_major
+    type(c_ptr) :: p_minor
+    type(c_ptr) :: p_patch
+    p_major = c_null_ptr
+    if (present(major)) p_major = c_loc(major)
+    p_minor = c_null_ptr
+    if (present(minor)) p_minor = c_loc(minor)
+    p_patch = c_null_ptr
+    if (present(patch)) p_patch = c_loc(patch)
+    res = rcp_version_c(p_major, p_minor, p_patch)
+  end function rcp_version_opt
 
   ! rcp_dist_add_table with default-integer nclasses.
   function rcp_dist_add_table_int(d, nclasses, edges, volume_share, volume) result(res)
@@ -638,16 +666,34 @@ contains
     res = rcp_dist_add_table_c64(d, int(nclasses, c_int64_t), edges, volume_share, volume)
   end function rcp_dist_add_table_int
 
-  ! rcp_dist_add_sample with default-integer n.
+  ! rcp_dist_add_sample with optional weights.
+  function rcp_dist_add_sample_c64(d, n, diameters, weights, volume) result(res)
+    implicit none
+    type(c_ptr), value :: d
+    integer(c_int64_t), value :: n
+    real(c_double), intent(in) :: diameters(*)
+    real(c_double), intent(in), optional, target :: weights(*)
+    real(c_double), value :: volume
+    integer(c_int) :: res
+    type(c_ptr) :: p_weights
+    p_weights = c_null_ptr
+    if (present(weights)) p_weights = c_loc(weights(1))
+    res = rcp_dist_add_sample_c(d, n, diameters, p_weights, volume)
+  end function rcp_dist_add_sample_c64
+
+  ! rcp_dist_add_sample with default-integer n; optional weights.
   function rcp_dist_add_sample_int(d, n, diameters, weights, volume) result(res)
     implicit none
     type(c_ptr), value :: d
     integer, intent(in) :: n
     real(c_double), intent(in) :: diameters(*)
-    real(c_double), intent(in) :: weights(*)
+    real(c_double), intent(in), optional, target :: weights(*)
     real(c_double), value :: volume
     integer(c_int) :: res
-    res = rcp_dist_add_sample_c64(d, int(n, c_int64_t), diameters, weights, volume)
+    type(c_ptr) :: p_weights
+    p_weights = c_null_ptr
+    if (present(weights)) p_weights = c_loc(weights(1))
+    res = rcp_dist_add_sample_c(d, int(n, c_int64_t), diameters, p_weights, volume)
   end function rcp_dist_add_sample_int
 
   ! rcp_component_rods with default-integer n.
@@ -751,35 +797,114 @@ contains
     res = rcp_phi_converged_c64(d, tol, int(n_max, c_int64_t), phi, err, n_used)
   end function rcp_phi_converged_int
 
-  ! rcp_phi_converged_plan with default-integer n_max.
+  ! rcp_phi_converged_plan with optional n_start, n_first_error, n_cap.
+  function rcp_phi_converged_plan_c64(d, n_max, n_start, n_first_error, n_cap) result(res)
+    implicit none
+    type(c_ptr), value :: d
+    integer(c_int64_t), value :: n_max
+    integer(c_int64_t), intent(inout), optional, target :: n_start
+    integer(c_int64_t), intent(inout), optional, target :: n_first_error
+    integer(c_int64_t), intent(inout), optional, target :: n_cap
+    integer(c_int) :: res
+    type(c_ptr) :: p_n_start
+    type(c_ptr) :: p_n_first_error
+    type(c_ptr) :: p_n_cap
+    p_n_start = c_null_ptr
+    if (present(n_start)) p_n_start = c_loc(n_start)
+    p_n_first_error = c_null_ptr
+    if (present(n_first_error)) p_n_first_error = c_loc(n_first_error)
+    p_n_cap = c_null_ptr
+    if (present(n_cap)) p_n_cap = c_loc(n_cap)
+    res = rcp_phi_converged_plan_c(d, n_max, p_n_start, p_n_first_error, p_n_cap)
+  end function rcp_phi_converged_plan_c64
+
+  ! rcp_phi_converged_plan with default-integer n_max; optional n_start, n_first_error, n_cap.
   function rcp_phi_converged_plan_int(d, n_max, n_start, n_first_error, n_cap) result(res)
     implicit none
     type(c_ptr), value :: d
     integer, intent(in) :: n_max
-    integer(c_int64_t), intent(inout) :: n_start
-    integer(c_int64_t), intent(inout) :: n_first_error
-    integer(c_int64_t), intent(inout) :: n_cap
+    integer(c_int64_t), intent(inout), optional, target :: n_start
+    integer(c_int64_t), intent(inout), optional, target :: n_first_error
+    integer(c_int64_t), intent(inout), optional, target :: n_cap
     integer(c_int) :: res
-    res = rcp_phi_converged_plan_c64(d, int(n_max, c_int64_t), n_start, n_first_error, n_cap)
+    type(c_ptr) :: p_n_start
+    type(c_ptr) :: p_n_first_error
+    type(c_ptr) :: p_n_cap
+    p_n_start = c_null_ptr
+    if (present(n_start)) p_n_start = c_loc(n_start)
+    p_n_first_error = c_null_ptr
+    if (present(n_first_error)) p_n_first_error = c_loc(n_first_error)
+    p_n_cap = c_null_ptr
+    if (present(n_cap)) p_n_cap = c_loc(n_cap)
+    res = rcp_phi_converged_plan_c(d, int(n_max, c_int64_t), p_n_start, p_n_first_error, p_n_cap)
   end function rcp_phi_converged_plan_int
 
-  ! rcp_optimize_shares with default-integer n.
+  ! rcp_optimize_shares with optional sigma, lower, upper, evaluations, simplex_size.
+  function rcp_optimize_shares_c64(k, d43, sigma, lower, upper, n, shares_out, phi_out, &
+      evaluations, simplex_size) result(res)
+    implicit none
+    integer(c_int), value :: k
+    real(c_double), intent(in) :: d43(*)
+    real(c_double), intent(in), optional, target :: sigma(*)
+    real(c_double), intent(in), optional, target :: lower(*)
+    real(c_double), intent(in), optional, target :: upper(*)
+    integer(c_int64_t), value :: n
+    real(c_double), intent(inout) :: shares_out(*)
+    real(c_double), intent(inout) :: phi_out
+    integer(c_int64_t), intent(inout), optional, target :: evaluations
+    real(c_double), intent(inout), optional, target :: simplex_size
+    integer(c_int) :: res
+    type(c_ptr) :: p_sigma
+    type(c_ptr) :: p_lower
+    type(c_ptr) :: p_upper
+    type(c_ptr) :: p_evaluations
+    type(c_ptr) :: p_simplex_size
+    p_sigma = c_null_ptr
+    if (present(sigma)) p_sigma = c_loc(sigma(1))
+    p_lower = c_null_ptr
+    if (present(lower)) p_lower = c_loc(lower(1))
+    p_upper = c_null_ptr
+    if (present(upper)) p_upper = c_loc(upper(1))
+    p_evaluations = c_null_ptr
+    if (present(evaluations)) p_evaluations = c_loc(evaluations)
+    p_simplex_size = c_null_ptr
+    if (present(simplex_size)) p_simplex_size = c_loc(simplex_size)
+    res = rcp_optimize_shares_c(k, d43, p_sigma, p_lower, p_upper, n, shares_out, phi_out, &
+        p_evaluations, p_simplex_size)
+  end function rcp_optimize_shares_c64
+
+  ! rcp_optimize_shares with default-integer n; optional sigma, lower, upper, evaluations, simplex_size.
   function rcp_optimize_shares_int(k, d43, sigma, lower, upper, n, shares_out, phi_out, &
       evaluations, simplex_size) result(res)
     implicit none
     integer(c_int), value :: k
     real(c_double), intent(in) :: d43(*)
-    real(c_double), intent(in) :: sigma(*)
-    real(c_double), intent(in) :: lower(*)
-    real(c_double), intent(in) :: upper(*)
+    real(c_double), intent(in), optional, target :: sigma(*)
+    real(c_double), intent(in), optional, target :: lower(*)
+    real(c_double), intent(in), optional, target :: upper(*)
     integer, intent(in) :: n
     real(c_double), intent(inout) :: shares_out(*)
     real(c_double), intent(inout) :: phi_out
-    integer(c_int64_t), intent(inout) :: evaluations
-    real(c_double), intent(inout) :: simplex_size
+    integer(c_int64_t), intent(inout), optional, target :: evaluations
+    real(c_double), intent(inout), optional, target :: simplex_size
     integer(c_int) :: res
-    res = rcp_optimize_shares_c64(k, d43, sigma, lower, upper, int(n, c_int64_t), shares_out, &
-        phi_out, evaluations, simplex_size)
+    type(c_ptr) :: p_sigma
+    type(c_ptr) :: p_lower
+    type(c_ptr) :: p_upper
+    type(c_ptr) :: p_evaluations
+    type(c_ptr) :: p_simplex_size
+    p_sigma = c_null_ptr
+    if (present(sigma)) p_sigma = c_loc(sigma(1))
+    p_lower = c_null_ptr
+    if (present(lower)) p_lower = c_loc(lower(1))
+    p_upper = c_null_ptr
+    if (present(upper)) p_upper = c_loc(upper(1))
+    p_evaluations = c_null_ptr
+    if (present(evaluations)) p_evaluations = c_loc(evaluations)
+    p_simplex_size = c_null_ptr
+    if (present(simplex_size)) p_simplex_size = c_loc(simplex_size)
+    res = rcp_optimize_shares_c(k, d43, p_sigma, p_lower, p_upper, int(n, c_int64_t), shares_out, &
+        phi_out, p_evaluations, p_simplex_size)
   end function rcp_optimize_shares_int
 
   ! rcp_strerror as a Fortran string ('' for a NULL result).

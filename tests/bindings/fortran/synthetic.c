@@ -72,3 +72,9 @@ int syn_rec_total(const syn_record *r, double *total) {
     *total = (double)r->id + r->flag + r->value;
     return 0;
 }
+
+double syn_maybe(const double *x, double *y) {
+    const double v = x ? x[0] + x[1] : -1.0;
+    if (y) *y = v;
+    return v;
+}

@@ -73,6 +73,10 @@ int syn_rec_fill(syn_record *r, int seed);
 /* *total = r->id + r->flag + r->value (const struct pointer: intent(in)). */
 int syn_rec_total(const syn_record *r, double *total);
 
+/* *y = x[0] + x[1], or -1 if x is NULL; x may be NULL, and y (if not NULL)
+ * receives the result, which is also returned. */
+double syn_maybe(const double *x, double *y);
+
 #ifdef __cplusplus
 }
 #endif

@@ -1,13 +1,13 @@
 ! CTest fortran_program_design: the optimizer and the viscosity law through the
-! generated Fortran module. Fortran passes arrays, never NULL:
-! sigma, lower and upper are given in full.
+! generated Fortran module: sigma, lower and upper given in full, then left
+! out (optional arguments: NULL in C), with default-integer k and n.
 program fortran_design
   use, intrinsic :: iso_c_binding
   use rcpack
   implicit none
   real(c_double) :: d43(3) = [1.0_c_double, 3.0_c_double, 10.0_c_double]
   real(c_double) :: sigma(3) = 0.0_c_double, lower(3) = 0.0_c_double, upper(3) = 1.0_c_double
-  real(c_double) :: x(3), phi, size, eta, phi_check
+  real(c_double) :: x(3), phi, size, eta, phi_check, x_opt(3), phi_opt
   integer(c_int64_t) :: evals
   integer(c_int) :: s
   type(c_ptr) :: d
@@ -30,6 +30,12 @@ program fortran_design
   call rcp_dist_destroy(d)
   call check(s == RCP_SUCCESS .and. phi_check == phi, 'phi_out equals rcp_phi at the shares')
   call check(phi > 0.84_c_double .and. phi < 0.842_c_double, 'tridisperse 1 : 3 : 10 optimum near 0.841')
+  ! The same call with sigma, lower, upper, evaluations and simplex_size left
+  ! out and default integers: the same shares and phi, bit for bit.
+  x_opt = -1.0_c_double
+  phi_opt = -1.0_c_double
+  s = rcp_optimize_shares(3, d43, n=2000, shares_out=x_opt, phi_out=phi_opt)
+  call check(s == RCP_SUCCESS .and. all(x_opt == x) .and. phi_opt == phi, 'optional arguments left out: same result')
   ! An upper bound binds exactly.
   upper(3) = 0.5_c_double
   s = rcp_optimize_shares(3_c_int, d43, sigma, lower, upper, 2000_c_int64_t, x, phi, evals, size)

@@ -90,9 +90,21 @@ program test_rcpack
   call check(rcp_version(major, minor, patch) == RCP_SUCCESS, 'rcp_version')
   call check(major == RCPACK_VERSION_MAJOR .and. minor == RCPACK_VERSION_MINOR .and. &
              patch == RCPACK_VERSION_PATCH, 'version matches the module''s constants')
+  major = -1
+  minor = -1
+  call check(rcp_version(major=major) == RCP_SUCCESS .and. major == RCPACK_VERSION_MAJOR .and. minor == -1, &
+             'rcp_version with minor and patch left out')
   call check(RCPACK_GAP_FRACTION == 0.7654_c_double, 'RCPACK_GAP_FRACTION')
   call check(RCPACK_MAX_RODS == 2_c_int64_t**40, 'RCPACK_MAX_RODS')
 
+  ! Optional arguments left out: the plan's cap alone; a sample without weights.
+  call check(rcp_phi_converged_plan(d, 0, n_cap=lwork) == RCP_SUCCESS .and. lwork >= 2_c_int64_t**26, &
+             'rcp_phi_converged_plan(d, 0, n_cap=...)')
+  call rcp_dist_destroy(d)
+  call check(rcp_dist_create(d) == RCP_SUCCESS, 'rcp_dist_create (sample)')
+  call check(rcp_dist_add_sample(d, 3, [1.0_c_double, 2.0_c_double, 3.0_c_double], volume=1.0_c_double) &
+             == RCP_SUCCESS, 'rcp_dist_add_sample without weights')
+  call check(rcp_phi(d, 3000, phi) == RCP_SUCCESS .and. phi > 0.6_c_double, 'phi of the sample')
   call rcp_dist_destroy(d)
   call rcp_dist_destroy(c_null_ptr)
 

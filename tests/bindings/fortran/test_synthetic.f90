@@ -51,6 +51,10 @@ program test_synthetic
   call check(rec%id == 6_c_int64_t .and. rec%flag == -6 .and. rec%value == 3.0_c_double, 'struct fields')
   call check(rec%name(1) == 'r' .and. rec%name(3) == 'c' .and. rec%name(4) == c_null_char, 'struct char field')
   call check(syn_rec_total(rec, total) == 0 .and. total == 3.0_c_double, 'const struct pointer')
+  total = 0.0_c_double
+  call check(syn_maybe([1.0_c_double, 2.0_c_double], total) == 3.0_c_double .and. total == 3.0_c_double, &
+             'optional arguments given')
+  call check(syn_maybe() == -1.0_c_double, 'optional arguments left out: NULL')
   print '(a)', 'synthetic: all checks passed'
 
 contains
