@@ -16,6 +16,11 @@ endif()
 add_executable(scaling scaling.cpp)
 target_link_libraries(scaling PRIVATE rcpack)
 
+# What embedding costs: phi of a changing distribution at small N against
+# packing its rods; packing at sigma = 3 against sigma = 0.
+add_executable(embedding embedding.cpp)
+target_link_libraries(embedding PRIVATE rcpack)
+
 # Numerics report: rods of the stiff cases against the extended-precision reference.
 if(RCPACK_EXTENDED_TESTS)
   add_executable(stiff stiff.cpp)
