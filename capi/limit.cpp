@@ -12,18 +12,16 @@
 #include <cstdlib>
 
 #include "convergence.hpp"
+#include "dist_handle.hpp"  // struct rcp_dist
 #include "distribution.hpp"
 #include "packer.hpp"
-
-namespace {
-constexpr double kNoLimit = 0x1p70;
-}
-
-#include "dist_handle.hpp"  // struct rcp_dist
 
 using rcpack_capi::guarded;
 
 namespace {
+
+constexpr double kNoLimit = 0x1p70;  // bytes: no limit known
+
 bool has_volume(const rcp_dist* d) {
     for (const rcpack::Component& c : d->dist.components())
         if (c.volume > 0.0) return true;
@@ -56,6 +54,15 @@ std::int64_t memory_rods() {
 }
 
 std::int64_t clamp_rods(double n) { return static_cast<std::int64_t>(std::min(n, 0x1p62)); }
+
+// The ladder's start N_0 of d, and the cap that n_max stands for
+// (RCPACK_N_AUTO: the automatic one; else n_max itself).
+rcpack::Status ladder_and_cap(const rcp_dist* d, std::int64_t n_max, double& n0, std::int64_t& cap) {
+    if (const rcpack::Status s = rcpack::ladder_start(d->dist, n0); s != rcpack::Status::ok) return s;
+    cap = n_max == RCPACK_N_AUTO ? rcpack::auto_cap(n0, memory_rods()) : n_max;
+    return rcpack::Status::ok;
+}
+
 }  // namespace
 
 extern "C" {
@@ -67,13 +74,11 @@ int rcp_phi_converged(const rcp_dist* d, double tol, int64_t n_max, double* phi,
     if (n_max < 0 || n_max > RCPACK_MAX_RODS) return RCP_EN_RANGE;
     if (!has_volume(d)) return RCP_EEMPTY;
     return guarded([&] {
-        if (n_max == RCPACK_N_AUTO) {
-            double n0 = 0.0;
-            if (const rcpack::Status s = rcpack::ladder_start(d->dist, n0); s != rcpack::Status::ok) return s;
-            n_max = rcpack::auto_cap(n0, memory_rods());
-        }
+        double n0 = 0.0;
+        std::int64_t cap = 0;
+        if (const rcpack::Status s = ladder_and_cap(d, n_max, n0, cap); s != rcpack::Status::ok) return s;
         rcpack::ConvergedResult r;
-        const rcpack::Status s = rcpack::phi_converged(d->dist, RCPACK_GAP_FRACTION, tol, n_max, r);
+        const rcpack::Status s = rcpack::phi_converged(d->dist, RCPACK_GAP_FRACTION, tol, cap, r);
         if (s != rcpack::Status::ok) return s;
         *phi = r.phi;
         *err = r.err;
@@ -89,10 +94,10 @@ int rcp_phi_converged_plan(const rcp_dist* d, int64_t n_max, int64_t* n_start, i
     if (!has_volume(d)) return RCP_EEMPTY;
     return guarded([&] {
         double n0 = 0.0;
-        if (const rcpack::Status s = rcpack::ladder_start(d->dist, n0); s != rcpack::Status::ok) return s;
+        std::int64_t cap = 0;
+        if (const rcpack::Status s = ladder_and_cap(d, n_max, n0, cap); s != rcpack::Status::ok) return s;
         const std::int64_t start = clamp_rods(n0);
         const std::int64_t first = clamp_rods(rcpack::ladder_rung(start, rcpack::kFirstEstimateRung));
-        const std::int64_t cap = n_max == RCPACK_N_AUTO ? rcpack::auto_cap(n0, memory_rods()) : n_max;
         if (n_start) *n_start = start;
         if (n_first_error) *n_first_error = first;
         if (n_cap) *n_cap = cap;
