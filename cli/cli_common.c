@@ -284,19 +284,18 @@ int compute_phi(const rcp_dist *d, const struct cli_options *opt, struct progres
             s = rcp_phi_converged(d, opt->tol, opt->n, &r->phi, &r->err, &r->n);
         r->converged = s == RCP_SUCCESS;
         if (s == RCP_ENOTCONV) s = RCP_SUCCESS;
-    } else if (rods) {
-        progress_stage(progress, "computing the rods");
-        s = rcp_rods(d, opt->n, rods);
-        if (s == RCP_SUCCESS) {
-            progress_stage(progress, "packing");
-            s = rcp_pack(opt->n, rods, RCPACK_GAP_FRACTION, &r->phi);
-        }
-        r->n = opt->n;
-        r->converged = 1;
-        if (s == RCP_SUCCESS) warn_under_resolved(d, opt, r);
     } else {
-        progress_stage(progress, "computing phi");
-        s = rcp_phi(d, opt->n, &r->phi);
+        if (rods) {
+            progress_stage(progress, "computing the rods");
+            s = rcp_rods(d, opt->n, rods);
+            if (s == RCP_SUCCESS) {
+                progress_stage(progress, "packing");
+                s = rcp_pack(opt->n, rods, RCPACK_GAP_FRACTION, &r->phi);
+            }
+        } else {
+            progress_stage(progress, "computing phi");
+            s = rcp_phi(d, opt->n, &r->phi);
+        }
         r->n = opt->n;
         r->converged = 1;
         if (s == RCP_SUCCESS) warn_under_resolved(d, opt, r);
