@@ -62,6 +62,23 @@ void Packer::compact() {
     head_ = cap_;
 }
 
+// The heap's root becomes v <= the old root, sifted down (one pass instead of
+// a pop and a push, whose sift-down always runs to the bottom).
+void Packer::replace_top(double v) {
+    double* const a = a_;
+    const std::size_t n = heap_;
+    std::size_t i = 0;
+    for (;;) {
+        std::size_t c = 2 * i + 1;
+        if (c >= n) break;
+        if (c + 1 < n && a[c + 1] > a[c]) ++c;
+        if (!(a[c] > v)) break;
+        a[i] = a[c];
+        i = c;
+    }
+    a[i] = v;
+}
+
 void Packer::add(const double* rods, std::int64_t count) {
     // Rod lengths are summed per block of 256 (pairwise), blocks with
     // Neumaier compensation: accurate to a few ulps at any n.
@@ -97,10 +114,9 @@ void Packer::place(const double* rods, std::int64_t count) {
         // The largest gap: FIFO front (an entry of -g means two gaps g) or heap top.
         double g;
         const double front = head_ > tail_ ? std::fabs(a[head_ - 1]) : -1.0;
-        if (heap_ > 0 && a[0] > front) {
-            g = a[0];
-            std::pop_heap(a, a + heap_);
-            --heap_;
+        const bool from_heap = heap_ > 0 && a[0] > front;
+        if (from_heap) {
+            g = a[0];  // left at the root: replaced by the remainder, or popped
         } else {
             g = front;
             double& e = a[head_ - 1];  // a pair leaves one gap g; a single goes
@@ -117,12 +133,21 @@ void Packer::place(const double* rods, std::int64_t count) {
         const double need = L * f2;
         int sides;
         if (g >= need) {
-            if (tail_ == heap_) compact();
-            a[heap_++] = g - L - side;
-            std::push_heap(a, a + heap_);
+            const double rest = g - L - side;
+            if (from_heap) {
+                replace_top(rest);  // usually sinks a level or two: L << g
+            } else {
+                if (tail_ == heap_) compact();
+                a[heap_++] = rest;
+                std::push_heap(a, a + heap_);
+            }
             ++live_;
             sides = 1;
         } else {
+            if (from_heap) {
+                std::pop_heap(a, a + heap_);
+                --heap_;
+            }
             line_.add(need - g);
             sides = 2;
         }

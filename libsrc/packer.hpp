@@ -46,6 +46,7 @@ public:
 
 private:
     void compact();
+    void replace_top(double v);
     void place(const double* rods, std::int64_t count);  // count <= 256; scaled rods to buf_
     double buf_[256];
 
