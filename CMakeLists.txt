@@ -36,7 +36,9 @@ include(cmake/sources.cmake)
 add_library(rcpack_core STATIC ${RCPACK_KERNEL_SOURCES})
 target_include_directories(rcpack_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/libsrc)
 target_link_libraries(rcpack_core PUBLIC Boost::headers)
-target_compile_options(rcpack_core PRIVATE -Wall -Wextra)
+# -fno-math-errno: the kernels never read errno, and sqrt then vectorises
+# (the quantile tables' interpolation variable).
+target_compile_options(rcpack_core PRIVATE -Wall -Wextra -fno-math-errno)
 
 # ---- The composition optimizer (needs GSL) ------------------------------------
 # Linked into librcpack only when GSL is found; otherwise rcp_optimize_shares

@@ -37,17 +37,19 @@ LognormalCdf lognormal_rod_cdf(double L, double d0, double sigma, double two_sig
     const double pct = normal_q(t);
     const double B = pct > 0.0 ? std::exp(e) * pct : 0.0;
     const double density = 2.0 * B / L;
-    if (!upper) return {normal_p(z) + B, density};
-    if (e <= 0.0) return {interval_probability(z, t) + pct * -std::expm1(e), density};
+    const double pz = kInvSqrt2Pi * std::exp(-0.5 * z * z) / sigma;  // phi(z) / sigma
+    const double d2x = 4.0 * B - 2.0 * pz, d3x = 8.0 * B - 4.0 * pz + 2.0 * z * pz / sigma;
+    if (!upper) return {normal_p(z) + B, density, d2x, d3x};
+    if (e <= 0.0) return {interval_probability(z, t) + pct * -std::expm1(e), density, d2x, d3x};
     const double a = normal_q(z);
-    if (B <= 0.875 * a) return {a - B, density};  // loses at most 3 bits
+    if (B <= 0.875 * a) return {a - B, density, d2x, d3x};  // loses at most 3 bits
     // Phic(z) and B within 1/8 of each other: 11 more bits from long double.
     using boost::math::erfc;
     const long double tl = t, zl = z;
     const long double al = 0.5L * erfc(zl * 0.70710678118654752440L, detail::NoThrow());
     const long double bl = std::exp(static_cast<long double>(e)) * 0.5L * erfc(tl * 0.70710678118654752440L, detail::NoThrow());
     const long double q = al - bl;
-    return {q > 0.0L ? static_cast<double>(q) : 0.0, density};
+    return {q > 0.0L ? static_cast<double>(q) : 0.0, density, d2x, d3x};
 }
 
 }  // namespace rcpack

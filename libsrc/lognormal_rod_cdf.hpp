@@ -8,7 +8,8 @@
 //                    the interval probability by Gauss-Legendre when narrow)
 //     x >  sigma^2:  Phic(z) - B, in long double where B > 7/8 Phic(z)
 //                    (narrow components' far upper tails)
-//   dF/dL = 2 B / L
+//   dF/dL = 2 B / L, and in x: d2F/dx2 = 4 B - 2 phi(z) / sigma,
+//   d3F/dx3 = 8 B - 4 phi(z) / sigma + 2 z phi(z) / sigma^2   (phi(z) = e^e phi(t))
 //
 // B is set to 0 where Phic(t) underflows (there e^(2x) may overflow; B is
 // below 1e-300 for every distribution in the supported range).
@@ -19,6 +20,7 @@ namespace rcpack {
 struct LognormalCdf {
     double value;    // F (lower) or Q (upper)
     double density;  // dF/dL
+    double d2x, d3x;   // d2F/dx2, d3F/dx3 with x = ln L
 };
 
 // L > 0, d0 > 0, sigma > 0, two_sigma2 = 2 sigma^2.

@@ -4,25 +4,52 @@
 
 namespace rcpack {
 
+namespace {
+
+// The last step, in y = ln L where G(y) = F(e^y) has derivatives
+// G1 = L dF/dL, G2, G3 (RodCdf::Eval): a Halley step h from y0 leaves an
+// error of (G2^2 / (4 G1^2) - G3 / (6 G1)) h^3 + O(h^4), relative in L. Taken,
+// ending the solve, when that is below a quarter ulp and F is analytic over
+// the step (no kink crossed); the O(h^4) term is then smaller still, as each
+// derivative of G / G1 grows by the same scale (1/sigma of a component).
+bool halley_finish(const RodCdf::Eval& e, double g, double x, double lo, double hi, double& L) {
+    const double g1 = x * e.density;
+    if (!(g1 > 0.0) || !(std::fabs(e.d2x) < HUGE_VAL)) return false;  // no derivatives (NaN)
+    const double hn = -g / g1;
+    if (!(std::fabs(hn) <= 1e-4)) return false;
+    const double r2 = e.d2x / g1;
+    const double h = hn / (1.0 + 0.5 * hn * r2);
+    const double err = (0.25 * r2 * r2 + std::fabs(e.d3x / g1) / 6.0) * std::fabs(h * h * h);
+    if (!(err <= 0x1p-54)) return false;
+    const double y = x + x * std::expm1(h);
+    if (!(y > lo && y < hi && y > e.smooth_lo && y < e.smooth_hi)) return false;
+    L = y;
+    return true;
+}
+
+}  // namespace
+
 Status solve_quantile(const RodCdf& cdf, bool upper, double s, double lo, double hi, double guess,
                       double& L) {
     // g(x) increasing in x, vanishing at the quantile; g' = dF/dL.
-    auto eval = [&](double x, double& g, double& dg) {
-        const RodCdf::Eval e = cdf.eval(x, upper);
+    RodCdf::Eval e;
+    double g;
+    auto eval = [&](double x) {
+        e = cdf.eval(x, upper);
         g = upper ? s - e.value : e.value - s;
-        dg = e.density;
     };
     constexpr double tol = 0x1p-52;
     double x = (guess > lo && guess < hi) ? guess : std::sqrt(lo) * std::sqrt(hi);
-    double g, dg;
-    eval(x, g, dg);
+    eval(x);
     double dx_old = hi - lo, dx = dx_old;
     for (int iter = 0; iter < 200; ++iter) {
+        const double dg = e.density;
         if (g == 0.0) {
             L = x;
             return Status::ok;
         }
         if (g < 0.0) lo = x; else hi = x;
+        if (halley_finish(e, g, x, lo, hi, L)) return Status::ok;
         const double newton = x - g / dg;
         const bool newton_ok = dg > 0.0 && newton > lo && newton < hi &&
                                std::fabs(2.0 * g) <= std::fabs(dx_old * dg);
@@ -39,7 +66,7 @@ Status solve_quantile(const RodCdf& cdf, bool upper, double s, double lo, double
             L = x;
             return Status::ok;
         }
-        eval(x, g, dg);
+        eval(x);
     }
     return Status::internal_error;
 }

@@ -11,6 +11,7 @@
 // its rods are solved one by one. Nodes are exact quantiles (solve_quantile).
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -21,21 +22,28 @@ namespace rcpack {
 
 class QuantileTable {
 public:
-    static constexpr int kDegree = 16;
-    static constexpr double kPieceRatio = 0.70710678118654752;  // initial pieces: half octaves
+    static constexpr int kMaxDegree = 32;
     // Relative size of the last three coefficients: node values carry a few
     // ulps of noise, which puts a floor near 1.5e-15 under them.
     static constexpr double kTol = 5e-15;
 
-    // n rods in all (decides s_min = 1/(2n) and which pieces are worth a fit).
-    static Status build(const RodCdf& cdf, bool upper, std::int64_t n, QuantileTable& out) noexcept;
+    // n rods in all (decides s_min = 1/(2n) and which pieces are worth a fit);
+    // floor and ceil bracket every rod: cdf.lower_bound and upper_bound at 1/(2n).
+    static Status build(const RodCdf& cdf, bool upper, std::int64_t n, double floor, double ceil,
+                        QuantileTable& out) noexcept;
 
     struct Piece {
         double a, b;          // s range
         double k1, k0;        // x = k1 s + k0 maps [a, b] to [-1, 1]
         std::int32_t coef;    // offset into coefs_, or -1: solve rods exactly
+        std::int32_t degree;  // of the polynomial, <= kMaxDegree
     };
     const std::vector<Piece>& pieces() const { return pieces_; }  // ascending s
+
+    // The interpolation variable: L(s) is singular at s = 0, and a piece
+    // [a, 4 a] in s is [v, sqrt(2) v] in v = s^(1/4), so that a piece
+    // converges like a half octave of s while covering two octaves.
+    static double v_of(double s) { return std::sqrt(std::sqrt(s)); }
 
     // out[r] = L(s_r), s_r = (a0 + 2 r step) / two_n for r < m, on piece p
     // (a0 odd, step = +1 or -1): independent Clenshaw chains, evaluated side

@@ -71,27 +71,34 @@ double RodCdf::tail(double L) const { return eval(L, true).value; }
 double RodCdf::density(double L) const { return eval(L, false).density; }
 
 RodCdf::Eval RodCdf::eval(double L, bool upper_tail) const {
-    double v = 0.0, p = 0.0;
+    double v = 0.0, p = 0.0, d2 = 0.0, d3 = 0.0, lo = 0.0, hi = HUGE_VAL;
     for (const Term& c : terms_) {
         if (c.shape) {
             const Shape::Eval e = c.shape->eval(std::ldexp(L, c.shift), upper_tail);
             v += c.weight * e.value;
             p += c.weight * std::ldexp(e.density, c.shift);
+            d2 = std::nan("");  // not provided by shapes
         } else if (c.mono) {  // Eq. 30: F = (L/D)^2 below D; Q = (D - L)(D + L)/D^2, D - L exact near D
             if (L < c.d) {
                 const double r = L / c.d;
                 v += c.weight * (upper_tail ? ((c.d - L) / c.d) * ((c.d + L) / c.d) : r * r);
                 p += c.weight * 2.0 * r / c.d;
-            } else if (!upper_tail) {
-                v += c.weight;
+                d2 += c.weight * 4.0 * r * r;  // F = w e^(2 (x - ln D))
+                d3 += c.weight * 8.0 * r * r;
+                hi = std::min(hi, c.d);
+            } else {
+                if (!upper_tail) v += c.weight;
+                lo = std::max(lo, c.d);
             }
         } else {
             const LognormalCdf e = lognormal_rod_cdf(L, c.d, c.sigma, c.two_sigma2, upper_tail);
             v += c.weight * e.value;
             p += c.weight * e.density;
+            d2 += c.weight * e.d2x;
+            d3 += c.weight * e.d3x;
         }
     }
-    return {v, p};
+    return {v, p, d2, d3, lo, hi};
 }
 
 bool RodCdf::all_mono() const {

@@ -27,9 +27,14 @@ public:
     double tail(double L) const;     // Q(L) = 1 - F(L), without cancellation against 1
     double density(double L) const;  // dF/dL
 
-    // F (or Q) and dF/dL in one pass (they share the erfc evaluations).
+    // F (or Q) and dF/dL in one pass (they share the erfc evaluations), with,
+    // for the quantile solver's last step, d2F/dx2 and d3F/dx3 in x = ln L
+    // and the interval (smooth_lo, smooth_hi) around L where F is analytic.
+    // Other shapes do not provide the derivatives: d2x is NaN.
     struct Eval {
         double value, density;
+        double d2x, d3x;
+        double smooth_lo, smooth_hi;
     };
     Eval eval(double L, bool upper_tail) const;
 

@@ -15,14 +15,14 @@ Status RodGenerator::create(const RodCdf& cdf, std::int64_t n, RodGenerator& out
     const double s_min = 0.5 / static_cast<double>(n);
     g.floor_ = cdf.lower_bound(s_min);
     g.ceil_ = cdf.upper_bound(s_min);
-    g.prev_ = g.prev2_ = g.ceil_;
+    g.prev_ = g.prev2_ = g.prev3_ = g.ceil_;
     if (cdf.all_mono()) {
         g.mode_ = Mode::mono;
         if (const Status s = MonoQuantile::build(cdf, g.mono_); s != Status::ok) return s;
     } else if (use_table && n >= kTableMinRods && cdf.kink_count() <= kTableMaxKinks) {
         g.mode_ = Mode::table;
         for (int half = 0; half < 2; ++half)
-            if (const Status s = QuantileTable::build(cdf, half == 1, n, g.table_[half]); s != Status::ok)
+            if (const Status s = QuantileTable::build(cdf, half == 1, n, g.floor_, g.ceil_, g.table_[half]); s != Status::ok)
                 return s;
     }
     out = std::move(g);
@@ -30,9 +30,9 @@ Status RodGenerator::create(const RodCdf& cdf, std::int64_t n, RodGenerator& out
 }
 
 Status RodGenerator::exact_rod(bool upper, double s, double& L) {
-    // Linear extrapolation of the last two rods (uniform steps in s), kept
-    // inside the bracket (floor_, prev_]: the new rod is at most the last.
-    const double guess = std::min(prev_, 2.0 * prev_ - prev2_);
+    // Quadratic extrapolation of the last three rods (uniform steps in s),
+    // kept inside the bracket (floor_, prev_]: the new rod is at most the last.
+    const double guess = std::min(prev_, 3.0 * (prev_ - prev2_) + prev3_);
     return solve_quantile(*cdf_, upper, s, floor_, prev_, guess, L);
 }
 
@@ -86,12 +86,20 @@ Status RodGenerator::next(double* out, std::int64_t count) noexcept {
 }
 
 void RodGenerator::finish(double* rods, std::int64_t m) {
-    for (std::int64_t r = 0; r < m; ++r) {
-        const double L = std::min(rods[r], prev_);  // rods never increase (rounding at ties)
-        rods[r] = L;
-        prev2_ = prev_;
-        prev_ = L;
+    // Rods never increase: rounding at ties can break that by an ulp. One
+    // branch-free check (vectorised), the serial clamp only where needed.
+    bool rising = rods[0] > prev_;
+    for (std::int64_t r = 1; r < m; ++r) rising |= rods[r] > rods[r - 1];
+    if (rising) {
+        double prev = prev_;
+        for (std::int64_t r = 0; r < m; ++r) prev = rods[r] = std::min(rods[r], prev);
     }
+    // The last three rods, for the next exact solve's guess.
+    const double older[3] = {prev_, prev2_, prev3_};
+    auto back = [&](std::int64_t k) { return k < m ? rods[m - 1 - k] : older[k - m]; };
+    prev3_ = back(2);
+    prev2_ = back(1);
+    prev_ = back(0);
     i_ += m;
 }
 

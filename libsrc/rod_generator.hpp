@@ -11,7 +11,7 @@
 //     F: a piecewise Chebyshev table of each half (QuantileTable), exact
 //     solves only where the table is not worth it;
 //   - otherwise: an exact solve per rod (solve_quantile), started from the
-//     linear extrapolation of the two previous rods.
+//     quadratic extrapolation of the three previous rods.
 #pragma once
 
 #include <cstdint>
@@ -27,7 +27,7 @@ constexpr std::int64_t kMaxRods = std::int64_t(1) << 40;
 
 class RodGenerator {
 public:
-    static constexpr std::int64_t kTableMinRods = 1024;
+    static constexpr std::int64_t kTableMinRods = 64;
     // More kinks than this (a sample mixed with a lognormal): exact solves.
     static constexpr std::size_t kTableMaxKinks = 4096;
 
@@ -53,7 +53,7 @@ private:
     MonoQuantile mono_;
     QuantileTable table_[2];    // [0] lower, [1] upper
     std::size_t piece_ = 0;     // cursor into the current half's pieces
-    double prev_ = 0.0, prev2_ = 0.0;  // last two rods
+    double prev_ = 0.0, prev2_ = 0.0, prev3_ = 0.0;  // last three rods
     double floor_ = 0.0, ceil_ = 0.0;  // F(floor_) < 1/(2n), Q(ceil_) < 1/(2n)
 };
 
