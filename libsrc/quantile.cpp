@@ -30,7 +30,7 @@ bool halley_finish(const RodCdf::Eval& e, double g, double x, double lo, double 
 }  // namespace
 
 Status solve_quantile(const RodCdf& cdf, bool upper, double s, double lo, double hi, double guess,
-                      double& L) {
+                      double& L, double* density) {
     // g(x) increasing in x, vanishing at the quantile; g' = dF/dL.
     RodCdf::Eval e;
     double g;
@@ -46,13 +46,25 @@ Status solve_quantile(const RodCdf& cdf, bool upper, double s, double lo, double
         const double dg = e.density;
         if (g == 0.0) {
             L = x;
+            if (density) *density = e.density;
             return Status::ok;
         }
         if (g < 0.0) lo = x; else hi = x;
-        if (halley_finish(e, g, x, lo, hi, L)) return Status::ok;
-        const double newton = x - g / dg;
+        if (halley_finish(e, g, x, lo, hi, L)) {
+            if (density) *density = e.density;
+            return Status::ok;
+        }
+        // Newton on ln F (ln Q) against ln L, where tails are nearly linear
+        // (F ~ L^2 below) or quadratic (ln Q ~ -ln^2 L / 2 sigma^2 above):
+        // few steps from a distant start. Taken if it stays in the bracket
+        // and at most halves the step before last (rtsafe).
+        double newton = x - g / dg;
+        if (e.value > 0.0 && dg > 0.0) {
+            const double slope = (upper ? -x : x) * dg / e.value;  // d ln(value) / d ln L
+            newton = x * std::exp(-std::log(e.value / s) / slope);
+        }
         const bool newton_ok = dg > 0.0 && newton > lo && newton < hi &&
-                               std::fabs(2.0 * g) <= std::fabs(dx_old * dg);
+                               2.0 * std::fabs(x - newton) <= std::fabs(dx_old);
         dx_old = dx;
         if (newton_ok) {
             dx = x - newton;
@@ -64,6 +76,7 @@ Status solve_quantile(const RodCdf& cdf, bool upper, double s, double lo, double
         }
         if (std::fabs(dx) <= tol * x || hi - lo <= 2.0 * tol * lo) {
             L = x;
+            if (density) *density = e.density;
             return Status::ok;
         }
         eval(x);

@@ -5,6 +5,7 @@
 #include <new>
 
 #include "quantile.hpp"
+#include "quantile_guess.hpp"
 
 namespace rcpack {
 
@@ -25,32 +26,18 @@ struct Builder {
     double cosines[kMaxD + 1][kMaxD + 1];
 
     // L is decreasing in s for the upper half, increasing for the lower.
-    Status node(double s, double guess, double& L) const {
-        return solve_quantile(cdf, upper, s, floor, ceil, guess, L);
+    Status node(double s, double v, double guess, double& L) {
+        double density = 0.0;
+        const Status st = solve_quantile(cdf, upper, s, floor, ceil, guess, L, &density);
+        // dL/dv (QuantileGuess: the line through the only point held).
+        if (st == Status::ok)
+            history.remember(v, L, density > 0.0 ? (upper ? -4.0 : 4.0) * v * v * v / density : 0.0);
+        return st;
     }
 
-    // The last kHeld nodes (v, L), newest first: the polynomial through them
-    // (Neville) guesses the next node, usually within the solver's one-step
-    // reach (a Halley step and no second evaluation).
-    static constexpr int kHeld = 5;
-    double hv[kHeld] = {}, hl[kHeld] = {};
-    int held = 0;
-    double guess(double v) const {
-        if (held == 0) return upper ? ceil : floor;
-        double p[kHeld];
-        std::copy(hl, hl + held, p);
-        for (int k = 1; k < held; ++k)
-            for (int i = 0; i + k < held; ++i)
-                p[i] = ((v - hv[i + k]) * p[i] - (v - hv[i]) * p[i + 1]) / (hv[i] - hv[i + k]);
-        return p[0];
-    }
-    void remember(double v, double L) {
-        if (held > 0 && v == hv[0]) return;  // the shared end of two pieces
-        std::copy_backward(hv, hv + kHeld - 1, hv + kHeld);
-        std::copy_backward(hl, hl + kHeld - 1, hl + kHeld);
-        hv[0] = v, hl[0] = L;
-        held = held < kHeld ? held + 1 : kHeld;
-    }
+    QuantileGuess history;  // the last nodes solved
+    // (ceil and floor are twice and half an estimate: RodCdf::upper_bound, lower_bound)
+    double guess(double v) const { return history.at(v, upper ? 0.5 * ceil : 2.0 * floor); }
 
     // Chebyshev coefficients c[0..d] of the degree-d interpolant through the
     // nodes f[j], j = 0, D2/d, ..., D2 (Lobatto points of degree D2 = 2 d0,
@@ -85,18 +72,14 @@ struct Builder {
             return Status::ok;
         }
         double f[kMaxD + 1], c[kMaxD + 1];
-        const int held0 = held;
-        double hv0[kHeld], hl0[kHeld];
-        std::copy(hv, hv + kHeld, hv0);
-        std::copy(hl, hl + kHeld, hl0);
+        const QuantileGuess history0 = history;
         auto v_at = [&](int j) {
             return j == D2 ? va : (j == 0 ? vb : 0.5 * (va + vb) + 0.5 * (vb - va) * cosines[1][j]);
         };
         auto s_at = [&](int j, double v) { return j == D2 ? a : (j == 0 ? b : (v * v) * (v * v)); };
         for (int j = D2; j >= 0; j -= 2) {  // ascending s
             const double v = v_at(j);
-            if (const Status st = node(s_at(j, v), guess(v), f[j]); st != Status::ok) return st;
-            remember(v, f[j]);
+            if (const Status st = node(s_at(j, v), v, guess(v), f[j]); st != Status::ok) return st;
         }
         int degree = D2 / 2;
         if (!coefficients(f, degree, c)) {
@@ -110,7 +93,7 @@ struct Builder {
                     t0 = t1, t1 = t2;
                 }
                 const double v = v_at(j);
-                if (const Status st = node(s_at(j, v), sum, f[j]); st != Status::ok) return st;
+                if (const Status st = node(s_at(j, v), v, sum, f[j]); st != Status::ok) return st;
             }
             degree = D2;
             if (!coefficients(f, degree, c)) degree = 0;
@@ -125,9 +108,7 @@ struct Builder {
         // Split: geometrically while the piece is wide in ratio, else in half
         // (the guesses restart from the nodes before this piece).
         const double mid = b > 1.5 * a ? std::sqrt(a) * std::sqrt(b) : 0.5 * (a + b);
-        held = held0;
-        std::copy(hv0, hv0 + kHeld, hv);
-        std::copy(hl0, hl0 + kHeld, hl);
+        history = history0;
         if (const Status st = fit(a, mid, depth + 1); st != Status::ok) return st;
         return fit(mid, b, depth + 1);
     }
@@ -151,7 +132,7 @@ Status QuantileTable::build(const RodCdf& cdf, bool upper, std::int64_t n, doubl
         const int d0 = n <= (std::int64_t(1) << 14) ? 16 : (n <= (std::int64_t(1) << 20) ? 12 : 8);
         const double ratio = d0 == 16 ? 0.25 : (d0 == 12 ? 0.55 : 0.93);  // in s
         Builder bld{cdf, upper, static_cast<double>(n), floor, ceil,
-                    t.pieces_, t.coefs_, 2 * d0, d0 + 1, {}};
+                    t.pieces_, t.coefs_, 2 * d0, d0 + 1, {}, {}};
         const int D = 2 * d0;
         double cosine[2 * D];  // cos(pi k j / D) depends on k j mod 2D only
         for (int m = 0; m < 2 * D; ++m) cosine[m] = std::cos(kPi * m / D);
@@ -176,45 +157,80 @@ Status QuantileTable::build(const RodCdf& cdf, bool upper, std::int64_t n, doubl
     return Status::ok;
 }
 
-// (Not in sanitizer builds: an IFUNC resolver runs before the sanitizer
-// runtime is up.)
+namespace {
+
+// Rods r0 .. r0 + 4W - 1 of a piece: x = k1 v + k0 with v = v_of(s),
+// s = (a0 + 2 r step) / two_n, then Clenshaw. Its chain through b1 is
+// latency-bound, so four chains of W lanes run side by side, written out so
+// that they stay in registers. No FMA contraction (neither target has FMA):
+// every CPU gives the same rods.
+template <class V, int W>
+__attribute__((always_inline)) inline void clenshaw_block(const double* c, int degree, double ar0, double step,
+                                                          double inv, double k1, double k0, double* t) {
+    // (Lanes past the piece's last rod may hold s < 0: a NaN, never stored.)
+    for (int r = 0; r < 4 * W; ++r)
+        t[r] = k1 * QuantileTable::v_of((ar0 + 2.0 * step * static_cast<double>(r)) * inv) + k0;
+    V x0, x1, x2, x3;
+    __builtin_memcpy(&x0, t, sizeof(V));
+    __builtin_memcpy(&x1, t + W, sizeof(V));
+    __builtin_memcpy(&x2, t + 2 * W, sizeof(V));
+    __builtin_memcpy(&x3, t + 3 * W, sizeof(V));
+    const V y0 = x0 + x0, y1 = x1 + x1, y2 = x2 + x2, y3 = x3 + x3;
+    V p0 = {}, p1 = {}, p2 = {}, p3 = {}, q0 = {}, q1 = {}, q2 = {}, q3 = {};
+    for (int k = degree; k >= 1; --k) {
+        const double ck = c[k];  // ck - b2 is off the chain through b1
+        const V n0 = y0 * p0 + (ck - q0), n1 = y1 * p1 + (ck - q1);
+        const V n2 = y2 * p2 + (ck - q2), n3 = y3 * p3 + (ck - q3);
+        q0 = p0, q1 = p1, q2 = p2, q3 = p3;
+        p0 = n0, p1 = n1, p2 = n2, p3 = n3;
+    }
+    const V o0 = x0 * p0 - q0 + c[0], o1 = x1 * p1 - q1 + c[0];
+    const V o2 = x2 * p2 - q2 + c[0], o3 = x3 * p3 - q3 + c[0];
+    __builtin_memcpy(t, &o0, sizeof(V));
+    __builtin_memcpy(t + W, &o1, sizeof(V));
+    __builtin_memcpy(t + 2 * W, &o2, sizeof(V));
+    __builtin_memcpy(t + 3 * W, &o3, sizeof(V));
+}
+
+template <class V, int W>
+__attribute__((always_inline)) inline void clenshaw_rods(const double* c, int degree, double a0, double step,
+                                                         double two_n, double k1, double k0, double* out,
+                                                         std::int64_t m) {
+    const double inv = 1.0 / two_n;
+    double t[4 * W];
+    for (std::int64_t r0 = 0; r0 < m; r0 += 4 * W) {
+        clenshaw_block<V, W>(c, degree, a0 + 2.0 * step * static_cast<double>(r0), step, inv, k1, k0, t);
+        const std::int64_t w = m - r0 < 4 * W ? m - r0 : 4 * W;
+        for (std::int64_t r = 0; r < w; ++r) out[r0 + r] = t[r];
+    }
+}
+
+typedef double V2 __attribute__((vector_size(16)));
+void rods_generic(const double* c, int degree, double a0, double step, double two_n, double k1, double k0,
+                  double* out, std::int64_t m) {
+    clenshaw_rods<V2, 2>(c, degree, a0, step, two_n, k1, k0, out, m);
+}
+
+// AVX2 where the CPU has it, chosen once (not in sanitizer builds).
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(RCPACK_NO_TARGET_CLONES)
-__attribute__((target_clones("avx2", "default")))
+#define RCPACK_AVX2_RODS 1
+typedef double V4 __attribute__((vector_size(32)));
+__attribute__((target("avx2"))) void rods_avx2(const double* c, int degree, double a0, double step,
+                                               double two_n, double k1, double k0, double* out, std::int64_t m) {
+    clenshaw_rods<V4, 4>(c, degree, a0, step, two_n, k1, k0, out, m);
+}
 #endif
+
+}  // namespace
+
 void QuantileTable::eval_many(const Piece& p, double a0, double step, double two_n, double* out,
                               std::int64_t m) const {
     const double* c = coefs_.data() + p.coef;
-    // x = k1 v + k0 with v = v_of(s), s = a / two_n. Clenshaw's chain through
-    // b1 is latency-bound: 16 rods side by side in four vectors of four.
-    typedef double V __attribute__((vector_size(32)));
-    constexpr int W = 4, G = 4;
-    const double k1 = p.k1, k0 = p.k0, inv = 1.0 / two_n;
-    const V lane = {0.0, 2.0 * step, 4.0 * step, 6.0 * step};
-    for (std::int64_t r0 = 0; r0 < m; r0 += W * G) {
-        V x[G], x2[G], b1[G], b2[G];
-        for (int q = 0; q < G; ++q) {
-            // (Lanes past m may hold s < 0: a NaN that is never stored.)
-            const V a = (a0 + 2.0 * step * static_cast<double>(r0 + W * q)) + lane;
-            V v = a * inv;
-            for (int r = 0; r < W; ++r) v[r] = v_of(v[r]);
-            x[q] = k1 * v + k0;
-            x2[q] = 2.0 * x[q];
-            b1[q] = b2[q] = V{0.0, 0.0, 0.0, 0.0};
-        }
-        for (int k = p.degree; k >= 1; --k) {
-            const double ck = c[k];
-            for (int q = 0; q < G; ++q) {  // ck - b2 off the chain through b1
-                const V b0 = x2[q] * b1[q] + (ck - b2[q]);
-                b2[q] = b1[q];
-                b1[q] = b0;
-            }
-        }
-        const std::int64_t w = m - r0 < W * G ? m - r0 : W * G;
-        for (std::int64_t r = 0; r < w; ++r) {
-            const int q = static_cast<int>(r / W), l = static_cast<int>(r % W);
-            out[r0 + r] = x[q][l] * b1[q][l] - b2[q][l] + c[0];
-        }
-    }
+#ifdef RCPACK_AVX2_RODS
+    static const bool avx2 = __builtin_cpu_supports("avx2");
+    if (avx2) return rods_avx2(c, p.degree, a0, step, two_n, p.k1, p.k0, out, m);
+#endif
+    rods_generic(c, p.degree, a0, step, two_n, p.k1, p.k0, out, m);
 }
 
 }  // namespace rcpack

@@ -15,7 +15,7 @@ Status RodGenerator::create(const RodCdf& cdf, std::int64_t n, RodGenerator& out
     const double s_min = 0.5 / static_cast<double>(n);
     g.floor_ = cdf.lower_bound(s_min);
     g.ceil_ = cdf.upper_bound(s_min);
-    g.prev_ = g.prev2_ = g.prev3_ = g.ceil_;
+    g.prev_ = g.ceil_;
     if (cdf.all_mono()) {
         g.mode_ = Mode::mono;
         if (const Status s = MonoQuantile::build(cdf, g.mono_); s != Status::ok) return s;
@@ -30,10 +30,15 @@ Status RodGenerator::create(const RodCdf& cdf, std::int64_t n, RodGenerator& out
 }
 
 Status RodGenerator::exact_rod(bool upper, double s, double& L) {
-    // Quadratic extrapolation of the last three rods (uniform steps in s),
-    // kept inside the bracket (floor_, prev_]: the new rod is at most the last.
-    const double guess = std::min(prev_, 3.0 * (prev_ - prev2_) + prev3_);
-    return solve_quantile(*cdf_, upper, s, floor_, prev_, guess, L);
+    // The polynomial through the last rods in v, kept inside the bracket
+    // (floor_, prev_]: the new rod is at most the last.
+    const double v = QuantileTable::v_of(s);
+    const double guess = std::min(prev_, guess_.at(v, 0.5 * prev_));  // (ceil_ is twice an estimate)
+    double density = 0.0;
+    const Status st = solve_quantile(*cdf_, upper, s, floor_, prev_, guess, L, &density);
+    // dL/dv = dL/ds ds/dv, ds/dv = 4 v^3, dL/ds = -+1 / density.
+    if (st == Status::ok) guess_.remember(v, L, density > 0.0 ? (upper ? -4.0 : 4.0) * v * v * v / density : 0.0);
+    return st;
 }
 
 Status RodGenerator::next(double* out, std::int64_t count) noexcept {
@@ -42,7 +47,10 @@ Status RodGenerator::next(double* out, std::int64_t count) noexcept {
     while (k < count) {
         const std::int64_t i = i_ + 1;  // next rod, 1-based
         const bool upper = i <= n_upper_;
-        if (i == n_upper_ + 1) piece_ = table_[0].pieces().size();  // lower half walks down
+        if (i == n_upper_ + 1) {  // the lower half walks down in s
+            piece_ = table_[0].pieces().size();
+            guess_.forget();
+        }
         // j: s_j = (2j + 1) / (2n), ascending in the upper half, descending in the lower.
         const std::int64_t j = upper ? i - 1 : n_ - i;
         // Rods of this half still to make, capped by the caller's count.
@@ -94,12 +102,17 @@ void RodGenerator::finish(double* rods, std::int64_t m) {
         double prev = prev_;
         for (std::int64_t r = 0; r < m; ++r) prev = rods[r] = std::min(rods[r], prev);
     }
-    // The last three rods, for the next exact solve's guess.
-    const double older[3] = {prev_, prev2_, prev3_};
-    auto back = [&](std::int64_t k) { return k < m ? rods[m - 1 - k] : older[k - m]; };
-    prev3_ = back(2);
-    prev2_ = back(1);
-    prev_ = back(0);
+    // The last rods of a table piece start the next exact solves' guesses.
+    prev_ = rods[m - 1];
+    if (m > 1) {
+        guess_.forget();
+        const double two_n = 2.0 * static_cast<double>(n_);
+        for (std::int64_t r = std::max<std::int64_t>(0, m - QuantileGuess::kHeld); r < m; ++r) {
+            const std::int64_t i = i_ + r + 1;
+            const std::int64_t j = i <= n_upper_ ? i - 1 : n_ - i;
+            guess_.remember(QuantileTable::v_of(static_cast<double>(2 * j + 1) / two_n), rods[r]);
+        }
+    }
     i_ += m;
 }
 

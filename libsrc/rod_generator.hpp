@@ -11,12 +11,13 @@
 //     F: a piecewise Chebyshev table of each half (QuantileTable), exact
 //     solves only where the table is not worth it;
 //   - otherwise: an exact solve per rod (solve_quantile), started from the
-//     quadratic extrapolation of the three previous rods.
+//     polynomial through the previous rods (QuantileGuess).
 #pragma once
 
 #include <cstdint>
 
 #include "mono_quantile.hpp"
+#include "quantile_guess.hpp"
 #include "quantile_table.hpp"
 #include "rod_cdf.hpp"
 #include "status.hpp"
@@ -53,7 +54,8 @@ private:
     MonoQuantile mono_;
     QuantileTable table_[2];    // [0] lower, [1] upper
     std::size_t piece_ = 0;     // cursor into the current half's pieces
-    double prev_ = 0.0, prev2_ = 0.0, prev3_ = 0.0;  // last three rods
+    double prev_ = 0.0;          // the last rod
+    QuantileGuess guess_;        // the last rods, for exact solves' guesses
     double floor_ = 0.0, ceil_ = 0.0;  // F(floor_) < 1/(2n), Q(ceil_) < 1/(2n)
 };
 
