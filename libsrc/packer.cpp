@@ -13,8 +13,11 @@
 namespace rcpack {
 
 // At most n/2 + 2 gaps are held (see place), in as many entries; n/8 more
-// keeps the FIFO's compactions rare.
+// keeps the FIFO's compactions rare, and from kRadixMinRods rods on also
+// holds the radix heap's links and partly filled chunks, with room to spare.
 std::int64_t Packer::workspace_doubles(std::int64_t n) { return n / 2 + n / 8 + 18; }
+static_assert(RadixGaps::overhead_doubles(Packer::kRadixMinRods / 2 + 2) <= Packer::kRadixMinRods / 8 / 2,
+              "the radix heap's chunks fit in half the workspace's slack (which grows faster with n)");
 
 Status Packer::init(double f, std::int64_t n, double* work) noexcept {
     f_ = f;
@@ -23,8 +26,10 @@ Status Packer::init(double f, std::int64_t n, double* work) noexcept {
     cap_ = static_cast<std::size_t>(workspace_doubles(n));
     heap_ = 0;
     tail_ = head_ = cap_;
+    radix_ = n >= kRadixMinRods;
     if (work) {
         a_ = work;
+        radix_gaps_.init(a_);
         return Status::ok;
     }
     // Untouched pages are not resident: memory grows with use. Large arrays
@@ -38,12 +43,14 @@ Status Packer::init(double f, std::int64_t n, double* work) noexcept {
         madvise(p, bytes_, MADV_HUGEPAGE);
         a_ = static_cast<double*>(p);
         owned_ = Owner::mapped;
+        radix_gaps_.init(a_);
         return Status::ok;
     }
 #endif
     a_ = static_cast<double*>(std::malloc(bytes_));
     if (!a_) return Status::out_of_memory;
     owned_ = Owner::malloced;
+    radix_gaps_.init(a_);
     return Status::ok;
 }
 
@@ -85,11 +92,12 @@ void Packer::add(const double* rods, std::int64_t count) {
     constexpr std::int64_t kBlock = 256;
     for (std::int64_t b = 0; b < count; b += kBlock) {
         const std::int64_t m = count - b < kBlock ? count - b : kBlock;
-        place(rods + b, m);
+        if (radix_) place<true>(rods + b, m); else place<false>(rods + b, m);
         rods_.add_block(buf_, m);
     }
 }
 
+template <bool kRadix>
 void Packer::place(const double* rods, std::int64_t count) {
     const double f = f_, f2 = 1.0 + 2.0 * f;
     std::int64_t k = 0;
@@ -108,15 +116,34 @@ void Packer::place(const double* rods, std::int64_t count) {
         k = 1;
     }
     double* const a = a_;
+    // The bottom part of the array (heap or chunks) may grow to `need`
+    // doubles: the FIFO moves up if it is in the way (the workspace bound
+    // guarantees room then).
+    auto room = [this](std::size_t need) {
+        if (need > tail_) compact();
+    };
+    auto bottom = [this] { return kRadix ? radix_gaps_.end() : heap_; };
     for (; k < count; ++k) {
         const double L = rods[k] * scale_;
         buf_[k] = L;
         // The largest gap: FIFO front (an entry of -g means two gaps g) or heap top.
         double g;
         const double front = head_ > tail_ ? std::fabs(a[head_ - 1]) : -1.0;
-        const bool from_heap = heap_ > 0 && a[0] > front;
+        bool from_heap;
+        if constexpr (kRadix) {
+            from_heap = radix_gaps_.top() > front;  // (-1 when empty)
+        } else {
+            from_heap = heap_ > 0 && a[0] > front;
+        }
         if (from_heap) {
-            g = a[0];  // left at the root: replaced by the remainder, or popped
+            // Binary heap: left at the root, replaced by the remainder or
+            // popped below. Radix heap: taken now.
+            if constexpr (kRadix) {
+                g = radix_gaps_.top();
+                radix_gaps_.pop(room);
+            } else {
+                g = a[0];
+            }
         } else {
             g = front;
             double& e = a[head_ - 1];  // a pair leaves one gap g; a single goes
@@ -134,7 +161,9 @@ void Packer::place(const double* rods, std::int64_t count) {
         int sides;
         if (g >= need) {
             const double rest = g - L - side;
-            if (from_heap) {
+            if constexpr (kRadix) {
+                radix_gaps_.push(rest, room);
+            } else if (from_heap) {
                 replace_top(rest);  // usually sinks a level or two: L << g
             } else {
                 if (tail_ == heap_) compact();
@@ -144,17 +173,19 @@ void Packer::place(const double* rods, std::int64_t count) {
             ++live_;
             sides = 1;
         } else {
-            if (from_heap) {
-                std::pop_heap(a, a + heap_);
-                --heap_;
+            if constexpr (!kRadix) {
+                if (from_heap) {
+                    std::pop_heap(a, a + heap_);
+                    --heap_;
+                }
             }
             line_.add(need - g);
             sides = 2;
         }
-        const std::int64_t room = to_come - live_;
-        if (room <= 0) continue;
-        if (sides > room) sides = 1;
-        if (tail_ == heap_) compact();
+        const std::int64_t room_left = to_come - live_;
+        if (room_left <= 0) continue;
+        if (sides > room_left) sides = 1;
+        if (tail_ == bottom()) compact();
         a[--tail_] = sides == 2 ? -side : side;  // -g: two gaps g
         live_ += sides;
     }

@@ -8,17 +8,21 @@
 //     non-increasing order, so side gaps form a sorted FIFO. A pair of equal
 //     side gaps (a widening) is one entry, marked by its sign bit.
 //   - a rod that fits leaves a remainder g - L - f L, kept in a binary
-//     max-heap (remainders are not monotone).
+//     max-heap (remainders are not monotone), or from kRadixMinRods rods on
+//     in a radix heap (radix_gaps.hpp), which needs no more than that the
+//     largest gap never grows.
 //   - the largest gap is the larger of the FIFO front and the heap top, and
 //     never grows, so the whole structure is a monotone priority queue.
 //   - only gaps that can still be the largest are kept: at most n/2 + 2.
-// Heap at the bottom of the array growing up, FIFO at the top growing down;
-// when they meet, the FIFO's live part is moved back to the top.
+// Heap (or the radix heap's chunks) at the bottom of the array growing up,
+// FIFO at the top growing down; when they meet, the FIFO's live part is
+// moved back to the top.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 
+#include "radix_gaps.hpp"
 #include "status.hpp"
 #include "summation.hpp"
 
@@ -26,6 +30,11 @@ namespace rcpack {
 
 class Packer {
 public:
+    // From this many rods on, remainders go to the radix heap.
+    // (Below, the binary heap is mostly in cache, and the radix heap's
+    // partly filled chunks would not fit in the workspace's slack.)
+    static constexpr std::int64_t kRadixMinRods = std::int64_t(1) << 21;
+
     // Doubles of workspace needed for n rods.
     static std::int64_t workspace_doubles(std::int64_t n);
 
@@ -47,6 +56,7 @@ public:
 private:
     void compact();
     void replace_top(double v);
+    template <bool kRadix>
     void place(const double* rods, std::int64_t count);  // count <= 256; scaled rods to buf_
     double buf_[256];
 
@@ -60,6 +70,8 @@ private:
     std::size_t bytes_ = 0;
     std::size_t cap_ = 0, heap_ = 0, tail_ = 0, head_ = 0;
     std::int64_t n_ = 0, placed_ = 0, live_ = 0;  // rods in all, rods placed, gaps held
+    bool radix_ = false;
+    RadixGaps radix_gaps_;  // remainders when radix_ (else the binary heap [0, heap_))
 };
 
 // Checks caller rods as every packing entry point does: n >= 1

@@ -3,10 +3,14 @@
 // per-rod solves (white-box, on the kernels).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <iomanip>
 #include <queue>
 #include <random>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include "distribution.hpp"
@@ -14,6 +18,7 @@
 #include "packer.hpp"
 #include "rod_cdf.hpp"
 #include "rod_generator.hpp"
+#include "summation.hpp"
 
 namespace {
 
@@ -40,8 +45,77 @@ double plain_heap_phi(const std::vector<double>& rods, double f) {
     return static_cast<double>(total / line);
 }
 
+// The same algorithm with the packer's own arithmetic (libsrc/packer.cpp),
+// on a plain binary heap that holds every gap: rods scaled by the same power
+// of two, summed by BlockSum in blocks of 256 from rod 0, the line summed by
+// NeumaierSum in rod order (first L (1 + f), then need - g for every rod that
+// does not fit), the same expressions for need, side and remainder. Only the
+// structure that finds the largest gap differs (no FIFO, no pruning), and the
+// largest gap has one value however it is found: phi must agree to the last
+// bit. The line depends on the gaps only through the rods that do not fit:
+// a gap chosen wrongly, dropped or altered shows once it changes which rods
+// fit or which gaps they widen.
+// Returns phi (unclipped, as Packer::phi) after every `every` rods (a
+// multiple of 256: the packer's blocks when it is fed that many at a time;
+// 0: none) and after the last.
+std::vector<double> plain_heap_running_phi(const double* rods, std::size_t n, double f, std::size_t every) {
+    constexpr std::size_t kBlock = 256;
+    const double scale = std::ldexp(1.0, -std::max(std::ilogb(rods[0]), -1022));
+    const double f2 = 1.0 + 2.0 * f;
+    std::priority_queue<double> gaps;
+    rcpack::BlockSum total;
+    rcpack::NeumaierSum line;
+    std::vector<double> block, phi;
+    block.reserve(kBlock);
+    for (std::size_t i = 0; i < n; ++i) {
+        const double L = rods[i] * scale;
+        block.push_back(L);
+        if (i == 0) {
+            line.add(L * (1.0 + f));
+            gaps.push(f * L);
+        } else {
+            const double g = gaps.top();
+            gaps.pop();
+            const double side = f * L;
+            const double need = L * f2;
+            if (g >= need) {
+                gaps.push(side);
+                gaps.push(g - L - side);
+            } else {
+                line.add(need - g);
+                gaps.push(side);
+                gaps.push(side);
+            }
+        }
+        if (block.size() == kBlock || i + 1 == n) {
+            total.add_block(block.data(), static_cast<std::int64_t>(block.size()));
+            block.clear();
+        }
+        if ((every > 0 && (i + 1) % every == 0) || i + 1 == n) phi.push_back(total.value() / line.value());
+    }
+    return phi;
+}
+
+// phi as pack_rods gives it (at most 1).
+double plain_heap_phi_exact(const double* rods, std::size_t n, double f) {
+    return std::min(plain_heap_running_phi(rods, n, f, 0).back(), 1.0);
+}
+double plain_heap_phi_exact(const std::vector<double>& rods, double f) {
+    return plain_heap_phi_exact(rods.data(), rods.size(), f);
+}
+
+// Both values to the last bit, for a failure message (gtest may print fewer
+// digits than tell them apart).
+std::string both(double got, double want) {
+    std::ostringstream s;
+    s << std::setprecision(17) << got << " vs plain heap " << want;
+    return s.str();
+}
+
 // 1000 random rod sets: random lengths over many decades, runs of exact ties,
-// zero-length rods at the end, random f; sorted non-increasing.
+// zero-length rods at the end, random f; sorted non-increasing. Against the
+// definition in long double (to 1e-13), and bit for bit against the plain
+// heap with the packer's arithmetic.
 TEST(FastPacker, MatchesPlainHeapOnRandomRodSets) {
     std::mt19937_64 rng(12345);
     for (int set = 0; set < 1000; ++set) {
@@ -62,6 +136,8 @@ TEST(FastPacker, MatchesPlainHeapOnRandomRodSets) {
         double phi = -1;
         ASSERT_EQ(rcpack::pack_rods(static_cast<std::int64_t>(rods.size()), rods.data(), f, phi), Status::ok);
         ASSERT_NEAR(phi, plain_heap_phi(rods, f), 1e-13) << "set " << set << " n " << n << " f " << f;
+        const double exact = plain_heap_phi_exact(rods, f);
+        EXPECT_EQ(phi, exact) << "set " << set << " n " << n << " f " << f << ": " << both(phi, exact);
     }
 }
 
@@ -81,6 +157,83 @@ struct Case {
     std::int64_t n;
 };
 
+// Bit for bit against the plain heap with the packer's arithmetic, on the
+// rods the library generates (tables) for single lognormals from
+// monodisperse to sigma 6 and mixtures with sizes up to 1e12 apart, mono and
+// lognormal parts together: many decades of rod lengths, long runs of rods
+// that do not fit, remainders spread over the whole range. f = 0.7654, and
+// two random f in [0, 2] for each case up to n = 20000. Rods that do not fit
+// come mostly early, the pruning of gaps late, and only rods that do not fit
+// make the line depend on the gaps; so besides phi of all n rods, checked:
+//   - pack_rods of the first n/7, n/49, n/343 rods (rods of fair size at the
+//     end, where gaps are pruned), and
+//   - a Packer for all n fed 1024 rods at a time as the pipeline feeds it,
+//     phi after every batch (a wrong gap shows before later rods hide it).
+TEST(FastPacker, BitForBitPlainHeapOnWideAndMixedRods) {
+    const Case cases[] = {
+        {{{1.0, 0.0, 1.0}}, 20000},
+        {{{1.0, 0.5, 1.0}}, 20000},
+        {{{1.0, 1.0, 1.0}}, 20000},
+        {{{1.0, 2.0, 1.0}}, 20000},
+        {{{1.0, 3.0, 1.0}}, 20000},
+        {{{1.0, 4.0, 1.0}}, 20000},
+        {{{1.0, 5.0, 1.0}}, 20000},
+        {{{1.0, 6.0, 1.0}}, 20000},
+        {{{1.0, 3.0, 1.0}}, 300000},
+        {{{1.0, 6.0, 1.0}}, 300000},
+        {{{1.0, 0.5, 1.0}, {1e12, 0.5, 1.0}}, 20000},
+        {{{1.0, 0.0, 0.5}, {1e6, 0.0, 0.5}}, 20000},
+        {{{1.0, 0.0, 0.5}, {2.0, 0.0, 0.5}}, 20000},
+        {{{1.0, 0.5, 1.0}, {1e6, 0.5, 1e-6}}, 20000},
+        {{{1.0, 2.0, 1.0}, {1e3, 0.1, 1.0}, {1e-3, 1.0, 0.5}}, 20000},
+        {{{1.0, 0.0, 0.3}, {10.0, 1.0, 0.4}, {1e4, 0.0, 0.3}}, 20000},
+        {{{1e-6, 0.0, 1.0}, {1.0, 3.0, 1.0}, {1e5, 0.5, 1.0}}, 20000},
+        {{{1.0, 0.0, 1.0}, {1e4, 0.0, 1e-3}, {1e8, 6.0, 1.0}}, 20000},
+        // From Packer::kRadixMinRods rods on, remainders go to the radix heap.
+        {{{1.0, 1.0, 1.0}}, 2200000},
+        {{{1.0, 3.0, 1.0}}, 2200000},
+        {{{1.0, 6.0, 1.0}}, 2200000},
+        {{{1.0, 0.5, 1.0}, {1e12, 0.5, 1.0}}, 2200000},
+        {{{1.0, 0.0, 0.3}, {10.0, 1.0, 0.4}, {1e4, 0.0, 0.3}}, 2200000},
+    };
+    static_assert(rcpack::Packer::kRadixMinRods <= 2200000, "the last cases use the radix heap");
+    constexpr std::int64_t kBatch = 1024;
+    std::mt19937_64 rng(271828);
+    std::uniform_real_distribution<double> u(0.0, 2.0);
+    int index = 0;
+    for (const Case& c : cases) {
+        rcpack::Distribution d;
+        for (const auto& comp : c.comps) ASSERT_EQ(d.add(comp), Status::ok);
+        rcpack::RodCdf cdf;
+        ASSERT_EQ(rcpack::RodCdf::build(d, cdf), Status::ok);
+        const std::vector<double> rods = generate(cdf, c.n, true);
+        std::vector<double> fs = {0.7654};
+        if (c.n <= 20000) fs.insert(fs.end(), {u(rng), u(rng)});
+        for (const double f : fs) {
+            std::ostringstream what;
+            what << "case " << index << " (" << c.comps.size() << " components, first sigma " << c.comps[0].sigma
+                 << "), n " << c.n << ", f " << std::setprecision(17) << f;
+            for (const std::int64_t m : {c.n, c.n / 7, c.n / 49, c.n / 343}) {
+                double phi = -1;
+                ASSERT_EQ(rcpack::pack_rods(m, rods.data(), f, phi), Status::ok);
+                ASSERT_GT(phi, 0.0);
+                const double want = plain_heap_phi_exact(rods.data(), static_cast<std::size_t>(m), f);
+                EXPECT_EQ(phi, want) << what.str() << ", first " << m << " rods: " << both(phi, want);
+            }
+            rcpack::Packer packer;
+            ASSERT_EQ(packer.init(f, c.n), Status::ok);
+            const std::vector<double> running = plain_heap_running_phi(rods.data(), rods.size(), f, kBatch);
+            for (std::int64_t done = 0, k = 0; done < c.n; done += kBatch, ++k) {
+                packer.add(rods.data() + done, std::min(kBatch, c.n - done));
+                const double want = running[static_cast<std::size_t>(k)];
+                EXPECT_EQ(packer.phi(), want)
+                    << what.str() << ", fed " << std::min(done + kBatch, c.n) << " rods: " << both(packer.phi(), want);
+                if (packer.phi() != want) break;  // one report per packing
+            }
+        }
+        ++index;
+    }
+}
 
 // Table rods equal exact per-rod solves to 1e-13 relative, over single
 // lognormals, mixtures with monodisperse kinks and widely separated sizes.

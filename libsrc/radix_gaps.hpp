@@ -1,0 +1,221 @@
+// The packer's remainders for large n: a radix heap, a max-priority queue for
+// keys that never exceed the last one taken (the packer's largest gap never
+// grows, docs/algorithm.md section 2), on the bits of the gap (a double >= 0,
+// whose bit pattern orders like its value), in digits of kBits bits.
+//
+// The equal bucket holds gaps equal to the last one taken; bucket (i, j)
+// those whose highest digit differing from it is digit i, where their digit
+// is j (below the last one's). The largest gap is in the equal bucket or
+// else in the first nonempty bucket (lowest i, then highest j), whose
+// largest key is kept. Taking it: a bucket of at most kScan gaps gives it up
+// by a scan; a larger one is first spilled into lower digits around its
+// largest gap (each gap moves down at most kDigits times). At wide
+// distributions most rods chip a little off gaps clustered just below the
+// largest, so the work stays in a few small buckets instead of the depth of
+// a binary heap (a cache miss per level); measured in docs/performance.md.
+//
+// Buckets are linked chunks of kChunk doubles (a link, then kChunk - 1 gaps)
+// in the packer's array, from the bottom up, freed chunks reused; the caller
+// supplies room when a chunk must be added. At most
+// ceil(h / (kChunk - 1)) + kBuckets chunks hold h gaps.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+
+namespace rcpack {
+
+class RadixGaps {
+public:
+    static constexpr std::size_t kChunk = 128;
+    static constexpr int kBits = 6, kRadix = 1 << kBits;      // digits of 6 bits
+    static constexpr int kDigits = (63 + kBits - 1) / kBits;  // keys < 2^63
+    static constexpr int kBuckets = kDigits * kRadix + 1;     // and the equal one
+    static constexpr std::uint32_t kScan = 32;  // a bucket this small is scanned, not spilled
+
+    // Doubles the chunks can need beyond their gaps, for h <= n gaps.
+    static constexpr std::int64_t overhead_doubles(std::int64_t n) {
+        return n / static_cast<std::int64_t>(kChunk - 1) + 1 + (kBuckets + 1) * static_cast<std::int64_t>(kChunk);
+    }
+
+    void init(double* a) {
+        a_ = a;
+        end_ = 0;
+        free_ = kNone;
+        levels_ = 0;
+        last_ = kInfBits;
+        top_ = -1.0;
+        for (Bucket& b : bucket_) b = {kNone, kFull, 0};
+        for (std::uint64_t& d : digits_) d = 0;
+    }
+
+    std::size_t end() const { return end_; }  // doubles used from the bottom
+
+    // The largest gap, or -1 if there is none (kept: the packer asks per rod).
+    double top() const { return top_; }
+
+    // Removes the largest gap. room(k) must make end() + k doubles usable.
+    template <class Room>
+    void pop(Room&& room) {
+        take(room);
+        top_ = bucket_[kEqual].head != kNone ? from_bits(last_)
+                                              : (levels_ ? from_bits(bucket_[first()].max) : -1.0);
+    }
+
+    // Adds a gap v >= 0, at most the last gap taken (by any queue).
+    template <class Room>
+    void push(double v, Room&& room) {
+        insert(v, room);
+        if (v > top_) top_ = v;
+    }
+
+private:
+    static constexpr std::uint32_t kNone = ~std::uint32_t(0);
+    static constexpr std::uint32_t kFull = kChunk - 1;  // gaps per chunk; also "no chunk yet"
+    static constexpr std::uint64_t kInfBits = 0x7ff0000000000000u;
+    static constexpr int kEqual = kBuckets - 1;
+    struct Bucket {
+        std::uint32_t head;  // newest chunk, or kNone
+        std::uint32_t fill;  // gaps in the newest chunk (the others are full); kFull if none
+        std::uint64_t max;   // largest key
+    };
+
+    template <class Room>
+    void take(Room& room) {
+        if (bucket_[kEqual].head == kNone) {
+            const int b = first();
+            Bucket& q = bucket_[b];
+            // A small bucket gives up its largest gap by a scan, not a
+            // spill: the others stay where they are (still in place about
+            // the last gap taken, which they do not exceed).
+            if (q.fill <= kScan && link(q.head) == kNone) {
+                double* g = a_ + std::size_t(q.head) * kChunk + 1;
+                const double top = from_bits(q.max);  // (gaps >= 0 order as doubles too)
+                std::uint32_t at = 0;
+                while (g[at] != top) ++at;
+                g[at] = g[--q.fill];
+                if (q.fill == 0) {
+                    release(q.head);
+                    q = {kNone, kFull, 0};
+                    clear(b);
+                } else {
+                    double m = g[0];
+                    for (std::uint32_t r = 1; r < q.fill; ++r) m = m < g[r] ? g[r] : m;
+                    q.max = bits(m);
+                }
+                return;
+            }
+            spill(b, room);
+        }
+        Bucket& z = bucket_[kEqual];
+        if (--z.fill == 0) {
+            const std::uint32_t c = z.head;
+            z.head = link(c);
+            release(c);
+            z.fill = kFull;  // full, or no chunk
+        }
+    }
+
+    template <class Room>
+    void insert(double v, Room& room) {
+        const std::uint64_t k = bits(v), x = k ^ last_;
+        int b = kEqual;
+        if (x != 0) {
+            const int i = static_cast<int>(static_cast<unsigned>(63 - __builtin_clzll(x)) / kBits);
+            b = i * kRadix + static_cast<int>((k >> (kBits * i)) & (kRadix - 1));
+        }
+        Bucket& q = bucket_[b];
+        if (q.fill == kFull) {  // the newest chunk is full, or there is none
+            const std::uint32_t c = acquire(room);
+            set_link(c, q.head);
+            if (q.head == kNone) {
+                q.max = k;
+                if (b != kEqual) {
+                    levels_ |= 1u << (b / kRadix);
+                    digits_[b / kRadix] |= std::uint64_t(1) << (b % kRadix);
+                }
+            }
+            q.head = c;
+            q.fill = 0;
+        }
+        a_[std::size_t(q.head) * kChunk + 1 + q.fill++] = v;
+        if (k > q.max) q.max = k;
+    }
+
+    // The bucket holding the largest gap when the equal bucket is empty.
+    int first() const {
+        const int i = __builtin_ctz(levels_);
+        return i * kRadix + (63 - __builtin_clzll(digits_[i]));
+    }
+
+    // Marks bucket b (not the equal one) empty.
+    void clear(int b) {
+        const int i = b / kRadix;
+        digits_[i] &= ~(std::uint64_t(1) << (b % kRadix));
+        if (digits_[i] == 0) levels_ &= ~(1u << i);
+    }
+
+    static std::uint64_t bits(double v) {
+        std::uint64_t k;
+        std::memcpy(&k, &v, sizeof k);
+        return k;
+    }
+    static double from_bits(std::uint64_t k) {
+        double v;
+        std::memcpy(&v, &k, sizeof v);
+        return v;
+    }
+    std::uint32_t link(std::uint32_t c) const {
+        std::uint32_t l;
+        std::memcpy(&l, a_ + std::size_t(c) * kChunk, sizeof l);
+        return l;
+    }
+    void set_link(std::uint32_t c, std::uint32_t l) { std::memcpy(a_ + std::size_t(c) * kChunk, &l, sizeof l); }
+
+    template <class Room>
+    std::uint32_t acquire(Room& room) {
+        if (free_ != kNone) {
+            const std::uint32_t c = free_;
+            free_ = link(c);
+            return c;
+        }
+        room(end_ + kChunk);
+        end_ += kChunk;
+        return static_cast<std::uint32_t>(end_ / kChunk - 1);
+    }
+    void release(std::uint32_t c) {
+        set_link(c, free_);
+        free_ = c;
+    }
+
+    // Empties bucket b (the first nonempty one) into lower digits, around
+    // its largest key, which becomes the last one taken.
+    template <class Room>
+    void spill(int b, Room& room) {
+        Bucket& q = bucket_[b];
+        last_ = q.max;
+        std::uint32_t c = q.head, fill = q.fill;
+        q = {kNone, kFull, 0};
+        clear(b);
+        while (c != kNone) {
+            const std::uint32_t next = link(c);
+            const double* g = a_ + std::size_t(c) * kChunk + 1;
+            for (std::uint32_t r = 0; r < fill; ++r) insert(g[r], room);
+            release(c);
+            c = next;
+            fill = kFull;
+        }
+    }
+
+    double* a_ = nullptr;
+    std::size_t end_ = 0;
+    std::uint32_t free_ = kNone;
+    std::uint32_t levels_ = 0;            // digit levels with a nonempty bucket
+    std::uint64_t digits_[kDigits] = {};  // per level, its nonempty buckets
+    std::uint64_t last_ = kInfBits;
+    double top_ = -1.0;
+    Bucket bucket_[kBuckets];
+};
+
+}  // namespace rcpack
