@@ -1,10 +1,20 @@
 // The one definition of the opaque handle rcp_dist of include/rcpack.h: a
-// mixture of components (libsrc/distribution.hpp). Every capi file that
-// looks inside a handle includes this.
+// mixture of components (libsrc/distribution.hpp) and the rod plans it keeps
+// between calls (libsrc/rod_plan.hpp), dropped whenever a component is
+// added. Every capi file that looks inside a handle includes this.
 #pragma once
 
 #include "distribution.hpp"
+#include "rod_plan.hpp"
 
 struct rcp_dist {
     rcpack::Distribution dist;
+    mutable rcpack::PlanCache plans;  // const handles may be shared by threads: guarded inside
+
+    // Every change of dist goes through here.
+    rcpack::Status add(const rcpack::Component& c) noexcept {
+        const rcpack::Status s = dist.add(c);
+        if (s == rcpack::Status::ok) plans.clear();
+        return s;
+    }
 };

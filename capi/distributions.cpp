@@ -25,7 +25,7 @@ int add_shape(rcp_dist* d, double volume, Make&& make) {
     return guarded([&] {
         rcpack::ShapePtr shape;
         if (const Status s = make(shape); s != Status::ok) return s;
-        return d->dist.add(rcpack::shape_component(std::move(shape), volume));
+        return d->add(rcpack::shape_component(std::move(shape), volume));
     });
 }
 
@@ -45,7 +45,7 @@ void rcp_dist_destroy(rcp_dist* d) { delete d; }
 
 int rcp_dist_add_lognormal(rcp_dist* d, double d43, double sigma, double volume) {
     if (!d) return RCP_ENULL;
-    return guarded([&] { return d->dist.add(rcpack::Component{d43, sigma, volume}); });
+    return guarded([&] { return d->add(rcpack::Component{d43, sigma, volume}); });
 }
 
 int rcp_dist_add_mono(rcp_dist* d, double diameter, double volume) {

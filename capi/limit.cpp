@@ -78,7 +78,7 @@ int rcp_phi_converged(const rcp_dist* d, double tol, int64_t n_max, double* phi,
         std::int64_t cap = 0;
         if (const rcpack::Status s = ladder_and_cap(d, n_max, n0, cap); s != rcpack::Status::ok) return s;
         rcpack::ConvergedResult r;
-        const rcpack::Status s = rcpack::phi_converged(d->dist, RCPACK_GAP_FRACTION, tol, cap, r);
+        const rcpack::Status s = rcpack::phi_converged(d->dist, RCPACK_GAP_FRACTION, tol, cap, r, nullptr, &d->plans);
         if (s != rcpack::Status::ok) return s;
         *phi = r.phi;
         *err = r.err;

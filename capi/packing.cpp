@@ -15,7 +15,7 @@ extern "C" {
 
 int rcp_rods(const rcp_dist* d, int64_t n, double* rods) {
     if (!d || !rods) return RCP_ENULL;
-    return guarded([&] { return rcpack::rods_of(d->dist, n, rods); });
+    return guarded([&] { return rcpack::rods_of(d->dist, n, rods, &d->plans); });
 }
 
 int rcp_pack(int64_t n, const double* rods, double f, double* phi) {
@@ -26,7 +26,7 @@ int rcp_pack(int64_t n, const double* rods, double f, double* phi) {
 
 int rcp_phi(const rcp_dist* d, int64_t n, double* phi) {
     if (!d || !phi) return RCP_ENULL;
-    return guarded([&] { return rcpack::phi_of(d->dist, n, RCPACK_GAP_FRACTION, *phi); });
+    return guarded([&] { return rcpack::phi_of(d->dist, n, RCPACK_GAP_FRACTION, *phi, nullptr, &d->plans); });
 }
 
 int rcp_pack_positions(int64_t n, const double* rods, double f, double* left_ends,

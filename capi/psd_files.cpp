@@ -91,7 +91,7 @@ int add_text(rcp_dist* d, const char* text, std::size_t len, int format, int uni
                     : rcpack::make_table(static_cast<std::int64_t>(data.shares.size()), data.edges.data(),
                                          data.shares.data(), shape);
             if (made != Status::ok) return made;
-            return d->dist.add(rcpack::shape_component(std::move(shape), volume));
+            return d->add(rcpack::shape_component(std::move(shape), volume));
         });
         if (s != RCP_SUCCESS) {
             diag.message = std::string("the ") + rcpack::psd_kind_name(static_cast<int>(data.kind)) +

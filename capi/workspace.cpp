@@ -36,7 +36,7 @@ int rcp_pack_ws(int64_t n, const double* rods, double f, double* phi, double* wo
 int rcp_phi_ws(const rcp_dist* d, int64_t n, double* phi, double* work, int64_t lwork) {
     if (!d || !phi) return RCP_ENULL;
     if (const int s = check_workspace(n, work, lwork); s != RCP_SUCCESS) return s;
-    return guarded([&] { return rcpack::phi_of(d->dist, n, RCPACK_GAP_FRACTION, *phi, work); });
+    return guarded([&] { return rcpack::phi_of(d->dist, n, RCPACK_GAP_FRACTION, *phi, work, &d->plans); });
 }
 
 }  // extern "C"

@@ -23,6 +23,7 @@ set(RCPACK_KERNEL_SOURCES
   libsrc/mono_quantile.cpp
   libsrc/quantile_table.cpp
   libsrc/rod_generator.cpp
+  libsrc/rod_plan.cpp
   # packing: the packer and its gap structure, positions, the pipeline
   libsrc/packer.cpp
   libsrc/packer_positions.cpp

@@ -251,8 +251,13 @@ const char *rcp_unit_name(int unit);
 
 /* ==== 3. Rods and packing (docs/c-api.md, "Rods and packing") ===========
  *
- * Thread-safe: d is only read. Time O(n log n); memory about 5 bytes per
- * rod for phi, 40 for positions, none kept after the call. */
+ * Thread-safe: d is not changed (threads may share a const distribution).
+ * Time O(n log n); memory about 5 bytes per rod for phi, 40 for positions,
+ * none kept after the call, except that a distribution keeps its rod
+ * quantile tables for the last 16 n it was asked (kilobytes each, a few
+ * hundred at 1e8 rods; dropped when a component is added, freed by
+ * rcp_dist_destroy): asked again at such an n it costs the rods and the
+ * packing only, with results bit for bit those of a fresh distribution. */
 
 /* The n rods of Eq. 24, L_i = F^-1((2n - 2i + 1) / (2n)), i = 1..n, written
  * to rods[0..n-1] in non-increasing order. rods must hold n doubles.

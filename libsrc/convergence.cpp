@@ -175,7 +175,7 @@ bool ladder_estimate(const std::vector<double>& phi, double& estimate, double& e
 }
 
 Status phi_converged(const Distribution& d, double f, double tol, std::int64_t n_max, ConvergedResult& out,
-                     std::vector<Rung>* trace) noexcept {
+                     std::vector<Rung>* trace, PlanCache* cache) noexcept {
     try {
         double n0d = 0.0;
         if (const Status s = ladder_start(d, n0d); s != Status::ok) return s;
@@ -183,7 +183,7 @@ Status phi_converged(const Distribution& d, double f, double tol, std::int64_t n
         if (n0d > static_cast<double>(n_max)) {
             // Not even the first rung fits: phi of n_max rods, no error bar.
             double p = 0.0;
-            if (const Status s = phi_of(d, n_max, f, p); s != Status::ok) return s;
+            if (const Status s = phi_of(d, n_max, f, p, nullptr, cache); s != Status::ok) return s;
             if (trace) trace->push_back({n_max, p, false, p, kInf});
             out = {p, kInf, n_max, false};
             return Status::ok;
@@ -196,7 +196,7 @@ Status phi_converged(const Distribution& d, double f, double tol, std::int64_t n
             if (nd > static_cast<double>(n_max)) break;
             const std::int64_t n = static_cast<std::int64_t>(nd);
             double p = 0.0;
-            if (const Status s = phi_of(d, n, f, p); s != Status::ok) return s;
+            if (const Status s = phi_of(d, n, f, p, nullptr, cache); s != Status::ok) return s;
             phis.push_back(p);
             double est = p, err = kInf;
             const bool has = ladder_estimate(phis, est, err);

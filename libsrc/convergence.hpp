@@ -51,6 +51,8 @@
 
 namespace rcpack {
 
+class PlanCache;
+
 constexpr double kResolvedVolumeShare = 1e-6;
 constexpr double kResolvedRods = 100.0;
 constexpr std::int64_t kLadderStartMin = 1000;
@@ -129,8 +131,9 @@ struct ConvergedResult {
 // +infinity. Before kFirstEstimateRung: phi of the top rung, err = +inf.
 // tol > 0 finite, 1 <= n_max <= kMaxRods (the C layer checks). trace, if not
 // null, receives every rung. Errors of phi_of (out_of_memory, ...) are
-// returned as they are; out is then unchanged.
+// returned as they are; out is then unchanged. cache: d's kept plans
+// (rod_plan.hpp), or null.
 Status phi_converged(const Distribution& d, double f, double tol, std::int64_t n_max,
-                     ConvergedResult& out, std::vector<Rung>* trace = nullptr) noexcept;
+                     ConvergedResult& out, std::vector<Rung>* trace = nullptr, PlanCache* cache = nullptr) noexcept;
 
 }  // namespace rcpack

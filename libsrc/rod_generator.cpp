@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <new>
 
 #include "quantile.hpp"
 
@@ -16,15 +17,23 @@ Status RodGenerator::create(const RodCdf& cdf, std::int64_t n, RodGenerator& out
     g.floor_ = cdf.lower_bound(s_min);
     g.ceil_ = cdf.upper_bound(s_min);
     g.prev_ = g.ceil_;
+    std::shared_ptr<Tables> t;
+    try {
+        t = std::make_shared<Tables>();
+    } catch (const std::bad_alloc&) {
+        return Status::out_of_memory;
+    }
     if (cdf.all_mono()) {
         g.mode_ = Mode::mono;
-        if (const Status s = MonoQuantile::build(cdf, g.mono_); s != Status::ok) return s;
+        if (const Status s = MonoQuantile::build(cdf, t->mono); s != Status::ok) return s;
     } else if (use_table && n >= kTableMinRods && cdf.kink_count() <= kTableMaxKinks) {
         g.mode_ = Mode::table;
         for (int half = 0; half < 2; ++half)
-            if (const Status s = QuantileTable::build(cdf, half == 1, n, g.floor_, g.ceil_, g.table_[half]); s != Status::ok)
+            if (const Status s = QuantileTable::build(cdf, half == 1, n, g.floor_, g.ceil_, t->table[half]);
+                s != Status::ok)
                 return s;
     }
+    g.tables_ = std::move(t);
     out = std::move(g);
     return Status::ok;
 }
@@ -48,7 +57,7 @@ Status RodGenerator::next(double* out, std::int64_t count) noexcept {
         const std::int64_t i = i_ + 1;  // next rod, 1-based
         const bool upper = i <= n_upper_;
         if (i == n_upper_ + 1) {  // the lower half walks down in s
-            piece_ = table_[0].pieces().size();
+            piece_ = tables_->table[0].pieces().size();
             guess_.forget();
         }
         // j: s_j = (2j + 1) / (2n), ascending in the upper half, descending in the lower.
@@ -57,7 +66,7 @@ Status RodGenerator::next(double* out, std::int64_t count) noexcept {
         std::int64_t m = std::min(count - k, upper ? n_upper_ - i + 1 : n_ - i + 1);
         const double s = static_cast<double>(2 * j + 1) / two_n;
         if (mode_ == Mode::table) {
-            const auto& pieces = table_[upper].pieces();
+            const auto& pieces = tables_->table[upper].pieces();
             if (upper) {
                 while (piece_ + 1 < pieces.size() && s > pieces[piece_].b) ++piece_;
             } else {
@@ -71,7 +80,7 @@ Status RodGenerator::next(double* out, std::int64_t count) noexcept {
                                              : static_cast<std::int64_t>(std::ceil((edge - 1.0) / 2.0));
             m = std::min(m, std::max<std::int64_t>(1, upper ? j_end - j + 1 : j - j_end + 1));
             if (p.coef >= 0) {
-                table_[upper].eval_many(p, static_cast<double>(2 * j + 1), upper ? 1.0 : -1.0, two_n, out + k, m);
+                tables_->table[upper].eval_many(p, static_cast<double>(2 * j + 1), upper ? 1.0 : -1.0, two_n, out + k, m);
                 finish(out + k, m);
                 k += m;
                 continue;
@@ -82,7 +91,7 @@ Status RodGenerator::next(double* out, std::int64_t count) noexcept {
         }
         double L;
         if (mode_ == Mode::mono) {
-            L = mono_.quantile(upper, static_cast<double>(2 * j + 1), two_n);
+            L = tables_->mono.quantile(upper, static_cast<double>(2 * j + 1), two_n);
         } else if (const Status st = exact_rod(upper, s, L); st != Status::ok) {
             return st;
         }

@@ -15,6 +15,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 
 #include "mono_quantile.hpp"
 #include "quantile_guess.hpp"
@@ -33,7 +34,9 @@ public:
     static constexpr std::size_t kTableMaxKinks = 4096;
 
     // cdf must outlive the generator; 1 <= n <= kMaxRods. use_table = false
-    // forces exact solves (for tests and cross-checks).
+    // forces exact solves (for tests and cross-checks). A copy of a
+    // generator that has produced nothing yet starts again from the first
+    // rod and shares its tables (read only: copies may run in threads).
     static Status create(const RodCdf& cdf, std::int64_t n, RodGenerator& out, bool use_table = true) noexcept;
 
     // Writes the next count rods (in units of cdf.scale()), non-increasing.
@@ -51,8 +54,11 @@ private:
     std::int64_t n_upper_ = 0;  // rods i <= n_upper_ are in the upper half
     std::int64_t i_ = 0;        // rods produced so far
     Mode mode_ = Mode::exact;
-    MonoQuantile mono_;
-    QuantileTable table_[2];    // [0] lower, [1] upper
+    struct Tables {
+        MonoQuantile mono;
+        QuantileTable table[2];  // [0] lower, [1] upper
+    };
+    std::shared_ptr<const Tables> tables_;
     std::size_t piece_ = 0;     // cursor into the current half's pieces
     double prev_ = 0.0;          // the last rod
     QuantileGuess guess_;        // the last rods, for exact solves' guesses

@@ -2,11 +2,13 @@
 
 #include <cfloat>
 #include <cmath>
+#include <memory>
 
 #include "packer.hpp"
 #include "quantile.hpp"
 #include "rod_cdf.hpp"
 #include "rod_generator.hpp"
+#include "rod_plan.hpp"
 
 namespace rcpack {
 
@@ -17,10 +19,11 @@ Status check_n(std::int64_t n) {
 constexpr std::int64_t kBatch = 512;
 }  // namespace
 
-Status rods_of(const Distribution& d, std::int64_t n, double* rods) noexcept {
+Status rods_of(const Distribution& d, std::int64_t n, double* rods, PlanCache* cache) noexcept {
     if (const Status s = check_n(n); s != Status::ok) return s;
-    RodCdf cdf;
-    if (const Status s = RodCdf::build(d, cdf); s != Status::ok) return s;
+    std::shared_ptr<const RodPlan> plan;
+    if (const Status s = PlanCache::plan(cache, d, n, plan); s != Status::ok) return s;
+    const RodCdf& cdf = plan->cdf;
     // The longest and shortest rods decide whether all fit in the caller's
     // units (rods are monotone); check before writing anything.
     const double q = 0.5 / static_cast<double>(n);
@@ -31,22 +34,21 @@ Status rods_of(const Distribution& d, std::int64_t n, double* rods) noexcept {
         return s;
     const double scale = cdf.scale();
     if (!(top * scale <= DBL_MAX) || !(bottom * scale >= DBL_MIN)) return Status::out_of_range;
-    RodGenerator gen;
-    if (const Status s = RodGenerator::create(cdf, n, gen); s != Status::ok) return s;
+    RodGenerator gen = plan->start;
     if (const Status s = gen.next(rods, n); s != Status::ok) return s;
     for (std::int64_t i = 0; i < n; ++i) rods[i] *= scale;  // exact: a power of two
     return Status::ok;
 }
 
-Status phi_of(const Distribution& d, std::int64_t n, double f, double& phi, double* work) noexcept {
+Status phi_of(const Distribution& d, std::int64_t n, double f, double& phi, double* work,
+              PlanCache* cache) noexcept {
     if (const Status s = check_n(n); s != Status::ok) return s;
     if (!std::isfinite(f) || !(f >= 0.0)) return Status::invalid_value;
-    RodCdf cdf;
-    if (const Status s = RodCdf::build(d, cdf); s != Status::ok) return s;
+    std::shared_ptr<const RodPlan> plan;
+    if (const Status s = PlanCache::plan(cache, d, n, plan); s != Status::ok) return s;
     Packer packer;
     if (const Status s = packer.init(f, n, work); s != Status::ok) return s;
-    RodGenerator gen;
-    if (const Status s = RodGenerator::create(cdf, n, gen); s != Status::ok) return s;
+    RodGenerator gen = plan->start;
     double batch[kBatch];
     for (std::int64_t done = 0; done < n; done += kBatch) {
         const std::int64_t m = n - done < kBatch ? n - done : kBatch;

@@ -43,9 +43,9 @@ endif()
 
 # ---- api: the C API, by section of the header -----------------------------------
 # Conventions and status, rods and packing: reference values, hand-made rod
-# sets, identities, statuses, threads.
+# sets, identities, statuses, threads, what a distribution keeps between calls.
 rcpack_api_test(rcpack_tests api/test_reference_values.cpp api/test_packer.cpp api/test_identities.cpp
-  api/test_status.cpp api/test_threads.cpp)
+  api/test_status.cpp api/test_threads.cpp api/test_plans.cpp)
 rcpack_api_test(rcpack_positions_tests api/test_positions.cpp)
 # Distributions: every component kind; size-distribution files on the export
 # corpus of tests/data/psd, and the manual's table of refusals.

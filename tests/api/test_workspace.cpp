@@ -272,6 +272,27 @@ TEST(Workspace, PhiWsAllocatesOnlyPerDistribution) {
         EXPECT_LT(at[2].bytes, std::size_t(lwork_of(ns[2])) * sizeof(double) / 100) << k.name;
     }
 }
+
+// A distribution asked again at the same n keeps its rod CDF and tables
+// (libsrc/rod_plan.hpp): the call allocates nothing, with the same phi; a
+// component added drops them.
+TEST(Workspace, SameDistributionAgainAllocatesNothing) {
+    DistPtr d = make_dist({{1.0, 0.8, 1.0}});
+    ASSERT_EQ(rcp_dist_add_mono(d.get(), 3.0, 0.5), RCP_SUCCESS);
+    const std::int64_t n = 2000;
+    std::vector<double> work(lwork_of(n));
+    double first = -1, again = -1, changed = -1;
+    const Counts a = count([&] { ASSERT_EQ(rcp_phi_ws(d.get(), n, &first, work.data(), lwork_of(n)), RCP_SUCCESS); });
+    const Counts b = count([&] { ASSERT_EQ(rcp_phi_ws(d.get(), n, &again, work.data(), lwork_of(n)), RCP_SUCCESS); });
+    EXPECT_GT(a.calls, 0);
+    EXPECT_EQ(b.calls, 0);
+    EXPECT_EQ(b.bytes, 0u);
+    EXPECT_EQ(again, first);
+    ASSERT_EQ(rcp_dist_add_lognormal(d.get(), 10.0, 0.2, 0.2), RCP_SUCCESS);
+    const Counts c = count([&] { ASSERT_EQ(rcp_phi_ws(d.get(), n, &changed, work.data(), lwork_of(n)), RCP_SUCCESS); });
+    EXPECT_GT(c.calls, 0);
+    EXPECT_NE(changed, first);
+}
 #endif
 
 }  // namespace
