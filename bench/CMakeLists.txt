@@ -15,6 +15,7 @@ endif()
 
 add_executable(scaling scaling.cpp)
 target_link_libraries(scaling PRIVATE rcpack)
+target_compile_definitions(scaling PRIVATE RCPACK_SCALING_TABLE="${PROJECT_SOURCE_DIR}/tests/data/psd/plain_laser.csv")
 
 # What embedding costs: phi of a changing distribution at small N against
 # packing its rods; packing at sigma = 3 against sigma = 0.

@@ -5,12 +5,15 @@
 //      call (one lognormal with sigma drifting 0.3 -> 0.8 over the calls; a
 //      lognormal + monodisperse mixture), on the same distribution again and
 //      again, and rcp_pack on the N ready rods;
-//   2. wide distributions: rcp_pack per rod at sigma = 3 against sigma = 0.
+//   2. wide distributions: rcp_pack per rod at sigma = 0, 1, 3, 6, and the
+//      ratio to sigma = 0, at each wide N; at N <= 4e6 also a plain binary
+//      heap of all gaps (std::priority_queue, the textbook structure).
 // CPU time of this thread, medians of REPEATS runs, the loops alternated.
-// Usage: embedding [repeats >= 5] [wide N (default 4e6)]
+// Usage: embedding [repeats >= 5] [wide N ... (default 4e6)]
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <queue>
 #include <vector>
 
 #include "bench_util.hpp"
@@ -27,15 +30,38 @@ rcp_dist* lognormal(double sigma, bool with_mono) {
 
 double sink = 0.0;  // keeps the results alive
 
+// docs/algorithm.md section 2 with every gap in a std::priority_queue.
+double plain_heap_phi(const std::vector<double>& rods, double f) {
+    std::priority_queue<double> gaps;
+    double line = rods[0] * (1.0 + f), total = rods[0];
+    gaps.push(f * rods[0]);
+    for (std::size_t i = 1; i < rods.size(); ++i) {
+        const double L = rods[i], g = gaps.top();
+        gaps.pop();
+        total += L;
+        if (g >= L * (1.0 + 2.0 * f)) {
+            gaps.push(f * L);
+            gaps.push(g - L - f * L);
+        } else {
+            line += L * (1.0 + 2.0 * f) - g;
+            gaps.push(f * L);
+            gaps.push(f * L);
+        }
+    }
+    return total / line;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
     const int repeats = argc > 1 && std::atoi(argv[1]) >= 5 ? std::atoi(argv[1]) : 5;
-    const long wide_n = argc > 2 ? std::atol(argv[2]) : 4000000;
+    std::vector<long> wide;
+    for (int a = 2; a < argc; ++a) wide.push_back(std::atol(argv[a]));
+    if (wide.empty()) wide.push_back(4000000);
     const int calls = 400;
     std::printf("bench/embedding: CPU time per call, medians of %d runs of %d calls (us)\n", repeats, calls);
-    std::printf("%7s %-24s %12s %12s %12s %10s\n", "N", "distribution", "fresh (us)", "same (us)", "pack (us)",
-                "fresh/pack");
+    std::printf("%7s %-24s %12s %12s %12s %10s %10s\n", "N", "distribution", "fresh (us)", "same (us)", "pack (us)",
+                "fresh/pack", "same/pack");
     for (long n : {500L, 2000L, 16000L}) {
         for (bool mix : {false, true}) {
             std::vector<double> fresh, same, pack;
@@ -68,28 +94,44 @@ int main(int argc, char** argv) {
                 }) * 1e3 / calls);
             }
             rcp_dist_destroy(fixed);
-            std::printf("%7ld %-24s %12.2f %12.2f %12.2f %9.1fx\n", n,
+            std::printf("%7ld %-24s %12.2f %12.2f %12.2f %9.1fx %9.1fx\n", n,
                         mix ? "lognormal + mono" : "lognormal, drifting", median(fresh), median(same), median(pack),
-                        median(fresh) / median(pack));
+                        median(fresh) / median(pack), median(same) / median(pack));
         }
     }
-    std::printf("\nrcp_pack of N = %ld ready rods, ns per rod (medians of %d)\n", wide_n, repeats);
-    std::printf("%6s %12s %8s\n", "sigma", "ns/rod", "ratio");
-    double base = 0.0;
-    for (double sigma : {0.0, 1.0, 3.0}) {
-        rcp_dist* d = lognormal(sigma, false);
-        std::vector<double> rods(static_cast<std::size_t>(wide_n));
-        if (rcp_rods(d, wide_n, rods.data()) != RCP_SUCCESS) std::abort();
-        std::vector<double> t;
+    std::printf("\nrcp_pack of N ready rods of one lognormal, ns per rod (medians of %d)\n", repeats);
+    std::printf("%11s %6s %10s %14s %18s\n", "N", "sigma", "ns/rod", "ratio to s=0", "plain heap ns/rod");
+    const double sigmas[] = {0.0, 1.0, 3.0, 6.0};
+    for (long wide_n : wide) {
+        // All rods first, then the sigmas alternated in every repeat, so that
+        // the ratios compare runs made side by side.
+        std::vector<std::vector<double>> rods;
+        for (double sigma : sigmas) {
+            rcp_dist* d = lognormal(sigma, false);
+            rods.emplace_back(static_cast<std::size_t>(wide_n));
+            if (rcp_rods(d, wide_n, rods.back().data()) != RCP_SUCCESS) std::abort();
+            rcp_dist_destroy(d);
+        }
+        const bool plain = wide_n <= 4000000;
+        std::vector<std::vector<double>> t(4), tp(4);
         for (int r = 0; r < repeats; ++r)
-            t.push_back(cpu_ms([&] {
-                double phi;
-                if (rcp_pack(wide_n, rods.data(), RCPACK_GAP_FRACTION, &phi) != RCP_SUCCESS) std::abort();
-                sink += phi;
-            }) * 1e6 / static_cast<double>(wide_n));
-        if (sigma == 0.0) base = median(t);
-        std::printf("%6.1f %12.2f %7.2fx\n", sigma, median(t), median(t) / base);
-        rcp_dist_destroy(d);
+            for (int k = 0; k < 4; ++k) {
+                t[k].push_back(cpu_ms([&] {
+                    double phi;
+                    if (rcp_pack(wide_n, rods[k].data(), RCPACK_GAP_FRACTION, &phi) != RCP_SUCCESS) std::abort();
+                    sink += phi;
+                }) * 1e6 / static_cast<double>(wide_n));
+                if (plain)
+                    tp[k].push_back(cpu_ms([&] { sink += plain_heap_phi(rods[k], RCPACK_GAP_FRACTION); }) * 1e6 /
+                                    static_cast<double>(wide_n));
+            }
+        for (int k = 0; k < 4; ++k) {
+            const double ns = median(t[k]), ratio = ns / median(t[0]);
+            if (plain)
+                std::printf("%11ld %6.1f %10.2f %13.2fx %18.2f\n", wide_n, sigmas[k], ns, ratio, median(tp[k]));
+            else
+                std::printf("%11ld %6.1f %10.2f %13.2fx %18s\n", wide_n, sigmas[k], ns, ratio, "-");
+        }
     }
     return sink > 0.0 ? 0 : 1;
 }

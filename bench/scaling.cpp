@@ -1,8 +1,9 @@
 // bench/scaling: rcp_phi time, ns per rod and peak memory against N, for
-// single lognormals sigma in {0, 0.5, 1, 3}, N = 1e3 ... 1e8.
+// single lognormals sigma in {0, 0.5, 1, 3} and a measured 60-class table
+// (tests/data/psd/plain_laser.csv, a bimodal powder), N = 1e3 ... 1e8.
 // Usage: scaling [out_prefix (default scaling)] [max_exponent (default 8)]
-// Writes <prefix>.csv and, with gnuplot, <prefix>.png; prints a table and the
-// log-log slope of time against N per sigma.
+// Writes <prefix>.csv and, with gnuplot, <prefix>.png (ns per rod against
+// N); prints a table and the log-log slope of time against N per case.
 //
 // Each (sigma, N) runs in a forked child, so that getrusage's peak RSS is
 // that of one rcp_phi call: bytes/rod = (peak RSS - RSS before the call) / N.
@@ -41,6 +42,7 @@ struct Result {
     int status;
 };
 
+// sigma < 0: the 60-class table.
 Result run_child(double sigma, long n) {
     int fd[2];
     if (pipe(fd) != 0) return {0, 0, 0, -100};
@@ -50,7 +52,13 @@ Result run_child(double sigma, long n) {
         Result r{0, 0, 0, 0};
         rcp_dist* d = nullptr;
         rcp_dist_create(&d);
-        rcp_dist_add_lognormal(d, 1.0, sigma, 1.0);
+        if (sigma < 0.0) {
+            if (rcp_dist_add_psd_file(d, RCPACK_SCALING_TABLE, RCP_PSD_AUTO, RCP_UNIT_NONE, 1.0, nullptr) !=
+                RCP_SUCCESS)
+                _exit(2);
+        } else {
+            rcp_dist_add_lognormal(d, 1.0, sigma, 1.0);
+        }
         const long before = rss_now_kb();
         std::vector<double> ms;
         const int reps = n >= 100000000 ? 1 : 3;
@@ -76,47 +84,49 @@ Result run_child(double sigma, long n) {
 int main(int argc, char** argv) {
     const std::string prefix = argc > 1 ? argv[1] : "scaling";
     const int max_exp = argc > 2 ? std::atoi(argv[2]) : 8;
-    const double sigmas[] = {0.0, 0.5, 1.0, 3.0};
+    const double sigmas[] = {0.0, 0.5, 1.0, 3.0, -1.0};  // -1: the 60-class table
     FILE* csv = std::fopen((prefix + ".csv").c_str(), "w");
     if (!csv) {
         std::perror("csv");
         return 1;
     }
-    std::fprintf(csv, "sigma,N,ms,ns_per_rod,peak_rss_bytes_per_rod,phi\n");
-    std::printf("%5s %10s %10s %10s %12s %15s\n", "sigma", "N", "ms", "ns/rod", "bytes/rod", "phi");
+    std::fprintf(csv, "case,N,ms,ns_per_rod,peak_rss_bytes_per_rod,phi\n");
+    std::printf("%9s %10s %10s %10s %12s %15s\n", "case", "N", "ms", "ns/rod", "bytes/rod", "phi");
     int failures = 0;
     for (double sigma : sigmas) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "sigma=%.1f", sigma);
+        const std::string name = sigma < 0.0 ? "60-class" : buf;
         double sx = 0, sy = 0, sxx = 0, sxy = 0, tx = 0, ty = 0, txx = 0, txy = 0;
         int m = 0, mt = 0;
         for (int e = 3; e <= max_exp; ++e) {
             const long n = std::lround(std::pow(10.0, e));
             const Result r = run_child(sigma, n);
             if (r.status) {
-                std::printf("sigma %.1f N %ld: status %d\n", sigma, n, r.status);
+                std::printf("%s N %ld: status %d\n", name.c_str(), n, r.status);
                 ++failures;
                 continue;
             }
             const double ns = r.ms * 1e6 / static_cast<double>(n);
             const double bpr = r.rss_kb_delta * 1024.0 / static_cast<double>(n);
-            std::printf("%5.1f %10ld %10.3f %10.2f %12.2f %15.12f\n", sigma, n, r.ms, ns, bpr, r.phi);
-            std::fprintf(csv, "%.1f,%ld,%.6f,%.4f,%.4f,%.15f\n", sigma, n, r.ms, ns, bpr, r.phi);
+            std::printf("%9s %10ld %10.3f %10.2f %12.2f %15.12f\n", name.c_str(), n, r.ms, ns, bpr, r.phi);
+            std::fprintf(csv, "%s,%ld,%.6f,%.4f,%.4f,%.15f\n", name.c_str(), n, r.ms, ns, bpr, r.phi);
             const double x = std::log10(static_cast<double>(n)), y = std::log10(r.ms);
             sx += x, sy += y, sxx += x * x, sxy += x * y, ++m;
             if (e >= 5) tx += x, ty += y, txx += x * x, txy += x * y, ++mt;
         }
         if (m > 1)
-            std::printf("sigma %.1f: log-log slope of time against N = %.3f (N >= 1e5: %.3f)\n\n", sigma,
+            std::printf("%s: log-log slope of time against N = %.3f (N >= 1e5: %.3f)\n\n", name.c_str(),
                         (m * sxy - sx * sy) / (m * sxx - sx * sx),
                         mt > 1 ? (mt * txy - tx * ty) / (mt * txx - tx * tx) : 0.0);
     }
     std::fclose(csv);
     const std::string gp = "gnuplot -e \"set terminal pngcairo size 900,600 noenhanced; set output '" + prefix +
-                           ".png'; set datafile separator ','; set logscale xy; set key top left; "
-                           "set xlabel 'N (rods)'; set ylabel 'rcp_phi CPU time (ms)'; "
-                           "set title 'rcp_phi: time against N (dashed: slope 1)'; "
-                           "plot for [s in '0.0 0.5 1.0 3.0'] '" + prefix +
-                           ".csv' using (strcol(1) eq s ? \\$2 : 1/0):3 with linespoints title 'sigma = '.s, "
-                           "2e-5*x with lines dashtype 2 lc 'gray' title 'slope 1'\" 2>&1";
+                           ".png'; set datafile separator ','; set logscale x; set key top right; "
+                           "set xlabel 'N (rods)'; set ylabel 'rcp_phi CPU time per rod (ns)'; set yrange [0:*]; "
+                           "set title 'rcp_phi: time per rod against N'; "
+                           "plot for [s in 'sigma=0.0 sigma=0.5 sigma=1.0 sigma=3.0 60-class'] '" + prefix +
+                           ".csv' using (strcol(1) eq s ? \\$2 : 1/0):4 with linespoints title s\" 2>&1";
     if (std::system(gp.c_str()) != 0) std::printf("gnuplot failed or missing: no %s.png\n", prefix.c_str());
     return failures ? 1 : 0;
 }
