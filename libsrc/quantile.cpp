@@ -19,9 +19,11 @@ bool halley_finish(const RodCdf::Eval& e, double g, double x, double lo, double 
     if (!(std::fabs(hn) <= 1e-4)) return false;
     const double r2 = e.d2x / g1;
     const double h = hn / (1.0 + 0.5 * hn * r2);
+    if (!(std::fabs(h) <= 1e-4)) return false;
     const double err = (0.25 * r2 * r2 + std::fabs(e.d3x / g1) / 6.0) * std::fabs(h * h * h);
     if (!(err <= 0x1p-54)) return false;
-    const double y = x + x * std::expm1(h);
+    // e^h - 1 for |h| <= 1e-4: the cubic is exact to h^4 / 24 < 5e-18.
+    const double y = x + x * (h * (1.0 + h * (0.5 + h * (1.0 / 6.0))));
     if (!(y > lo && y < hi && y > e.smooth_lo && y < e.smooth_hi)) return false;
     L = y;
     return true;

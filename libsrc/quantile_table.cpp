@@ -14,6 +14,24 @@ namespace {
 constexpr int kMaxD = QuantileTable::kMaxDegree;
 constexpr double kPi = 3.14159265358979323846;
 
+// cos(pi k j / D), k, j <= D, for the degrees D the tables use (computed
+// once: constants, no state).
+using Cosines = double[kMaxD + 1][kMaxD + 1];
+const Cosines& cosines_of(int D) {
+    struct Table {
+        Cosines c[3] = {};
+        Table() {
+            for (int d = 0; d < 3; ++d) {
+                const int D = 16 + 8 * d;
+                for (int k = 0; k <= D; ++k)
+                    for (int j = 0; j <= D; ++j) c[d][k][j] = std::cos(kPi * ((k * j) % (2 * D)) / D);
+            }
+        }
+    };
+    static const Table table;
+    return table.c[(D - 16) / 8];
+}
+
 struct Builder {
     const RodCdf& cdf;
     bool upper;
@@ -23,12 +41,19 @@ struct Builder {
     std::vector<double>& coefs;
     int D2;              // the doubled degree 2 d0: nodes of a piece
     int expected_nodes;  // per piece, for the exact-or-table choice
-    double cosines[kMaxD + 1][kMaxD + 1];
+    const Cosines& cosines;  // of degree D2
 
-    // L is decreasing in s for the upper half, increasing for the lower.
+    // L is decreasing in s for the upper half, increasing for the lower. The
+    // end shared by two pieces is solved once.
+    double last_s = 0.0, last_L = 0.0;  // (no node is at s = 0)
     Status node(double s, double v, double guess, double& L) {
+        if (s == last_s) {
+            L = last_L;
+            return Status::ok;
+        }
         double density = 0.0;
         const Status st = solve_quantile(cdf, upper, s, floor, ceil, guess, L, &density);
+        last_s = s, last_L = L;
         // dL/dv (QuantileGuess: the line through the only point held).
         if (st == Status::ok)
             history.remember(v, L, density > 0.0 ? (upper ? -4.0 : 4.0) * v * v * v / density : 0.0);
@@ -48,9 +73,20 @@ struct Builder {
         const int st = D2 / d;
         double smallest = HUGE_VAL;
         for (int i = 0; i <= d; ++i) smallest = std::min(smallest, std::fabs(f[i * st]));
+        // cos(pi k (d - i) / d) = (-1)^k cos(pi k i / d): fold the nodes into
+        // sums and differences of mirror pairs (half the products).
+        const int h = d / 2;  // d is even
+        double e[kMaxD / 2 + 1], o[kMaxD / 2 + 1];
+        for (int i = 0; i < h; ++i) {
+            e[i] = f[i * st] + f[(d - i) * st];
+            o[i] = f[i * st] - f[(d - i) * st];
+        }
+        e[0] *= 0.5, o[0] *= 0.5;  // the end terms count half
+        e[h] = f[h * st], o[h] = 0.0;
         for (int k = 0; k <= d; ++k) {
-            double sum = 0.5 * (f[0] + (k % 2 ? -f[D2] : f[D2]));
-            for (int i = 1; i < d; ++i) sum += f[i * st] * cosines[k][i * st];
+            const double* g = k % 2 ? o : e;
+            double sum = g[0];
+            for (int i = 1; i <= h; ++i) sum += g[i] * cosines[k][i * st];
             c[k] = sum * (2.0 / d);
         }
         c[0] *= 0.5;
@@ -132,12 +168,7 @@ Status QuantileTable::build(const RodCdf& cdf, bool upper, std::int64_t n, doubl
         const int d0 = n <= (std::int64_t(1) << 14) ? 16 : (n <= (std::int64_t(1) << 20) ? 12 : 8);
         const double ratio = d0 == 16 ? 0.25 : (d0 == 12 ? 0.55 : 0.93);  // in s
         Builder bld{cdf, upper, static_cast<double>(n), floor, ceil,
-                    t.pieces_, t.coefs_, 2 * d0, d0 + 1, {}, {}};
-        const int D = 2 * d0;
-        double cosine[2 * D];  // cos(pi k j / D) depends on k j mod 2D only
-        for (int m = 0; m < 2 * D; ++m) cosine[m] = std::cos(kPi * m / D);
-        for (int k = 0; k <= D; ++k)
-            for (int j = 0; j <= D; ++j) bld.cosines[k][j] = cosine[(k * j) % (2 * D)];
+                    t.pieces_, t.coefs_, 2 * d0, d0 + 1, cosines_of(2 * d0), 0.0, 0.0, {}};
         // Breakpoints: octaves of s and the s of each monodisperse kink.
         std::vector<double> cuts;
         for (double s = 0.5; s > s_min; s *= ratio) cuts.push_back(s);

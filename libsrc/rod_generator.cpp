@@ -39,14 +39,16 @@ Status RodGenerator::create(const RodCdf& cdf, std::int64_t n, RodGenerator& out
 }
 
 Status RodGenerator::exact_rod(bool upper, double s, double& L) {
-    // The polynomial through the last rods in v, kept inside the bracket
-    // (floor_, prev_]: the new rod is at most the last.
-    const double v = QuantileTable::v_of(s);
-    const double guess = std::min(prev_, guess_.at(v, 0.5 * prev_));  // (ceil_ is twice an estimate)
+    // The polynomial through the last rods in ln v -> ln L (the tails are
+    // nearly straight there, and rods of exact pieces are far apart), kept
+    // inside the bracket (floor_, prev_]: the new rod is at most the last.
+    const double lv = 0.25 * std::log(s);  // ln v
+    const double guess = std::min(prev_, std::exp(guess_.at(lv, std::log(0.5 * prev_))));  // (ceil_: twice an estimate)
     double density = 0.0;
     const Status st = solve_quantile(*cdf_, upper, s, floor_, prev_, guess, L, &density);
-    // dL/dv = dL/ds ds/dv, ds/dv = 4 v^3, dL/ds = -+1 / density.
-    if (st == Status::ok) guess_.remember(v, L, density > 0.0 ? (upper ? -4.0 : 4.0) * v * v * v / density : 0.0);
+    // d ln L / d ln v = 4 d ln L / d ln s = -+4 s / (L density).
+    if (st == Status::ok)
+        guess_.remember(lv, std::log(L), density > 0.0 ? (upper ? -4.0 : 4.0) * s / (L * density) : 0.0);
     return st;
 }
 
@@ -119,7 +121,7 @@ void RodGenerator::finish(double* rods, std::int64_t m) {
         for (std::int64_t r = std::max<std::int64_t>(0, m - QuantileGuess::kHeld); r < m; ++r) {
             const std::int64_t i = i_ + r + 1;
             const std::int64_t j = i <= n_upper_ ? i - 1 : n_ - i;
-            guess_.remember(QuantileTable::v_of(static_cast<double>(2 * j + 1) / two_n), rods[r]);
+            guess_.remember(0.25 * std::log(static_cast<double>(2 * j + 1) / two_n), std::log(rods[r]));
         }
     }
     i_ += m;

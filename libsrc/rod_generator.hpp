@@ -11,7 +11,7 @@
 //     F: a piecewise Chebyshev table of each half (QuantileTable), exact
 //     solves only where the table is not worth it;
 //   - otherwise: an exact solve per rod (solve_quantile), started from the
-//     polynomial through the previous rods (QuantileGuess).
+//     polynomial through the previous rods in log-log form (QuantileGuess).
 #pragma once
 
 #include <cstdint>
@@ -61,7 +61,7 @@ private:
     std::shared_ptr<const Tables> tables_;
     std::size_t piece_ = 0;     // cursor into the current half's pieces
     double prev_ = 0.0;          // the last rod
-    QuantileGuess guess_;        // the last rods, for exact solves' guesses
+    QuantileGuess guess_;        // the last rods (ln v, ln L), for exact solves' guesses
     double floor_ = 0.0, ceil_ = 0.0;  // F(floor_) < 1/(2n), Q(ceil_) < 1/(2n)
 };
 

@@ -25,8 +25,9 @@ inline std::string g(double x) {
 
 inline std::vector<Case> cases() {
     std::vector<Case> out;
-    for (double s : {0.0, 1e-12, 1e-8, 1e-4, 0.01, 0.5, 1.0, 2.0, 3.0, 4.0, 5.0})
-        for (std::int64_t n : {std::int64_t(1), std::int64_t(2), std::int64_t(1000), std::int64_t(64000)})
+    for (double s : {0.0, 1e-12, 1e-8, 1e-4, 0.01, 0.5, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0})
+        for (std::int64_t n : {std::int64_t(1), std::int64_t(2), std::int64_t(100), std::int64_t(500),
+                               std::int64_t(1000), std::int64_t(2000), std::int64_t(64000)})
             out.push_back({"lognormal sigma=" + g(s), {{1.0, s, 1.0}}, n});
     for (double d : {1e-9, 1e-3, 1e3, 1e9}) out.push_back({"d43=" + g(d) + " sigma=1", {{d, 1.0, 1.0}}, 64000});
     for (std::int64_t n : {std::int64_t(1000000), std::int64_t(10000000)}) {
@@ -42,6 +43,11 @@ inline std::vector<Case> cases() {
     out.push_back({"mix narrow 1e-4 and mono", {{1.0, 1e-4, 0.5}, {1.0001, 0.0, 0.5}}, 64000});
     out.push_back({"mix Table 2 (d)", {{1.0, 0.3, 0.5}, {2.0, 0.0, 0.5}}, 16000});
     out.push_back({"mix mono ratio 1e6 volume 1e-6", {{1.0, 0.0, 1.0}, {1e6, 0.0, 1e-6}}, 1000000});
+    for (std::int64_t n : {std::int64_t(500), std::int64_t(2000), std::int64_t(64000), std::int64_t(3000000)}) {
+        out.push_back({"mix ratio 1e12, sigma 0.5/0.5", {{1.0, 0.5, 1.0}, {1e12, 0.5, 1.0}}, n});
+        out.push_back({"mix ratio 1e12, sigma 6/0", {{1.0, 6.0, 1.0}, {1e12, 0.0, 0.5}}, n});
+        out.push_back({"mix lognormal 0.5 + mono 3", {{1.0, 0.5, 1.0}, {3.0, 0.0, 0.5}}, n});
+    }
     return out;
 }
 
