@@ -46,17 +46,21 @@ struct Builder {
     // L is decreasing in s for the upper half, increasing for the lower. The
     // end shared by two pieces is solved once.
     double last_s = 0.0, last_L = 0.0;  // (no node is at s = 0)
-    Status node(double s, double v, double guess, double& L) {
+    // slope (if not null): dL/dv at the node.
+    double last_slope = 0.0;
+    Status node(double s, double v, double guess, double& L, double* slope = nullptr) {
         if (s == last_s) {
             L = last_L;
+            if (slope) *slope = last_slope;
             return Status::ok;
         }
         double density = 0.0;
         const Status st = solve_quantile(cdf, upper, s, floor, ceil, guess, L, &density);
-        last_s = s, last_L = L;
-        // dL/dv (QuantileGuess: the line through the only point held).
-        if (st == Status::ok)
-            history.remember(v, L, density > 0.0 ? (upper ? -4.0 : 4.0) * v * v * v / density : 0.0);
+        // dL/dv = dL/ds ds/dv, ds/dv = 4 v^3, dL/ds = -+1 / density.
+        const double dldv = density > 0.0 ? (upper ? -4.0 : 4.0) * v * v * v / density : 0.0;
+        last_s = s, last_L = L, last_slope = dldv;
+        if (slope) *slope = dldv;
+        if (st == Status::ok) history.remember(v, L, dldv);
         return st;
     }
 
@@ -113,23 +117,23 @@ struct Builder {
             return j == D2 ? va : (j == 0 ? vb : 0.5 * (va + vb) + 0.5 * (vb - va) * cosines[1][j]);
         };
         auto s_at = [&](int j, double v) { return j == D2 ? a : (j == 0 ? b : (v * v) * (v * v)); };
+        double df[kMaxD + 1];  // dL/dv at the nodes of degree d0
         for (int j = D2; j >= 0; j -= 2) {  // ascending s
             const double v = v_at(j);
-            if (const Status st = node(s_at(j, v), v, guess(v), f[j]); st != Status::ok) return st;
+            if (const Status st = node(s_at(j, v), v, guess(v), f[j], &df[j]); st != Status::ok) return st;
         }
         int degree = D2 / 2;
         if (!coefficients(f, degree, c)) {
             for (int j = D2 - 1; j >= 1; j -= 2) {
-                // The degree-d0 interpolant at node j: cos(k theta_j) by recurrence.
-                const double x = cosines[1][j];
-                double t0 = 1.0, t1 = x, sum = c[0] + c[1] * x;
-                for (int k = 2; k <= degree; ++k) {
-                    const double t2 = 2.0 * x * t1 - t0;
-                    sum += c[k] * t2;
-                    t0 = t1, t1 = t2;
-                }
-                const double v = v_at(j);
-                if (const Status st = node(s_at(j, v), v, sum, f[j]); st != Status::ok) return st;
+                // Guess: the cubic through the two neighbouring nodes with
+                // their slopes (Hermite), which knows more than the
+                // degree-d0 interpolant that just failed.
+                const double v = v_at(j), va1 = v_at(j + 1), vb1 = v_at(j - 1);
+                const double h = vb1 - va1, t = (v - va1) / h;
+                const double h00 = (1.0 + 2.0 * t) * (1.0 - t) * (1.0 - t), h10 = t * (1.0 - t) * (1.0 - t);
+                const double h01 = t * t * (3.0 - 2.0 * t), h11 = t * t * (t - 1.0);
+                const double g = h00 * f[j + 1] + h10 * h * df[j + 1] + h01 * f[j - 1] + h11 * h * df[j - 1];
+                if (const Status st = node(s_at(j, v), v, g, f[j]); st != Status::ok) return st;
             }
             degree = D2;
             if (!coefficients(f, degree, c)) degree = 0;
@@ -168,7 +172,7 @@ Status QuantileTable::build(const RodCdf& cdf, bool upper, std::int64_t n, doubl
         const int d0 = n <= (std::int64_t(1) << 14) ? 16 : (n <= (std::int64_t(1) << 20) ? 12 : 8);
         const double ratio = d0 == 16 ? 0.25 : (d0 == 12 ? 0.55 : 0.93);  // in s
         Builder bld{cdf, upper, static_cast<double>(n), floor, ceil,
-                    t.pieces_, t.coefs_, 2 * d0, d0 + 1, cosines_of(2 * d0), 0.0, 0.0, {}};
+                    t.pieces_, t.coefs_, 2 * d0, d0 + 1, cosines_of(2 * d0), 0.0, 0.0, 0.0, {}};
         // Breakpoints: octaves of s and the s of each monodisperse kink.
         std::vector<double> cuts;
         for (double s = 0.5; s > s_min; s *= ratio) cuts.push_back(s);
