@@ -122,8 +122,8 @@ int main(int argc, char** argv) {
     }
     std::fclose(csv);
     const std::string gp = "gnuplot -e \"set terminal pngcairo size 900,600 noenhanced; set output '" + prefix +
-                           ".png'; set datafile separator ','; set logscale x; set key top right; "
-                           "set xlabel 'N (rods)'; set ylabel 'rcp_phi CPU time per rod (ns)'; set yrange [0:*]; "
+                           ".png'; set datafile separator ','; set logscale xy; set key top right; "
+                           "set xlabel 'N (rods)'; set ylabel 'rcp_phi CPU time per rod (ns)'; "
                            "set title 'rcp_phi: time per rod against N'; "
                            "plot for [s in 'sigma=0.0 sigma=0.5 sigma=1.0 sigma=3.0 60-class'] '" + prefix +
                            ".csv' using (strcol(1) eq s ? \\$2 : 1/0):4 with linespoints title s\" 2>&1";

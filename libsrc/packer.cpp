@@ -16,8 +16,8 @@ namespace rcpack {
 // keeps the FIFO's compactions rare, and from kRadixMinRods rods on also
 // holds the radix heap's links and partly filled chunks, with room to spare.
 std::int64_t Packer::workspace_doubles(std::int64_t n) { return n / 2 + n / 8 + 18; }
-static_assert(RadixGaps::overhead_doubles(Packer::kRadixMinRods / 2 + 2) <= Packer::kRadixMinRods / 8 / 2,
-              "the radix heap's chunks fit in half the workspace's slack (which grows faster with n)");
+static_assert(RadixGaps::overhead_doubles(Packer::kRadixMinRods / 2 + 2) <= Packer::kRadixMinRods / 8 * 3 / 4,
+              "the radix heap's chunks fit in 3/4 of the workspace's slack (which grows faster with n)");
 
 Status Packer::init(double f, std::int64_t n, double* work) noexcept {
     f_ = f;

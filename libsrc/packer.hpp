@@ -33,7 +33,7 @@ public:
     // From this many rods on, remainders go to the radix heap.
     // (Below, the binary heap is mostly in cache, and the radix heap's
     // partly filled chunks would not fit in the workspace's slack.)
-    static constexpr std::int64_t kRadixMinRods = std::int64_t(1) << 21;
+    static constexpr std::int64_t kRadixMinRods = std::int64_t(1) << 20;
 
     // Doubles of workspace needed for n rods.
     static std::int64_t workspace_doubles(std::int64_t n);
