@@ -20,7 +20,7 @@ target_compile_definitions(scaling PRIVATE RCPACK_SCALING_TABLE="${PROJECT_SOURC
 # What embedding costs: phi of a changing distribution at small N against
 # packing its rods; packing at sigma = 3 against sigma = 0.
 add_executable(embedding embedding.cpp)
-target_link_libraries(embedding PRIVATE rcpack)
+target_link_libraries(embedding PRIVATE rcpack paper_method)
 
 # Numerics report: rods of the stiff cases against the extended-precision reference.
 if(RCPACK_EXTENDED_TESTS)

@@ -7,16 +7,17 @@
 //      again, and rcp_pack on the N ready rods;
 //   2. wide distributions: rcp_pack per rod at sigma = 0, 1, 3, 6, and the
 //      ratio to sigma = 0, at each wide N; at N <= 4e6 also a plain binary
-//      heap of all gaps (std::priority_queue, the textbook structure).
+//      heap of all gaps (std::priority_queue, the textbook structure: the
+//      paper method's packer, bench/paper_method.hpp).
 // CPU time of this thread, medians of REPEATS runs, the loops alternated.
 // Usage: embedding [repeats >= 5] [wide N ... (default 4e6)]
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <queue>
 #include <vector>
 
 #include "bench_util.hpp"
+#include "paper_method.hpp"
 #include "rcpack.h"
 
 namespace {
@@ -29,27 +30,6 @@ rcp_dist* lognormal(double sigma, bool with_mono) {
 }
 
 double sink = 0.0;  // keeps the results alive
-
-// docs/algorithm.md section 2 with every gap in a std::priority_queue.
-double plain_heap_phi(const std::vector<double>& rods, double f) {
-    std::priority_queue<double> gaps;
-    double line = rods[0] * (1.0 + f), total = rods[0];
-    gaps.push(f * rods[0]);
-    for (std::size_t i = 1; i < rods.size(); ++i) {
-        const double L = rods[i], g = gaps.top();
-        gaps.pop();
-        total += L;
-        if (g >= L * (1.0 + 2.0 * f)) {
-            gaps.push(f * L);
-            gaps.push(g - L - f * L);
-        } else {
-            line += L * (1.0 + 2.0 * f) - g;
-            gaps.push(f * L);
-            gaps.push(f * L);
-        }
-    }
-    return total / line;
-}
 
 }  // namespace
 
@@ -122,7 +102,7 @@ int main(int argc, char** argv) {
                     sink += phi;
                 }) * 1e6 / static_cast<double>(wide_n));
                 if (plain)
-                    tp[k].push_back(cpu_ms([&] { sink += plain_heap_phi(rods[k], RCPACK_GAP_FRACTION); }) * 1e6 /
+                    tp[k].push_back(cpu_ms([&] { sink += paper::pack_heap(rods[k], RCPACK_GAP_FRACTION); }) * 1e6 /
                                     static_cast<double>(wide_n));
             }
         for (int k = 0; k < 4; ++k) {

@@ -2,13 +2,19 @@
 // L(s), s in [s_min, 1/2] (upper: Q(L) = s; lower: F(L) = s), so that rods
 // cost a polynomial evaluation instead of a root solve.
 //
-// Pieces start as half octaves of s (the quantile is singular only at s = 0,
-// so on [a, a sqrt 2] an interpolant converges like 11.7^-k and degree 16
-// reaches the noise floor of its nodes), split at the kinks of F
-// (RodCdf::kinks: monodisperse diameters, class edges, power-law ends), and are halved until the last three Chebyshev
-// coefficients fall below kTol of the first. A piece that holds few rods, or
-// that will not converge (a kink, a very narrow component), is marked exact:
-// its rods are solved one by one. Nodes are exact quantiles (solve_quantile).
+// The variable is v = s^(1/4) (v_of): the quantile is singular at s = 0 only
+// (and beyond s = 1/2), and a piece [a, 4a] in s is [v, sqrt(2) v] in v,
+// which converges like 11.7^-k. Pieces start by n (build): few rods, two
+// octaves of s and degree 16 (few nodes); many rods, narrower pieces and
+// degree 12 or 8 (a cheaper polynomial per rod). They split at the kinks of
+// F (RodCdf::kinks: monodisperse diameters, class edges, power-law ends); a
+// piece whose last three coefficients exceed kTol of its smallest rod gets
+// the nodes in between (degree doubled, the Lobatto nodes nest), then is
+// halved. A piece that holds fewer rods than it would need nodes, or that
+// will not converge (a kink, a very narrow component), is marked exact: its
+// rods are solved one by one. Nodes are exact quantiles (solve_quantile),
+// started from the polynomial through the nodes before (QuantileGuess) or,
+// for the nodes of a doubled degree, the Hermite cubic of their neighbours.
 #pragma once
 
 #include <cmath>
