@@ -1,8 +1,12 @@
 // The exact quantile of the rod CDF: the L with Q(L) = s (upper half) or
-// F(L) = s (lower half), by safeguarded Newton (Numerical Recipes' rtsafe)
-// inside a bracket, with geometric bisection while the bracket spans more
-// than a factor 4. Converges for any bracket [lo, hi] that contains the root;
-// accurate to about one ulp of L beyond the conditioning of F.
+// F(L) = s (lower half), by safeguarded Newton (Numerical Recipes' rtsafe;
+// the step taken on ln F or ln Q against ln L) inside a bracket, with
+// geometric bisection while the bracket spans more than a factor 4. Ends at
+// a step below an ulp, or with a Halley step whose error (from the rod
+// CDF's d2F/dx2 and d3F/dx3, x = ln L) is below a quarter ulp with no kink
+// of F crossed: from a start within about 1e-5, one evaluation. Converges
+// for any bracket [lo, hi] that contains the root; accurate to about one ulp
+// of L beyond the conditioning of F.
 //
 // Why not boost::math::tools::newton_raphson_iterate: in Boost 1.74 its
 // bisection fallback is arithmetic (slow over brackets of many decades) and
