@@ -26,7 +26,11 @@ Status Packer::init(double f, std::int64_t n, double* work) noexcept {
     cap_ = static_cast<std::size_t>(workspace_doubles(n));
     heap_ = 0;
     tail_ = head_ = cap_;
-    radix_ = n >= kRadixMinRods;
+    // The radix heap orders gaps >= 0 only. A remainder g - L - f L of a rod
+    // that fits (g >= L (1 + 2 f) as rounded) is >= 0 for f = 0, and for
+    // f >= 2^-40, where f L exceeds the rounding of that test by far; a
+    // smaller f leaves the remainders to the binary heap.
+    radix_ = n >= kRadixMinRods && (f == 0.0 || f >= 0x1p-40);
     if (work) {
         a_ = work;
         radix_gaps_.init(a_);

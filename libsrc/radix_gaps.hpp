@@ -63,7 +63,8 @@ public:
                                               : (levels_ ? from_bits(bucket_[first()].max) : -1.0);
     }
 
-    // Adds a gap v >= 0, at most the last gap taken (by any queue).
+    // Adds a gap v >= 0 (a negative gap's bits would order above every
+    // positive one), at most the last gap taken (by any queue).
     template <class Room>
     void push(double v, Room&& room) {
         insert(v, room);
@@ -71,12 +72,12 @@ public:
     }
 
 private:
-    static constexpr std::uint32_t kNone = ~std::uint32_t(0);
+    static constexpr std::size_t kNone = ~std::size_t(0);
     static constexpr std::uint32_t kFull = kChunk - 1;  // gaps per chunk; also "no chunk yet"
     static constexpr std::uint64_t kInfBits = 0x7ff0000000000000u;
     static constexpr int kEqual = kBuckets - 1;
     struct Bucket {
-        std::uint32_t head;  // newest chunk, or kNone
+        std::size_t head;    // newest chunk, or kNone
         std::uint32_t fill;  // gaps in the newest chunk (the others are full); kFull if none
         std::uint64_t max;   // largest key
     };
@@ -90,7 +91,7 @@ private:
             // spill: the others stay where they are (still in place about
             // the last gap taken, which they do not exceed).
             if (q.fill <= kScan && link(q.head) == kNone) {
-                double* g = a_ + std::size_t(q.head) * kChunk + 1;
+                double* g = a_ + q.head * kChunk + 1;
                 const double top = from_bits(q.max);  // (gaps >= 0 order as doubles too)
                 std::uint32_t at = 0;
                 while (g[at] != top) ++at;
@@ -110,7 +111,7 @@ private:
         }
         Bucket& z = bucket_[kEqual];
         if (--z.fill == 0) {
-            const std::uint32_t c = z.head;
+            const std::size_t c = z.head;
             z.head = link(c);
             release(c);
             z.fill = kFull;  // full, or no chunk
@@ -127,7 +128,7 @@ private:
         }
         Bucket& q = bucket_[b];
         if (q.fill == kFull) {  // the newest chunk is full, or there is none
-            const std::uint32_t c = acquire(room);
+            const std::size_t c = acquire(room);
             set_link(c, q.head);
             if (q.head == kNone) {
                 q.max = k;
@@ -166,25 +167,25 @@ private:
         std::memcpy(&v, &k, sizeof v);
         return v;
     }
-    std::uint32_t link(std::uint32_t c) const {
-        std::uint32_t l;
-        std::memcpy(&l, a_ + std::size_t(c) * kChunk, sizeof l);
+    std::size_t link(std::size_t c) const {
+        std::size_t l;
+        std::memcpy(&l, a_ + c * kChunk, sizeof l);
         return l;
     }
-    void set_link(std::uint32_t c, std::uint32_t l) { std::memcpy(a_ + std::size_t(c) * kChunk, &l, sizeof l); }
+    void set_link(std::size_t c, std::size_t l) { std::memcpy(a_ + c * kChunk, &l, sizeof l); }
 
     template <class Room>
-    std::uint32_t acquire(Room& room) {
+    std::size_t acquire(Room& room) {
         if (free_ != kNone) {
-            const std::uint32_t c = free_;
+            const std::size_t c = free_;
             free_ = link(c);
             return c;
         }
         room(end_ + kChunk);
         end_ += kChunk;
-        return static_cast<std::uint32_t>(end_ / kChunk - 1);
+        return end_ / kChunk - 1;
     }
-    void release(std::uint32_t c) {
+    void release(std::size_t c) {
         set_link(c, free_);
         free_ = c;
     }
@@ -195,12 +196,13 @@ private:
     void spill(int b, Room& room) {
         Bucket& q = bucket_[b];
         last_ = q.max;
-        std::uint32_t c = q.head, fill = q.fill;
+        std::size_t c = q.head;
+        std::uint32_t fill = q.fill;
         q = {kNone, kFull, 0};
         clear(b);
         while (c != kNone) {
-            const std::uint32_t next = link(c);
-            const double* g = a_ + std::size_t(c) * kChunk + 1;
+            const std::size_t next = link(c);
+            const double* g = a_ + c * kChunk + 1;
             for (std::uint32_t r = 0; r < fill; ++r) insert(g[r], room);
             release(c);
             c = next;
@@ -210,7 +212,7 @@ private:
 
     double* a_ = nullptr;
     std::size_t end_ = 0;
-    std::uint32_t free_ = kNone;
+    std::size_t free_ = kNone;
     std::uint32_t levels_ = 0;            // digit levels with a nonempty bucket
     std::uint64_t digits_[kDigits] = {};  // per level, its nonempty buckets
     std::uint64_t last_ = kInfBits;

@@ -16,6 +16,7 @@
 #include "distribution.hpp"
 #include "kernel_util.hpp"
 #include "packer.hpp"
+#include "radix_gaps.hpp"
 #include "rod_cdf.hpp"
 #include "rod_generator.hpp"
 #include "summation.hpp"
@@ -150,6 +151,47 @@ TEST(FastPacker, CallerWorkspaceGivesSamePhi) {
     ASSERT_EQ(rcpack::pack_rods(5000, rods.data(), 0.7654, a), Status::ok);
     ASSERT_EQ(rcpack::pack_rods(5000, rods.data(), 0.7654, b, work.data()), Status::ok);
     EXPECT_EQ(a, b);
+}
+
+// The radix heap alone against std::priority_queue: random pushes never
+// above the last gap taken (as the packer's are), with runs of equal gaps,
+// zeros and gaps just below the last, popped and compared one by one.
+TEST(RadixGaps, MatchesPriorityQueue) {
+    std::mt19937_64 rng(4242);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int round = 0; round < 20; ++round) {
+        std::vector<double> a(1 << 20);
+        std::size_t tail = a.size();  // what the array holds above the chunks: nothing here
+        rcpack::RadixGaps h;
+        h.init(a.data());
+        auto room = [&](std::size_t need) { ASSERT_LE(need, tail); };
+        std::priority_queue<double> ref;
+        double last = 1e300;  // the last gap taken
+        for (int op = 0; op < 200000; ++op) {
+            const bool push = ref.empty() || rng() % 100 < 55 - round;
+            if (push) {
+                const int kind = static_cast<int>(rng() % 5);
+                double v = kind == 0 ? 0.0
+                           : kind == 1 ? last
+                           : kind == 2 ? last * (1.0 - 1e-12 * u(rng))
+                                       : last * std::pow(u(rng), 1 + round % 4);
+                if (!(v <= last)) v = last;
+                h.push(v, room);
+                ref.push(v);
+            } else {
+                ASSERT_EQ(h.top(), ref.top()) << "round " << round << ", op " << op;
+                last = ref.top();
+                ref.pop();
+                h.pop(room);
+            }
+        }
+        while (!ref.empty()) {
+            ASSERT_EQ(h.top(), ref.top()) << "round " << round;
+            ref.pop();
+            h.pop(room);
+        }
+        EXPECT_EQ(h.top(), -1.0);
+    }
 }
 
 struct Case {
