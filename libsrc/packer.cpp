@@ -26,14 +26,19 @@ Status Packer::init(double f, std::int64_t n, double* work) noexcept {
     cap_ = static_cast<std::size_t>(workspace_doubles(n));
     heap_ = 0;
     tail_ = head_ = cap_;
+    if (const Status s = allocate(work); s != Status::ok) return s;
     // The radix heap orders gaps >= 0 only. A remainder g - L - f L of a rod
     // that fits (g >= L (1 + 2 f) as rounded) is >= 0 for f = 0, and for
     // f >= 2^-40, where f L exceeds the rounding of that test by far; a
     // smaller f leaves the remainders to the binary heap.
     radix_ = n >= kRadixMinRods && (f == 0.0 || f >= 0x1p-40);
+    if (radix_) radix_gaps_.init(a_);
+    return Status::ok;
+}
+
+Status Packer::allocate(double* work) noexcept {
     if (work) {
         a_ = work;
-        radix_gaps_.init(a_);
         return Status::ok;
     }
     // Untouched pages are not resident: memory grows with use. Large arrays
@@ -47,14 +52,12 @@ Status Packer::init(double f, std::int64_t n, double* work) noexcept {
         madvise(p, bytes_, MADV_HUGEPAGE);
         a_ = static_cast<double*>(p);
         owned_ = Owner::mapped;
-        radix_gaps_.init(a_);
         return Status::ok;
     }
 #endif
     a_ = static_cast<double*>(std::malloc(bytes_));
     if (!a_) return Status::out_of_memory;
     owned_ = Owner::malloced;
-    radix_gaps_.init(a_);
     return Status::ok;
 }
 

@@ -54,6 +54,7 @@ public:
     double phi() const { return rods_.value() / line_.value(); }
 
 private:
+    Status allocate(double* work) noexcept;  // a_: work, or owned memory of cap_ doubles
     void compact();
     void replace_top(double v);
     template <bool kRadix>
