@@ -11,8 +11,17 @@ target_link_libraries(rcpack_cli_args PUBLIC rcpack m)
 target_compile_options(rcpack_cli_args PRIVATE -Wall -Wextra -pedantic)
 set_target_properties(rcpack_cli_args PROPERTIES C_STANDARD 11 C_EXTENSIONS OFF)
 
+# rcpack batch reads JSON Lines with cJSON (Debian: libcjson-dev), and
+# with MPI (optional) shares its jobs among the ranks of mpirun.
+find_package(cJSON REQUIRED)
+find_package(MPI COMPONENTS C)
 add_executable(rcpack_cli ${RCPACK_CLI_SOURCES})
-target_link_libraries(rcpack_cli PRIVATE rcpack_cli_args rcpack Threads::Threads)
+target_link_libraries(rcpack_cli PRIVATE rcpack_cli_args rcpack Threads::Threads ${CJSON_LIBRARIES})
+target_include_directories(rcpack_cli PRIVATE ${CJSON_INCLUDE_DIRS})
+if(MPI_C_FOUND)
+  target_link_libraries(rcpack_cli PRIVATE MPI::MPI_C)
+  target_compile_definitions(rcpack_cli PRIVATE RCPACK_WITH_MPI=1)
+endif()
 target_compile_options(rcpack_cli PRIVATE -Wall -Wextra -pedantic)
 set_target_properties(rcpack_cli PROPERTIES
   OUTPUT_NAME rcpack C_STANDARD 11 C_EXTENSIONS OFF

@@ -98,8 +98,7 @@ static struct quoted quote(const char *v) {
     return q;
 }
 
-/* A finite decimal number spanning all of [s, s + len) (no hex, no spaces). */
-static int parse_double(const char *s, size_t len, double *out) {
+int cli_parse_number(const char *s, size_t len, double *out) {
     char buf[64];
     if (len == 0 || len >= sizeof buf) return 0;
     memcpy(buf, s, len);
@@ -113,6 +112,8 @@ static int parse_double(const char *s, size_t len, double *out) {
     *out = v;
     return 1;
 }
+
+static int parse_double(const char *s, size_t len, double *out) { return cli_parse_number(s, len, out); }
 
 static const char *const lognormal_fields[] = {"D43", "SIGMA", "VOLUME"};
 static const char *const mono_fields[] = {"D", "VOLUME"};

@@ -17,6 +17,7 @@ struct cli_component {
     const char *psd_path;      /* --psd FILE[,VOLUME]: the file (malloc'd copy; volume 1 if not given); else NULL */
     int psd_format, psd_unit;  /* --psd: RCP_PSD_* and RCP_UNIT_* from the --psd-format/--psd-unit before it */
     int psd_split;             /* --psd: a ",VOLUME" was split off the value */
+    int batch_index;           /* a batch job's component: 1 + its index in "components"; 0: the command line */
 };
 
 struct cli_options {
@@ -35,6 +36,7 @@ struct cli_options {
     size_t n_phis;
     double phi_max;             /* viscosity --phi-max, in (0, 1]; 0 if not given (then: the components') */
     double intrinsic;           /* viscosity --intrinsic, >= 0; default 2.5 (spheres) */
+    int quiet;                  /* warnings only into the result, not on stderr (batch jobs) */
 };
 
 /* optimize: rods per phi_RP evaluation without -n. */
@@ -58,6 +60,10 @@ struct cli_options {
 int cli_parse(int argc, char *const argv[], struct cli_options *opt, char err[CLI_ERROR_SIZE]);
 
 void cli_free(struct cli_options *opt);
+
+/* A finite decimal number spanning all of [s, s + len) (no hex, no spaces,
+ * no inf or nan): 1 with *out set, else 0. */
+int cli_parse_number(const char *s, size_t len, double *out);
 
 /* The usage text. */
 extern const char cli_usage[];

@@ -159,33 +159,50 @@ const char *component_option(const struct cli_component *c) {
     return c->psd_path ? "--psd" : c->from_range ? "--range" : c->mono ? "--mono" : "--lognormal";
 }
 
-/* --psd FILE[,VOLUME]: read and add through the library's reader. 0 on
- * success, else the exit status after a one-line message. */
-static int add_psd(rcp_dist *d, const struct cli_component *c, rcp_psd_info *info) {
+const char *component_name(const struct cli_component *c, char *buf, size_t size) {
+    char shown[CLI_SHOWN_SIZE];
+    if (c->batch_index > 0)
+        snprintf(buf, size, "components[%d] (%s)", c->batch_index - 1,
+                 c->psd_path ? "psd" : c->mono ? "mono" : "lognormal");
+    else
+        snprintf(buf, size, "%s '%s'", component_option(c),
+                 cli_printable(c->psd_path ? c->psd_path : c->text, shown, sizeof shown));
+    return buf;
+}
+
+/* A psd component: read and add through the library's reader. 0 on
+ * success, else the exit status with a one-line message in msg. */
+static int add_psd(rcp_dist *d, const struct cli_component *c, rcp_psd_info *info, char msg[CLI_MESSAGE_SIZE]) {
     char shown[CLI_SHOWN_SIZE];
     cli_printable(c->psd_path, shown, sizeof shown);
     if (c->psd_split && access(c->text, F_OK) == 0) {
         char whole[CLI_SHOWN_SIZE];
-        fprintf(stderr, "rcpack: --psd '%s': is the file '%s' (write '%s,1'), or '%s' with VOLUME %s?\n",
-                cli_printable(c->text, whole, sizeof whole), whole, whole, shown, strrchr(c->text, ',') + 1);
+        snprintf(msg, CLI_MESSAGE_SIZE, "--psd '%s': is the file '%s' (write '%s,1'), or '%s' with VOLUME %s?",
+                 cli_printable(c->text, whole, sizeof whole), whole, whole, shown, strrchr(c->text, ',') + 1);
         return EXIT_USAGE;
     }
     info->struct_size = sizeof *info;
     const int s = rcp_dist_add_psd_file(d, c->psd_path, c->psd_format, c->psd_unit, c->volume, info);
     if (s == RCP_SUCCESS) return 0;
-    char msg[RCPACK_PSD_MESSAGE_SIZE + 8];
-    fprintf(stderr, "rcpack: --psd '%s': %s\n", shown, cli_printable(info->message, msg, sizeof msg));
+    char text[RCPACK_PSD_MESSAGE_SIZE + 8], name[CLI_SHOWN_SIZE + 32];
+    cli_printable(info->message, text, sizeof text);
+    if (c->batch_index > 0)
+        snprintf(msg, CLI_MESSAGE_SIZE, "%s '%s': %s", component_name(c, name, sizeof name), shown, text);
+    else
+        snprintf(msg, CLI_MESSAGE_SIZE, "--psd '%s': %s", shown, text);
     return s == RCP_ENOMEM ? EXIT_FAILED : EXIT_USAGE;
 }
 
-int build_distribution(const struct cli_options *opt, rcp_dist **out, rcp_psd_info *infos) {
+int build_distribution_msg(const struct cli_options *opt, rcp_dist **out, rcp_psd_info *infos,
+                           char msg[CLI_MESSAGE_SIZE]) {
     rcp_dist *d = NULL;
+    msg[0] = '\0';
     int s = rcp_dist_create(&d);
     if (s != RCP_SUCCESS) {
-        fprintf(stderr, "rcpack: %s\n", rcp_strerror(s));
+        snprintf(msg, CLI_MESSAGE_SIZE, "%s", rcp_strerror(s));
         return EXIT_FAILED;
     }
-    /* A --psd in stated units mixed with one whose unit is unknown: the
+    /* A psd in stated units mixed with one whose unit is unknown: the
      * numbers of the second could be in any unit. Known only after reading,
      * so checked after all are read. */
     int unit_known = -1, unit_unknown = -1;
@@ -194,7 +211,7 @@ int build_distribution(const struct cli_options *opt, rcp_dist **out, rcp_psd_in
         if (c->psd_path) {
             rcp_psd_info scratch;
             rcp_psd_info *info = infos ? &infos[i] : &scratch;
-            const int status = add_psd(d, c, info);
+            const int status = add_psd(d, c, info, msg);
             if (status != 0) {
                 rcp_dist_destroy(d);
                 return status;
@@ -205,24 +222,40 @@ int build_distribution(const struct cli_options *opt, rcp_dist **out, rcp_psd_in
         }
         s = rcp_dist_add_lognormal(d, c->d43, c->sigma, c->volume);
         if (s != RCP_SUCCESS) {
-            fprintf(stderr, "rcpack: %s '%s': %s%s\n", component_option(c), c->text, rcp_strerror(s),
-                    s == RCP_ERANGE ? " (sigma <= 6, d43 ratios <= 1e12)" : "");
+            char name[CLI_SHOWN_SIZE + 32];
+            snprintf(msg, CLI_MESSAGE_SIZE, "%s: %s%s", component_name(c, name, sizeof name), rcp_strerror(s),
+                     s == RCP_ERANGE ? " (sigma <= 6, d43 ratios <= 1e12)" : "");
             rcp_dist_destroy(d);
             return exit_status_of(s);
         }
     }
     if (unit_known >= 0 && unit_unknown >= 0) {
         char a[CLI_SHOWN_SIZE], b[CLI_SHOWN_SIZE];
-        fprintf(stderr,
-                "rcpack: --psd '%s' names no unit, but --psd '%s' does: give the unit of the first with "
-                "--psd-unit UNIT before it\n",
-                cli_printable(opt->components[unit_unknown].psd_path, a, sizeof a),
-                cli_printable(opt->components[unit_known].psd_path, b, sizeof b));
+        const struct cli_component *u = &opt->components[unit_unknown];
+        if (u->batch_index > 0)
+            snprintf(msg, CLI_MESSAGE_SIZE,
+                     "components[%d] (psd '%s') names no unit, but components[%d] (psd '%s') does: give the "
+                     "unit of the first with its \"unit\" field",
+                     unit_unknown, cli_printable(u->psd_path, a, sizeof a), unit_known,
+                     cli_printable(opt->components[unit_known].psd_path, b, sizeof b));
+        else
+            snprintf(msg, CLI_MESSAGE_SIZE,
+                     "--psd '%s' names no unit, but --psd '%s' does: give the unit of the first with "
+                     "--psd-unit UNIT before it",
+                     cli_printable(u->psd_path, a, sizeof a),
+                     cli_printable(opt->components[unit_known].psd_path, b, sizeof b));
         rcp_dist_destroy(d);
         return EXIT_USAGE;
     }
     *out = d;
     return 0;
+}
+
+int build_distribution(const struct cli_options *opt, rcp_dist **out, rcp_psd_info *infos) {
+    char msg[CLI_MESSAGE_SIZE];
+    const int status = build_distribution_msg(opt, out, infos, msg);
+    if (status != 0) fprintf(stderr, "rcpack: %s\n", msg);
+    return status;
 }
 
 /* ---- phi: fixed N or the limit ---- */
@@ -233,13 +266,13 @@ static double now_seconds(void) {
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
-static void add_warning(struct phi_result *r, const char *fmt, ...) {
+static void add_warning(struct phi_result *r, int quiet, const char *fmt, ...) {
     if (r->n_warnings == CLI_MAX_WARNINGS) return;
     va_list ap;
     va_start(ap, fmt);
     cli_vformat(r->warnings[r->n_warnings], CLI_WARNING_SIZE, fmt, ap);
     va_end(ap);
-    fprintf(stderr, "rcpack: warning: %s\n", r->warnings[r->n_warnings]);
+    if (!quiet) fprintf(stderr, "rcpack: warning: %s\n", r->warnings[r->n_warnings]);
     ++r->n_warnings;
 }
 
@@ -262,10 +295,11 @@ static void warn_under_resolved(const rcp_dist *d, const struct cli_options *opt
                 snprintf(need, sizeof need, "N >= %.0f", ceil(CLI_RESOLVED_RODS * (double)RCPACK_MAX_RODS / (double)fine[i]));
             else
                 snprintf(need, sizeof need, "N > %.2g", (double)RCPACK_MAX_RODS * CLI_RESOLVED_RODS);
-            add_warning(r,
-                        "component %zu (%s '%s', %.3g of the volume) gets %lld of the %lld rods, fewer than %d: phi is "
+            char name[CLI_SHOWN_SIZE + 32];
+            add_warning(r, opt->quiet,
+                        "component %zu (%s, %.3g of the volume) gets %lld of the %lld rods, fewer than %d: phi is "
                         "under-resolved; %s would resolve it, or leave out -n for the N -> infinity limit",
-                        i + 1, component_option(c), c->psd_path ? c->psd_path : c->text, c->volume / vsum,
+                        i + 1, component_name(c, name, sizeof name), c->volume / vsum,
                         (long long)counts[i], (long long)opt->n, CLI_RESOLVED_RODS, need);
         }
     }
@@ -314,7 +348,8 @@ void print_estimate(FILE *out, double phi, double err) {
     fprintf(out, "%.*f +- %.*f", decimals, phi, decimals, err);
 }
 
-void tol_not_reached(const struct cli_options *opt, const struct phi_result *r, const char *printed) {
+void tol_not_reached_text(const struct cli_options *opt, const struct phi_result *r, const char *printed, char *out,
+                          size_t size) {
     /* The N that would reach tol: with an error bar, as if the error fell like
      * N^-0.5 (the slowest convergence seen, sigma = 3), so at most about
      * this; without one, the first rung that has an error bar. */
@@ -325,12 +360,25 @@ void tol_not_reached(const struct cli_options *opt, const struct phi_result *r, 
                              ? 8.0 * (double)lwork
                              : 5.0 * need;
     const double seconds = r->n > 0 ? r->seconds * need / (double)r->n : 0.0;
-    fprintf(stderr,
-            "rcpack: --tol %g: not reached with N up to %lld (%s; error estimate %.2g); reaching it would take %sN = "
-            "%.2g rods (%.2g GB of memory, about %.0f s at this run's speed)%s; %s\n",
-            opt->tol, (long long)r->n_cap, opt->have_n ? "the -n given" : "the automatic cap", r->err,
-            isinf(r->err) ? "" : "at most about ", need, bytes / 1e9, seconds,
-            need > (double)RCPACK_MAX_RODS ? ", beyond RCPACK_MAX_RODS" : ": raise the cap with -n", printed);
+    char when[64] = ""; /* no time without a timed run: batch rows are the same bytes every run */
+    if (r->seconds > 0.0) snprintf(when, sizeof when, ", about %.0f s at this run's speed", seconds);
+    const int batch = opt->quiet;
+    snprintf(out, size,
+             "%s %g: not reached with N up to %lld (%s; error estimate %.2g); reaching it would take %sN = "
+             "%.2g rods (%.2g GB of memory%s)%s; %s",
+             batch ? "tol" : "--tol", opt->tol, (long long)r->n_cap,
+             opt->have_n ? (batch ? "the n given" : "the -n given") : "the automatic cap", r->err,
+             isinf(r->err) ? "" : "at most about ", need, bytes / 1e9, when,
+             need > (double)RCPACK_MAX_RODS ? ", beyond RCPACK_MAX_RODS"
+             : batch                        ? ": raise the cap with n"
+                                            : ": raise the cap with -n",
+             printed);
+}
+
+void tol_not_reached(const struct cli_options *opt, const struct phi_result *r, const char *printed) {
+    char text[CLI_MESSAGE_SIZE];
+    tol_not_reached_text(opt, r, printed, text, sizeof text);
+    fprintf(stderr, "rcpack: %s\n", text);
 }
 
 void json_warnings(FILE *out, const struct phi_result *r) {

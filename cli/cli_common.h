@@ -49,6 +49,12 @@ void json_version(FILE *out);
 
 /* The option a component came from: "--lognormal", "--mono" or "--psd". */
 const char *component_option(const struct cli_component *c);
+/* A component for a message, into buf: "--lognormal '1,0.3,0.5'" (the
+ * command line), or "components[2] (psd)" (a batch job). Returns buf. */
+const char *component_name(const struct cli_component *c, char *buf, size_t size);
+
+/* Room for a one-line message about a job or a component. */
+#define CLI_MESSAGE_SIZE 640
 
 /* A distribution of the parsed components (--psd files read here, by
  * rcp_dist_add_psd_file; infos, if not NULL, has one entry per component
@@ -56,12 +62,15 @@ const char *component_option(const struct cli_component *c);
  * rcp_dist_destroy), or an exit status after a message on stderr naming
  * the component. */
 int build_distribution(const struct cli_options *opt, rcp_dist **out, rcp_psd_info *infos);
+/* The same, with the message in msg instead of on stderr (batch jobs). */
+int build_distribution_msg(const struct cli_options *opt, rcp_dist **out, rcp_psd_info *infos,
+                           char msg[CLI_MESSAGE_SIZE]);
 
 /* phi of a distribution as the options ask: the N -> infinity limit
  * (opt->tol > 0, opt->n the cap or RCPACK_N_AUTO) or phi at fixed N =
  * opt->n, with a warning on stderr (and in warnings[]) for each component
  * of at least CLI_RESOLVED_VOLUME of the volume that gets fewer than
- * CLI_RESOLVED_RODS rods. */
+ * CLI_RESOLVED_RODS rods (on stderr unless opt->quiet). */
 #define CLI_RESOLVED_VOLUME 1e-3
 #define CLI_RESOLVED_RODS 100
 #define CLI_MAX_WARNINGS 64
@@ -101,5 +110,8 @@ int phi_failed(int s, const char *what, int64_t n, int otherwise);
 /* The tolerance was not reached: which N, how much memory and roughly how
  * long reaching it would take; printed: what stdout shows instead. */
 void tol_not_reached(const struct cli_options *opt, const struct phi_result *r, const char *printed);
+/* Its text (without "rcpack: "), into out. */
+void tol_not_reached_text(const struct cli_options *opt, const struct phi_result *r, const char *printed, char *out,
+                          size_t size);
 
 #endif

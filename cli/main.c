@@ -1,6 +1,7 @@
 /* rcpack: the command line of librcpack. Uses only include/rcpack.h; the
  * argument parsing is cli_args.c, what the commands share cli_common.c, the
- * commands optimize and viscosity cmd_design.c; phi is here. */
+ * commands optimize and viscosity cmd_design.c, batch cmd_batch.c; phi is
+ * here. */
 #define _XOPEN_SOURCE 700 /* realpath, mkstemp, fchmod */
 
 #include <errno.h>
@@ -13,6 +14,7 @@
 
 #include "cli_args.h"
 #include "cli_common.h"
+#include "cmd_batch.h"
 #include "cmd_design.h"
 #include "rcpack.h"
 
@@ -150,6 +152,7 @@ static int close_output(struct output_file *f, int discard) {
 int main(int argc, char **argv) {
     struct cli_options opt;
     char err[CLI_ERROR_SIZE];
+    if (argc >= 2 && !strcmp(argv[1], "batch")) return cmd_batch(argc, argv);
     if (cli_parse(argc, argv, &opt, err) != 0) {
         fprintf(stderr, "rcpack: %s\n", err);
         return EXIT_USAGE;

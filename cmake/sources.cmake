@@ -46,7 +46,8 @@ set(RCPACK_CAPI_SOURCES
 # cli/: the argument parser (a library of its own: unit-tested and fuzzed)
 # and the commands.
 set(RCPACK_CLI_PARSER_SOURCES cli/cli_args.c cli/cli_text.c)
-set(RCPACK_CLI_SOURCES cli/main.c cli/cli_common.c cli/cmd_design.c)
+set(RCPACK_CLI_SOURCES cli/main.c cli/cli_common.c cli/cmd_design.c cli/cmd_batch.c cli/batch_jobs.c
+  cli/batch_rows.c)
 
 # Absolute paths: list(TRANSFORM ... PREPEND).
 foreach(var RCPACK_KERNEL_SOURCES RCPACK_DESIGN_SOURCES RCPACK_CAPI_SOURCES RCPACK_CLI_PARSER_SOURCES

@@ -1,0 +1,649 @@
+/* rcpack batch: the input read as a list of jobs (see batch_jobs.h). JSON
+ * is parsed by cJSON; CSV by the splitter below (RFC 4180 quoting, one row
+ * a line). */
+#define _POSIX_C_SOURCE 200809L
+
+#include "batch_jobs.h"
+
+#include <ctype.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cjson/cJSON.h>
+
+#include "cli_text.h"
+#include "rcpack.h"
+
+/* ---- messages ---- */
+
+static void job_fail(struct batch_job *job, const char *fmt, ...) {
+    if (job->error) return; /* the first problem of a line is the one reported */
+    char text[BATCH_ERROR_SIZE];
+    va_list ap;
+    va_start(ap, fmt);
+    cli_vformat(text, sizeof text, fmt, ap);
+    va_end(ap);
+    job->error = strdup(text); /* NULL if out of memory: then batch_parse's "out of memory" */
+}
+
+static void set_err(char err[BATCH_ERROR_SIZE], const char *fmt, ...) {
+    va_list ap;
+    va_start(ap, fmt);
+    cli_vformat(err, BATCH_ERROR_SIZE, fmt, ap);
+    va_end(ap);
+}
+
+/* A value quoted in a message: at most 40 bytes. */
+struct shown {
+    char s[48];
+};
+static struct shown show(const char *v) {
+    struct shown q;
+    cli_printable(v, q.s, 41);
+    return q;
+}
+
+/* ---- what jobs share ---- */
+
+static struct cli_component *add_component(struct batch_job *job) {
+    struct cli_options *o = &job->opt;
+    struct cli_component *c = realloc(o->components, (o->n_components + 1) * sizeof *c);
+    if (!c) return NULL;
+    o->components = c;
+    c = &o->components[o->n_components++];
+    memset(c, 0, sizeof *c);
+    c->batch_index = (int)o->n_components;
+    c->text = "";
+    c->psd_format = RCP_PSD_AUTO;
+    c->psd_unit = RCP_UNIT_NONE;
+    return c;
+}
+
+/* n and tol of a job: its own if it names either (n alone: fixed N, as
+ * rcpack phi -n), else the batch's. */
+static void set_n_tol(struct batch_job *job, int have_n, int64_t n, int have_tol, double tol,
+                      const struct batch_defaults *d) {
+    struct cli_options *o = &job->opt;
+    o->quiet = 1;
+    if (have_n || have_tol) {
+        o->tol = have_tol ? tol : 0.0;
+        o->n = have_n ? n : RCPACK_N_AUTO;
+        o->have_n = have_n;
+    } else {
+        o->tol = d->tol;
+        o->n = d->n;
+        o->have_n = d->n != RCPACK_N_AUTO;
+    }
+}
+
+static int valid_n(double v) { return v == floor(v) && v >= 1.0 && v <= (double)RCPACK_MAX_RODS; }
+
+/* The file of a psd component: joined to psd_dir if relative. */
+static char *psd_path_of(const char *path, const struct batch_defaults *d) {
+    if (path[0] == '/' || !d->psd_dir || !d->psd_dir[0]) return strdup(path);
+    const size_t a = strlen(d->psd_dir), b = strlen(path);
+    char *out = malloc(a + b + 2);
+    if (!out) return NULL;
+    memcpy(out, d->psd_dir, a);
+    size_t k = a;
+    if (d->psd_dir[a - 1] != '/') out[k++] = '/';
+    memcpy(out + k, path, b + 1);
+    return out;
+}
+
+/* An id: printable, not empty, at most 256 bytes. */
+static int valid_id(const char *s) {
+    const size_t len = strlen(s);
+    if (len == 0 || len > 256) return 0;
+    for (const unsigned char *p = (const unsigned char *)s; *p; ++p)
+        if (*p < 0x20 || *p == 0x7f) return 0;
+    return 1;
+}
+
+/* ---- JSON Lines ---- */
+
+/* The key of an object that is not in names (NULL-terminated), or a key
+ * given twice: a message into the job. Returns 1 if all keys are fine. */
+static int check_keys(const cJSON *obj, const char *const *names, const char *where, struct batch_job *job) {
+    for (const cJSON *k = obj->child; k; k = k->next) {
+        int known = 0;
+        for (const char *const *n = names; *n; ++n) known |= !strcmp(*n, k->string);
+        if (!known) {
+            char list[160] = "";
+            for (const char *const *n = names; *n; ++n)
+                snprintf(list + strlen(list), sizeof list - strlen(list), "%s%s", n == names ? "" : ", ", *n);
+            job_fail(job, "%sunknown field \"%s\" (expected %s)", where, show(k->string).s, list);
+            return 0;
+        }
+        for (const cJSON *e = obj->child; e != k; e = e->next)
+            if (!strcmp(e->string, k->string)) {
+                job_fail(job, "%sfield \"%s\" given twice", where, show(k->string).s);
+                return 0;
+            }
+    }
+    return 1;
+}
+
+/* A finite number field; required or with a default. */
+static int number_field(const cJSON *obj, const char *name, int required, double fallback, double *out,
+                        const char *where, struct batch_job *job) {
+    const cJSON *v = cJSON_GetObjectItemCaseSensitive(obj, name);
+    if (!v) {
+        if (required) {
+            job_fail(job, "%s\"%s\" is missing", where, name);
+            return 0;
+        }
+        *out = fallback;
+        return 1;
+    }
+    if (!cJSON_IsNumber(v) || !isfinite(v->valuedouble)) {
+        job_fail(job, "%s\"%s\" must be a finite number", where, name);
+        return 0;
+    }
+    *out = v->valuedouble;
+    return 1;
+}
+
+static const char *const job_keys[] = {"id", "components", "n", "tol", NULL};
+static const char *const lognormal_keys[] = {"kind", "d43", "sigma", "volume", NULL};
+static const char *const mono_keys[] = {"kind", "d", "volume", NULL};
+static const char *const psd_keys[] = {"kind", "path", "volume", "format", "unit", NULL};
+
+/* A psd "format" or "unit" name: its RCP_PSD_* or RCP_UNIT_* value, or -1. */
+static int name_value(const char *value, int is_format) {
+    for (int k = 0; k < 16; ++k) {
+        const char *n = is_format ? rcp_psd_kind_name(k) : rcp_unit_name(k);
+        if (!n) break;
+        if (!strcmp(n, value)) return k;
+    }
+    return -1;
+}
+
+static void parse_json_component(const cJSON *c, int index, const struct batch_defaults *d, struct batch_job *job) {
+    char where[48];
+    snprintf(where, sizeof where, "components[%d]: ", index);
+    if (!cJSON_IsObject(c)) {
+        job_fail(job, "%sa component is an object with a \"kind\"", where);
+        return;
+    }
+    const cJSON *kind = cJSON_GetObjectItemCaseSensitive(c, "kind");
+    if (!cJSON_IsString(kind)) {
+        job_fail(job, "%s\"kind\" is missing (\"lognormal\", \"mono\" or \"psd\")", where);
+        return;
+    }
+    const char *k = kind->valuestring;
+    const int lognormal = !strcmp(k, "lognormal"), mono = !strcmp(k, "mono"), psd = !strcmp(k, "psd");
+    if (!lognormal && !mono && !psd) {
+        job_fail(job, "%sunknown kind \"%s\" (expected \"lognormal\", \"mono\" or \"psd\")", where, show(k).s);
+        return;
+    }
+    if (!check_keys(c, lognormal ? lognormal_keys : mono ? mono_keys : psd_keys, where, job)) return;
+    struct cli_component *out = add_component(job);
+    if (!out) {
+        job_fail(job, "out of memory");
+        return;
+    }
+    if (psd) {
+        const cJSON *path = cJSON_GetObjectItemCaseSensitive(c, "path");
+        if (!cJSON_IsString(path) || !path->valuestring[0]) {
+            job_fail(job, "%s\"path\" (the file, a string) is missing", where);
+            return;
+        }
+        if (!number_field(c, "volume", 0, 1.0, &out->volume, where, job)) return;
+        for (int f = 0; f < 2; ++f) {
+            const char *key = f == 0 ? "format" : "unit";
+            const cJSON *v = cJSON_GetObjectItemCaseSensitive(c, key);
+            if (!v) continue;
+            const int value = cJSON_IsString(v) ? name_value(v->valuestring, f == 0) : -1;
+            if (value < 0) {
+                job_fail(job, "%s\"%s\" must be %s", where, key,
+                         f == 0 ? "one of auto, classes, lower-edges, upper-edges, undersize, oversize, sample"
+                                : "one of nm, um, mm, none");
+                return;
+            }
+            *(f == 0 ? &out->psd_format : &out->psd_unit) = value;
+        }
+        out->psd_path = psd_path_of(path->valuestring, d);
+        if (!out->psd_path) job_fail(job, "out of memory");
+    } else {
+        out->mono = mono;
+        if (!number_field(c, mono ? "d" : "d43", 1, 0.0, &out->d43, where, job)) return;
+        if (!mono && !number_field(c, "sigma", 1, 0.0, &out->sigma, where, job)) return;
+        if (!number_field(c, "volume", 1, 0.0, &out->volume, where, job)) return;
+        if (!(out->d43 > 0.0)) job_fail(job, "%s\"%s\" must be > 0", where, mono ? "d" : "d43");
+        if (!(out->sigma >= 0.0)) job_fail(job, "%s\"sigma\" must be >= 0", where);
+    }
+    if (!(out->volume >= 0.0)) job_fail(job, "%s\"volume\" must be >= 0", where);
+}
+
+static void parse_json_job(char *text, const struct batch_defaults *d, struct batch_job *job) {
+    const char *end = NULL;
+    cJSON *root = cJSON_ParseWithOpts(text, &end, 1);
+    if (!root) {
+        const size_t at = end && end >= text ? (size_t)(end - text) : 0;
+        job_fail(job, "not JSON (at byte %zu: '%s')", at + 1, show(text + (at < strlen(text) ? at : 0)).s);
+        return;
+    }
+    if (!cJSON_IsObject(root)) {
+        job_fail(job, "a job is a JSON object {\"id\": ..., \"components\": [...]}");
+        cJSON_Delete(root);
+        return;
+    }
+    const cJSON *id = cJSON_GetObjectItemCaseSensitive(root, "id");
+    if (cJSON_IsString(id) && valid_id(id->valuestring)) {
+        job->id = strdup(id->valuestring);
+    } else if (cJSON_IsNumber(id) && id->valuedouble == floor(id->valuedouble) && fabs(id->valuedouble) < 9e15) {
+        char buf[32];
+        snprintf(buf, sizeof buf, "%.0f", id->valuedouble);
+        job->id = strdup(buf);
+    } else {
+        job_fail(job, id ? "\"id\" must be a string of 1 to 256 printable bytes, or a whole number"
+                         : "\"id\" is missing");
+    }
+    if (check_keys(root, job_keys, "", job)) {
+        const cJSON *comps = cJSON_GetObjectItemCaseSensitive(root, "components");
+        if (!cJSON_IsArray(comps) || !comps->child) {
+            job_fail(job, "\"components\" must be a non-empty array of components");
+        } else if (cJSON_GetArraySize(comps) > BATCH_MAX_COMPONENTS) {
+            job_fail(job, "\"components\": more than %d", BATCH_MAX_COMPONENTS);
+        } else {
+            int i = 0;
+            for (const cJSON *c = comps->child; c && !job->error; c = c->next) parse_json_component(c, i++, d, job);
+        }
+        double n = 0.0, tol = 0.0;
+        const int have_n = cJSON_GetObjectItemCaseSensitive(root, "n") != NULL;
+        const int have_tol = cJSON_GetObjectItemCaseSensitive(root, "tol") != NULL;
+        if (have_n && number_field(root, "n", 1, 0.0, &n, "", job) && !valid_n(n))
+            job_fail(job, "\"n\" must be a whole number from 1 to %lld", (long long)RCPACK_MAX_RODS);
+        if (have_tol && number_field(root, "tol", 1, 0.0, &tol, "", job) && !(tol > 0.0))
+            job_fail(job, "\"tol\" must be > 0");
+        set_n_tol(job, have_n, (int64_t)n, have_tol, tol, d);
+    }
+    cJSON_Delete(root);
+}
+
+/* ---- CSV ---- */
+
+/* Splits a line into at most max fields (quotes: RFC 4180, "" inside a
+ * quoted field), trimmed of spaces outside quotes; into buf (as long as the
+ * line + 1), fields[] pointing into it. Returns the number of fields, or -1
+ * for a quote left open or text after a closing quote. */
+int batch_split_csv(const char *line, char *buf, char **fields, int max) {
+    int n = 0;
+    const char *p = line;
+    char *w = buf;
+    for (;;) {
+        while (*p == ' ' || *p == '\t') ++p;
+        if (n == max) return max + 1;
+        fields[n++] = w;
+        if (*p == '"') {
+            ++p;
+            for (;;) {
+                if (!*p) return -1;
+                if (*p == '"') {
+                    if (p[1] == '"') {
+                        *w++ = '"';
+                        p += 2;
+                        continue;
+                    }
+                    ++p;
+                    break;
+                }
+                *w++ = *p++;
+            }
+            while (*p == ' ' || *p == '\t') ++p;
+            if (*p && *p != ',') return -1;
+        } else {
+            char *start = w;
+            while (*p && *p != ',') *w++ = *p++;
+            while (w > start && (w[-1] == ' ' || w[-1] == '\t')) --w;
+        }
+        *w++ = '\0';
+        if (!*p) return n;
+        ++p; /* the comma */
+    }
+}
+
+/* What each column of the CSV header is. */
+enum { COL_ID, COL_N, COL_TOL, COL_D43, COL_SIGMA, COL_VOLUME };
+struct csv_layout {
+    int columns;
+    int *what, *component; /* per column: COL_*, and for the component columns 0 (unsuffixed) or K >= 1 */
+    int components;        /* 0: the unsuffixed d43, sigma[, volume]; else d43_K.. for K = 1..components */
+};
+
+#define CSV_MAX_COLUMNS (3 * 64 + 3)
+
+static int parse_csv_header(const char *line, struct csv_layout *L, char err[BATCH_ERROR_SIZE]) {
+    char *buf = malloc(strlen(line) + 1);
+    char *fields[CSV_MAX_COLUMNS + 1];
+    if (!buf) {
+        set_err(err, "out of memory");
+        return 0;
+    }
+    const int n = batch_split_csv(line, buf, fields, CSV_MAX_COLUMNS);
+    int ok = 0;
+    L->what = L->component = NULL;
+    if (n < 0 || n > CSV_MAX_COLUMNS) {
+        set_err(err, n < 0 ? "the CSV header has a quote left open" : "the CSV header has more than %d columns",
+                CSV_MAX_COLUMNS);
+        goto out;
+    }
+    L->columns = n;
+    L->what = calloc((size_t)n, sizeof *L->what);
+    L->component = calloc((size_t)n, sizeof *L->component);
+    if (!L->what || !L->component) {
+        set_err(err, "out of memory");
+        goto out;
+    }
+    int seen_plain = 0, max_k = 0, have_id = 0;
+    unsigned char has[65][3];
+    memset(has, 0, sizeof has);
+    for (int i = 0; i < n; ++i) {
+        char *f = fields[i];
+        for (char *q = f; *q; ++q) *q = (char)tolower((unsigned char)*q);
+        const char *base[] = {"d43", "sigma", "volume"};
+        int kind = -1, k = 0;
+        if (!strcmp(f, "id")) kind = COL_ID;
+        else if (!strcmp(f, "n")) kind = COL_N;
+        else if (!strcmp(f, "tol")) kind = COL_TOL;
+        for (int b = 0; b < 3 && kind < 0; ++b) {
+            const size_t len = strlen(base[b]);
+            if (strncmp(f, base[b], len)) continue;
+            if (f[len] == '\0') {
+                kind = COL_D43 + b;
+            } else if (f[len] == '_' && isdigit((unsigned char)f[len + 1])) {
+                char *end;
+                const long v = strtol(f + len + 1, &end, 10);
+                if (*end == '\0' && v >= 1 && v <= 64 && f[len + 1] != '0') {
+                    kind = COL_D43 + b;
+                    k = (int)v;
+                }
+            }
+        }
+        if (kind < 0) {
+            set_err(err,
+                    "CSV header: unknown column '%s' (expected id, d43, sigma, volume or d43_K, sigma_K, "
+                    "volume_K for K = 1, 2, ..., and optionally n, tol)",
+                    show(fields[i]).s);
+            goto out;
+        }
+        for (int j = 0; j < i; ++j)
+            if (L->what[j] == kind && L->component[j] == k) {
+                set_err(err, "CSV header: column '%s' given twice", show(fields[i]).s);
+                goto out;
+            }
+        L->what[i] = kind;
+        L->component[i] = k;
+        have_id |= kind == COL_ID;
+        if (kind >= COL_D43) {
+            has[k][kind - COL_D43] = 1;
+            if (k == 0) seen_plain = 1;
+            if (k > max_k) max_k = k;
+        }
+    }
+    if (!have_id) {
+        set_err(err, "CSV header: no id column (every row needs an id)");
+        goto out;
+    }
+    if (seen_plain && max_k > 0) {
+        set_err(err, "CSV header: both d43/sigma/volume and d43_K/sigma_K/volume_K columns: use one way");
+        goto out;
+    }
+    if (!seen_plain && max_k == 0) {
+        set_err(err, "CSV header: no component columns (d43, sigma[, volume], or d43_1, sigma_1, volume_1, ...)");
+        goto out;
+    }
+    if (seen_plain && !(has[0][0] && has[0][1])) {
+        set_err(err, "CSV header: the component needs both d43 and sigma columns (volume is optional)");
+        goto out;
+    }
+    for (int k = 1; k <= max_k; ++k)
+        if (!(has[k][0] && has[k][1] && has[k][2])) {
+            set_err(err, "CSV header: component %d needs the columns d43_%d, sigma_%d and volume_%d", k, k, k, k);
+            goto out;
+        }
+    L->components = max_k;
+    ok = 1;
+out:
+    free(buf);
+    if (!ok) {
+        free(L->what);
+        free(L->component);
+        L->what = L->component = NULL;
+    }
+    return ok;
+}
+
+static void parse_csv_row(const char *line, const struct csv_layout *L, const struct batch_defaults *d,
+                          struct batch_job *job) {
+    char *buf = malloc(strlen(line) + 1);
+    char **fields = malloc((size_t)(L->columns + 1) * sizeof *fields);
+    const int k_max = L->components ? L->components : 1;
+    double(*v)[3] = calloc((size_t)k_max + 1, sizeof *v);
+    unsigned char(*given)[3] = calloc((size_t)k_max + 1, sizeof *given);
+    if (!buf || !fields || !v || !given) {
+        job_fail(job, "out of memory");
+        goto out;
+    }
+    const int n = batch_split_csv(line, buf, fields, L->columns);
+    if (n < 0) {
+        job_fail(job, "a quote left open, or text after a closing quote");
+        goto out;
+    }
+    if (n != L->columns) {
+        job_fail(job, "%s%d fields where the header has %d", n > L->columns ? "more than " : "",
+                 n > L->columns ? L->columns : n, L->columns);
+        goto out;
+    }
+    double n_rods = 0.0, tol = 0.0;
+    int have_n = 0, have_tol = 0;
+    for (int i = 0; i < n; ++i)
+        if (L->what[i] == COL_ID) {
+            if (valid_id(fields[i])) job->id = strdup(fields[i]);
+            else job_fail(job, "the id must be 1 to 256 printable bytes");
+        }
+    for (int i = 0; i < n && !job->error; ++i) {
+        const char *f = fields[i];
+        if (L->what[i] == COL_ID) continue;
+        static const char *const names[] = {"", "n", "tol", "d43", "sigma", "volume"};
+        char col[16];
+        if (L->component[i]) snprintf(col, sizeof col, "%s_%d", names[L->what[i]], L->component[i]);
+        else snprintf(col, sizeof col, "%s", names[L->what[i]]);
+        if (!f[0]) continue; /* empty: n, tol the default; a component absent (checked below) */
+        double x;
+        if (!cli_parse_number(f, strlen(f), &x)) {
+            job_fail(job, "%s '%s' is not a finite number", col, show(f).s);
+            break;
+        }
+        if (L->what[i] == COL_N) {
+            if (!valid_n(x)) job_fail(job, "n '%s' must be a whole number from 1 to %lld", show(f).s,
+                                      (long long)RCPACK_MAX_RODS);
+            n_rods = x;
+            have_n = 1;
+        } else if (L->what[i] == COL_TOL) {
+            if (!(x > 0.0)) job_fail(job, "tol '%s' must be > 0", show(f).s);
+            tol = x;
+            have_tol = 1;
+        } else {
+            const int k = L->component[i], w = L->what[i] - COL_D43;
+            v[k][w] = x;
+            given[k][w] = 1;
+            if (w == 0 && !(x > 0.0)) job_fail(job, "%s '%s' must be > 0", col, show(f).s);
+            if (w > 0 && !(x >= 0.0)) job_fail(job, "%s '%s' must be >= 0", col, show(f).s);
+        }
+    }
+    if (job->error) goto out;
+    const int first = L->components ? 1 : 0, last = L->components;
+    for (int k = first; k <= last; ++k) {
+        const int count = given[k][0] + given[k][1] + given[k][2];
+        if (L->components && count == 0) continue; /* this row has fewer components */
+        if (L->components ? count != 3 : !(given[0][0] && given[0][1])) {
+            if (L->components)
+                job_fail(job, "component %d: d43_%d, sigma_%d and volume_%d are all given or all empty", k, k, k, k);
+            else
+                job_fail(job, "d43 and sigma are both needed");
+            goto out;
+        }
+        struct cli_component *c = add_component(job);
+        if (!c) {
+            job_fail(job, "out of memory");
+            goto out;
+        }
+        c->d43 = v[k][0];
+        c->sigma = v[k][1];
+        c->volume = L->components || given[0][2] ? v[k][2] : 1.0;
+    }
+    if (job->opt.n_components == 0) job_fail(job, "no component: every component's cells are empty");
+    set_n_tol(job, have_n, (int64_t)n_rods, have_tol, tol, d);
+out:
+    free(buf);
+    free(fields);
+    free(v);
+    free(given);
+}
+
+/* ---- the whole input ---- */
+
+enum batch_format batch_guess_format(const char *name, const char *bytes, size_t len) {
+    const char *dot = name ? strrchr(name, '.') : NULL;
+    if (dot && (!strcmp(dot, ".jsonl") || !strcmp(dot, ".ndjson") || !strcmp(dot, ".json"))) return BATCH_JSONL;
+    if (dot && !strcmp(dot, ".csv")) return BATCH_CSV;
+    size_t i = len >= 3 && !memcmp(bytes, "\xEF\xBB\xBF", 3) ? 3 : 0;
+    while (i < len && isspace((unsigned char)bytes[i])) ++i;
+    return i < len && bytes[i] == '{' ? BATCH_JSONL : BATCH_CSV;
+}
+
+void batch_input_free(struct batch_input *in) {
+    for (size_t i = 0; i < in->n_jobs; ++i) {
+        free(in->jobs[i].id);
+        free(in->jobs[i].error);
+        cli_free(&in->jobs[i].opt);
+    }
+    free(in->jobs);
+    in->jobs = NULL;
+    in->n_jobs = 0;
+}
+
+int batch_parse(const char *bytes, size_t len, enum batch_format format, const struct batch_defaults *defaults,
+                struct batch_input *in, char err[BATCH_ERROR_SIZE]) {
+    memset(in, 0, sizeof *in);
+    err[0] = '\0';
+    size_t cap = 0, pos = 0;
+    int64_t line_no = 0;
+    int header_done = format != BATCH_CSV;
+    struct csv_layout layout = {0, NULL, NULL, 0};
+    char *line = NULL;
+    size_t line_cap = 0;
+    int status = 2;
+    if (len >= 3 && !memcmp(bytes, "\xEF\xBB\xBF", 3)) pos = 3; /* a UTF-8 byte order mark */
+    while (pos < len) {
+        const char *nl = memchr(bytes + pos, '\n', len - pos);
+        size_t n = nl ? (size_t)(nl - (bytes + pos)) : len - pos;
+        const char *start = bytes + pos;
+        pos += n + (nl ? 1 : 0);
+        ++line_no;
+        if (n > 0 && start[n - 1] == '\r') --n;
+        size_t b = 0;
+        while (b < n && isspace((unsigned char)start[b])) ++b;
+        if (b == n) continue; /* blank */
+        if (n + 1 > line_cap) {
+            free(line);
+            line_cap = 2 * (n + 1);
+            if (!(line = malloc(line_cap))) {
+                set_err(err, "out of memory reading line %lld", (long long)line_no);
+                goto fail;
+            }
+        }
+        memcpy(line, start, n);
+        line[n] = '\0';
+        const int has_nul = strlen(line) != n;
+        if (!header_done) {
+            if (has_nul) {
+                set_err(err, "line %lld (the CSV header): a NUL byte: not a text file", (long long)line_no);
+                goto fail;
+            }
+            if (!parse_csv_header(line, &layout, err)) {
+                char text[BATCH_ERROR_SIZE];
+                snprintf(text, sizeof text, "line %lld: %s", (long long)line_no, err);
+                memcpy(err, text, BATCH_ERROR_SIZE);
+                goto fail;
+            }
+            header_done = 1;
+            continue;
+        }
+        if (in->n_jobs == cap) {
+            cap = cap ? 2 * cap : 256;
+            struct batch_job *j = realloc(in->jobs, cap * sizeof *j);
+            if (!j) {
+                set_err(err, "out of memory at line %lld", (long long)line_no);
+                goto fail;
+            }
+            in->jobs = j;
+        }
+        struct batch_job *job = &in->jobs[in->n_jobs++];
+        memset(job, 0, sizeof *job);
+        job->line = line_no;
+        if (has_nul) job_fail(job, "a NUL byte in the line");
+        else if (format == BATCH_JSONL) parse_json_job(line, defaults, job);
+        else parse_csv_row(line, &layout, defaults, job);
+        if (!job->error && !job->id) job_fail(job, "out of memory");
+    }
+    if (!header_done) {
+        set_err(err, "no CSV header line (the input is empty)");
+        goto fail;
+    }
+    /* An id names a row of the output (--resume finds rows by it). */
+    {
+        size_t m = in->n_jobs;
+        size_t *order = malloc((m ? m : 1) * sizeof *order);
+        if (!order) {
+            set_err(err, "out of memory");
+            goto fail;
+        }
+        size_t k = 0;
+        for (size_t i = 0; i < m; ++i)
+            if (in->jobs[i].id) order[k++] = i;
+        /* Insertion into a sorted list would be quadratic: sort indices by id,
+         * stable by line (a merge sort through a scratch array). */
+        size_t *tmp = malloc((k ? k : 1) * sizeof *tmp);
+        if (!tmp) {
+            free(order);
+            set_err(err, "out of memory");
+            goto fail;
+        }
+        for (size_t width = 1; width < k; width *= 2) {
+            for (size_t lo = 0; lo < k; lo += 2 * width) {
+                size_t mid = lo + width < k ? lo + width : k, hi = lo + 2 * width < k ? lo + 2 * width : k;
+                size_t a = lo, b2 = mid, t = lo;
+                while (a < mid && b2 < hi)
+                    tmp[t++] = strcmp(in->jobs[order[a]].id, in->jobs[order[b2]].id) <= 0 ? order[a++] : order[b2++];
+                while (a < mid) tmp[t++] = order[a++];
+                while (b2 < hi) tmp[t++] = order[b2++];
+            }
+            memcpy(order, tmp, k * sizeof *order);
+        }
+        for (size_t i = 1; i < k; ++i) {
+            struct batch_job *prev = &in->jobs[order[i - 1]], *job = &in->jobs[order[i]];
+            if (!strcmp(prev->id, job->id)) {
+                /* equal ids: order[] keeps them by line; every later one is refused */
+                size_t first = i - 1;
+                while (first > 0 && !strcmp(in->jobs[order[first - 1]].id, job->id)) --first;
+                job_fail(job, "id '%s' is the id of line %lld too: ids name rows and must be unique",
+                         show(job->id).s, (long long)in->jobs[order[first]].line);
+            }
+        }
+        free(tmp);
+        free(order);
+    }
+    status = 0;
+fail:
+    free(line);
+    free(layout.what);
+    free(layout.component);
+    if (status != 0) batch_input_free(in);
+    return status;
+}

@@ -1,0 +1,61 @@
+/* rcpack batch: the input read as a list of jobs (batch_jobs.c). JSON Lines
+ * (one job object a line) or CSV (a header naming the columns, one
+ * lognormal or a mixture of lognormals a row). No I/O but reading nothing:
+ * the caller gives the whole input as bytes; every line becomes a job or is
+ * blank. A line that is not a job becomes a job with an error, so that the
+ * batch runs on and its row names the line. */
+#ifndef RCPACK_BATCH_JOBS_H
+#define RCPACK_BATCH_JOBS_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "cli_args.h"
+
+enum batch_format { BATCH_JSONL = 0, BATCH_CSV = 1 };
+
+/* What a job that names neither n nor tol gets (batch -n, --tol): as for
+ * rcpack phi, the limit to tol (1e-4 unless given), with n its cap; -n
+ * alone: phi at that fixed N. */
+struct batch_defaults {
+    double tol;     /* 0: fixed N */
+    int64_t n;      /* fixed N, or the cap (RCPACK_N_AUTO: the library's) */
+    const char *psd_dir; /* relative psd paths are joined to it (NULL or "": as given) */
+};
+
+struct batch_job {
+    int64_t line;   /* 1-based line of the input */
+    char *id;       /* malloc'd; NULL if none could be read */
+    char *error;    /* malloc'd one-line message if the line is not a valid job, else NULL */
+    struct cli_options opt; /* components (psd_path malloc'd), n, tol, have_n; quiet set */
+};
+
+struct batch_input {
+    struct batch_job *jobs; /* malloc'd, n_jobs of them, in input order */
+    size_t n_jobs;
+};
+
+/* Splits and parses the input (bytes, len; NUL bytes are an error of their
+ * line). Returns 0 and fills *in (free with batch_input_free), or, for an
+ * input that cannot be read as jobs at all (a CSV header naming an unknown
+ * column, out of memory), 2 with a one-line message in err. */
+#define BATCH_ERROR_SIZE 512
+int batch_parse(const char *bytes, size_t len, enum batch_format format, const struct batch_defaults *defaults,
+                struct batch_input *in, char err[BATCH_ERROR_SIZE]);
+
+void batch_input_free(struct batch_input *in);
+
+/* The format of an input: from its name (.jsonl, .ndjson, .json; .csv),
+ * else from its first byte that is not blank ('{': JSON Lines, else CSV). */
+enum batch_format batch_guess_format(const char *name, const char *bytes, size_t len);
+
+/* Splits a CSV line into at most max fields (RFC 4180 quotes), trimmed of
+ * blanks outside quotes, into buf (strlen(line) + 1 bytes), fields[]
+ * pointing into it: the number of fields, max + 1 if there are more, or -1
+ * for a quote left open or text after a closing quote. */
+int batch_split_csv(const char *line, char *buf, char **fields, int max);
+
+/* Most components a job takes. */
+#define BATCH_MAX_COMPONENTS 1024
+
+#endif

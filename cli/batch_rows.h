@@ -1,0 +1,45 @@
+/* rcpack batch: a job run, and its row of the output (batch_rows.c); the
+ * output's first lines, and the check that an existing output is an earlier
+ * run of the same input (--resume). No file I/O: rows are strings the
+ * caller writes. */
+#ifndef RCPACK_BATCH_ROWS_H
+#define RCPACK_BATCH_ROWS_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "batch_jobs.h"
+
+/* A finished job: its row, one line ending in '\n' (malloc'd), and whether
+ * the job succeeded (status "ok"). */
+struct batch_row {
+    char *text;
+    size_t len;
+    int ok;
+};
+
+/* Runs the job (builds its distribution, reads its psd files, computes phi)
+ * and formats its row. Never fails but for memory: 0, or -1 with row empty.
+ * Thread-safe: jobs share nothing. */
+int batch_run_job(const struct batch_job *job, enum batch_format output, struct batch_row *row);
+
+/* What the output starts with: a line that identifies the run (rcpack's
+ * version, the input's FNV-1a hash, size and number of jobs, the defaults),
+ * then for CSV the column names. Equal for equal inputs and options,
+ * whatever the threads or ranks. malloc'd. */
+char *batch_output_head(enum batch_format output, const char *input_bytes, size_t input_len, size_t n_jobs,
+                        const struct batch_defaults *defaults);
+
+/* --resume: checks that text (an existing output's content, len bytes) is
+ * head followed by the rows of the first k jobs, in order (a row's id and
+ * line must be the job's). Returns 0 with *k, *keep (the bytes to keep:
+ * up to the last complete row; a partial row after it is dropped) and
+ * *failed (rows kept whose status is not ok), or 2 with a message. */
+int batch_resume_point(const char *text, size_t len, const char *head, enum batch_format output,
+                       const struct batch_input *in, size_t *k, size_t *keep, size_t *failed,
+                       char err[BATCH_ERROR_SIZE]);
+
+/* The column names of a CSV output (its second line, without '\n'). */
+extern const char batch_csv_columns[];
+
+#endif
