@@ -189,6 +189,25 @@ endforeach()
 add_test(NAME cli_psd
   COMMAND Python3::Interpreter ${TESTS}/cli/test_cli_psd.py $<TARGET_FILE:rcpack_cli>
     ${TESTS}/data ${CMAKE_CURRENT_BINARY_DIR}/cli_psd_work)
+# rcpack batch; the MPI case only where the command line is built with MPI
+# (cli/CMakeLists.txt), else skipped.
+foreach(part values:Values threads:Threads resume:Resume bad:Bad progress:Progress)
+  string(REPLACE ":" ";" part ${part})
+  list(GET part 0 name)
+  list(GET part 1 case)
+  add_test(NAME cli_batch_${name}
+    COMMAND Python3::Interpreter ${TESTS}/cli/test_batch.py $<TARGET_FILE:rcpack_cli> ${TESTS}/data
+      ${CMAKE_CURRENT_BINARY_DIR}/cli_batch_${name} ${case})
+endforeach()
+find_package(MPI COMPONENTS C)
+if(MPI_C_FOUND AND MPIEXEC_EXECUTABLE)
+  add_test(NAME cli_batch_mpi_identical
+    COMMAND Python3::Interpreter ${TESTS}/cli/test_batch.py $<TARGET_FILE:rcpack_cli> ${TESTS}/data
+      ${CMAKE_CURRENT_BINARY_DIR}/cli_batch_mpi ${MPIEXEC_EXECUTABLE} Mpi)
+else()
+  add_test(NAME cli_batch_mpi_identical COMMAND ${CMAKE_COMMAND} -E echo "skipped: no MPI")
+  set_tests_properties(cli_batch_mpi_identical PROPERTIES SKIP_REGULAR_EXPRESSION "skipped:")
+endif()
 
 # ---- packaging: symbols, ABI, install ---------------------------------------------
 # The shared library exports exactly the header's functions.

@@ -1,0 +1,383 @@
+#!/usr/bin/env python3
+"""CTest cli_batch_*: rcpack batch.
+
+  cli_batch_values     each row is what rcpack phi --json gives for the job;
+                       CSV and JSON Lines input and output agree
+  cli_batch_threads    the same bytes with 1, 2 and 5 threads
+  cli_batch_resume     a run killed with SIGKILL at several moments leaves only
+                       whole rows, and --resume completes it to the bytes of
+                       an uninterrupted run; a row cut short is dropped
+  cli_batch_bad        bad jobs get rows naming their line (the batch runs on);
+                       a bad input, output or --resume: exit 2, nothing touched
+  cli_batch_progress   the progress line on a terminal only
+  cli_batch_mpi_identical  2 MPI ranks give the bytes of 1 process (needs
+                       MPIEXEC; run only when rcpack is built with MPI)
+
+Usage: test_batch.py RCPACK_EXECUTABLE DATA_DIR WORKDIR [MPIEXEC] TestCase...
+(python3 stdlib)
+"""
+import json
+import os
+import random
+import shutil
+import signal
+import subprocess
+import sys
+import time
+import unittest
+
+EXE = DATA = WORK = MPIEXEC = None
+
+
+def run(args, **kw):
+    return subprocess.run([EXE] + args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=900, **kw)
+
+
+def path(name):
+    return os.path.join(WORK, name)
+
+
+def write(name, text):
+    with open(path(name), "w") as f:
+        f.write(text)
+    return path(name)
+
+
+def read(name):
+    with open(path(name), "rb") as f:
+        return f.read()
+
+
+def lognormal(d43, sigma, volume=1.0):
+    return {"kind": "lognormal", "d43": d43, "sigma": sigma, "volume": volume}
+
+
+def random_jobs(count, seed, tol=None, n=None):
+    """Random lognormals and bimodal lognormal mixtures (sigma 0 to 2, size
+    ratios up to 100), as the benchmark's."""
+    rng = random.Random(seed)
+    lines = []
+    for i in range(count):
+        if rng.random() < 0.5:
+            comps = [lognormal(1.0, round(rng.uniform(0, 2), 3))]
+        else:
+            comps = [lognormal(1.0, round(rng.uniform(0, 1), 3), round(rng.uniform(0.05, 1), 3)),
+                     lognormal(round(10 ** rng.uniform(0, 2), 4), round(rng.uniform(0, 1), 3),
+                               round(rng.uniform(0.05, 1), 3))]
+        job = {"id": "job-%04d" % i, "components": comps}
+        if tol:
+            job["tol"] = tol
+        if n:
+            job["n"] = n
+        lines.append(json.dumps(job))
+    return "\n".join(lines) + "\n"
+
+
+def csv_rows(data):
+    """The rows of a CSV output (after its '#' line and column names)."""
+    import csv
+    import io
+    lines = data.decode().splitlines(True)
+    assert lines[0].startswith("# rcpack batch "), lines[0]
+    return list(csv.DictReader(io.StringIO("".join(lines[1:]))))
+
+
+class Values(unittest.TestCase):
+    JOBS = [
+        {"id": "mix", "components": [lognormal(1.0, 0.3, 0.5), {"kind": "mono", "d": 2.0, "volume": 0.5}]},
+        {"id": "fixed", "components": [lognormal(1.0, 0.5)], "n": 16000},
+        {"id": "capped", "components": [lognormal(1.0, 1.0)], "tol": 1e-5, "n": 2000000},
+        {"id": "psd", "components": [{"kind": "psd", "path": "psd/microtrac_pass.csv", "volume": 1}]},
+        {"id": 17, "components": [lognormal(1.0, 0.5, 2), {"kind": "psd", "path": "psd/sieve_en933_passing.csv",
+                                                            "volume": 1, "format": "auto", "unit": "mm"}]},
+    ]
+    PHI_ARGS = [
+        ["--lognormal", "1.0,0.3,0.5", "--mono", "2.0,0.5"],
+        ["--lognormal", "1.0,0.5,1", "-n", "16000"],
+        ["--lognormal", "1.0,1.0,1", "--tol", "1e-5", "-n", "2000000"],
+        ["--psd", os.path.join("{data}", "psd/microtrac_pass.csv")],
+        ["--lognormal", "1.0,0.5,2", "--psd-unit", "mm", "--psd", os.path.join("{data}", "psd/sieve_en933_passing.csv")],
+    ]
+
+    def test_rows_equal_rcpack_phi(self):
+        jobs = write("values.jsonl", "".join(json.dumps(j) + "\n" for j in self.JOBS))
+        p = run(["batch", jobs, "--output-format", "jsonl", "--psd-dir", DATA])
+        self.assertEqual(p.returncode, 0, p.stderr)
+        lines = p.stdout.decode().splitlines()
+        head = json.loads(lines[0])
+        self.assertEqual(head["jobs"], len(self.JOBS))
+        rows = [json.loads(l) for l in lines[1:]]
+        self.assertEqual([r["id"] for r in rows], ["mix", "fixed", "capped", "psd", "17"])
+        self.assertEqual([r["line"] for r in rows], [1, 2, 3, 4, 5])
+        for row, args in zip(rows, self.PHI_ARGS):
+            args = [a.replace("{data}", DATA) for a in args]
+            q = run(["phi", "--json"] + args)
+            self.assertEqual(q.returncode, 0, q.stderr)
+            ref = json.loads(q.stdout)
+            self.assertEqual(row["status"], "ok", row)
+            self.assertEqual(row["phi"], ref["phi"], (row, args))  # the same double
+            self.assertEqual(row["n_used"], ref["n"])
+            self.assertEqual(row["mode"], "limit" if ref["limit"] else "fixed")
+            self.assertEqual(row["err"], ref.get("err"))
+            self.assertEqual(row["warnings"], ref["warnings"])
+        self.assertAlmostEqual(rows[1]["phi"], 0.707259088814, delta=5e-13)  # docs/algorithm.md
+
+    def test_csv_input_and_output(self):
+        csv_in = write("values.csv", "id,d43_1,sigma_1,volume_1,d43_2,sigma_2,volume_2,n\n"
+                                     "a,1,0.3,0.5,2,0,0.5,\n"
+                                     "\"b, quoted\",1,0.5,1,,,,16000\n")
+        jsonl = write("values2.jsonl",
+                      json.dumps({"id": "a", "components": [lognormal(1, 0.3, 0.5), lognormal(2, 0, 0.5)]}) + "\n" +
+                      json.dumps({"id": "b, quoted", "components": [lognormal(1, 0.5, 1)], "n": 16000}) + "\n")
+        a = run(["batch", csv_in])
+        b = run(["batch", jsonl, "--output-format", "csv"])
+        self.assertEqual(a.returncode, 0, a.stderr)
+        self.assertEqual(b.returncode, 0, b.stderr)
+        ra, rb = csv_rows(a.stdout), csv_rows(b.stdout)
+        self.assertEqual([r["id"] for r in ra], ["a", "b, quoted"])
+        for x, y in zip(ra, rb):
+            for k in ("id", "status", "phi", "err", "n_used", "mode"):
+                self.assertEqual(x[k], y[k], k)
+        self.assertEqual(ra[1]["phi"], "0.7072590888137728")
+        self.assertEqual(ra[1]["err"], "")
+        # a single lognormal a row, volume optional
+        c = run(["batch", write("one.csv", "id,d43,sigma\nx,1,0.5\n"), "-n", "16000"])
+        self.assertEqual(c.returncode, 0, c.stderr)
+        self.assertEqual(csv_rows(c.stdout)[0]["phi"], "0.7072590888137728")
+
+
+class Threads(unittest.TestCase):
+    def test_same_bytes_any_thread_count(self):
+        jobs = write("threads.jsonl", random_jobs(120, seed=3))
+        outs = []
+        for j in ("1", "2", "5"):
+            p = run(["batch", jobs, "-j", j, "-o", path("threads_%s.csv" % j)])
+            self.assertEqual(p.returncode, 0, p.stderr)
+            outs.append(read("threads_%s.csv" % j))
+        self.assertEqual(outs[0], outs[1])
+        self.assertEqual(outs[0], outs[2])
+        rows = csv_rows(outs[0])
+        self.assertEqual(len(rows), 120)
+        self.assertEqual([r["id"] for r in rows], ["job-%04d" % i for i in range(120)])
+        self.assertTrue(all(r["status"] == "ok" for r in rows))
+
+
+class Resume(unittest.TestCase):
+    def kill_and_resume(self, fmt, rows_before_kill, tag):
+        jobs = path("resume.jsonl")
+        out = path("resume_%s.%s" % (tag, fmt))
+        if os.path.exists(out):
+            os.remove(out)
+        proc = subprocess.Popen([EXE, "batch", jobs, "-j", "2", "-o", out], stdout=subprocess.DEVNULL,
+                                stderr=subprocess.PIPE)
+        deadline = time.time() + 300
+        rows = 0
+        while time.time() < deadline and proc.poll() is None:
+            if os.path.exists(out):
+                with open(out, "rb") as f:
+                    rows = f.read().count(b"\n")
+                if rows >= rows_before_kill:
+                    break
+            time.sleep(0.002)
+        self.assertIsNone(proc.poll(), "the run ended before it could be killed")
+        proc.send_signal(signal.SIGKILL)
+        proc.wait()
+        with open(out, "rb") as f:
+            cut = f.read()
+        self.assertTrue(cut.endswith(b"\n"), "a half row at the end")
+        self.assertLess(cut.count(b"\n"), self.full[fmt].count(b"\n"), "killed too late to test anything")
+        self.assertTrue(self.full[fmt].startswith(cut), "the rows written before the kill differ")
+        p = run(["batch", jobs, "-j", "2", "-o", out, "--resume"])
+        self.assertEqual(p.returncode, 0, p.stderr)
+        with open(out, "rb") as f:
+            self.assertEqual(f.read(), self.full[fmt])
+
+    @classmethod
+    def setUpClass(cls):
+        # N = 1e6 rods a job, some 10 to 30 ms: long enough to be killed midway
+        write("resume.jsonl", random_jobs(300, seed=5, n=1000000))
+        cls.full = {}
+        for fmt in ("csv", "jsonl"):
+            p = run(["batch", path("resume.jsonl"), "-o", path("resume_full." + fmt)])
+            assert p.returncode == 0, p.stderr
+            cls.full[fmt] = read("resume_full." + fmt)
+
+    def test_sigkill_then_resume_gives_the_same_bytes(self):
+        for k, rows in enumerate((3, 40, 150)):
+            self.kill_and_resume("csv", rows, "csv%d" % k)
+        self.kill_and_resume("jsonl", 60, "jsonl")
+
+    def test_row_cut_short_is_dropped(self):
+        full = self.full["csv"]
+        cut_at = full.index(b"\n", len(full) // 2) + 20  # inside a row
+        out = write("resume_partial.csv", "")
+        with open(out, "wb") as f:
+            f.write(full[:cut_at])
+        p = run(["batch", path("resume.jsonl"), "-o", out, "--resume"])
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertIn(b"cut short", p.stderr)
+        self.assertEqual(read("resume_partial.csv"), full)
+
+    def test_resume_of_a_complete_output_runs_nothing(self):
+        out = write("resume_done.csv", "")
+        with open(out, "wb") as f:
+            f.write(self.full["csv"])
+        p = run(["batch", path("resume.jsonl"), "-o", out, "--resume"])
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertEqual(read("resume_done.csv"), self.full["csv"])
+
+
+class Bad(unittest.TestCase):
+    def test_bad_jobs_get_rows_and_the_batch_runs_on(self):
+        lines = [
+            json.dumps({"id": "good1", "components": [lognormal(1, 0.5)], "n": 2000}),
+            "this is not json",
+            json.dumps({"id": "kind", "components": [{"kind": "lognormel", "d43": 1, "sigma": 0, "volume": 1}]}),
+            json.dumps({"id": "missing", "components": [{"kind": "lognormal", "d43": 1, "volume": 1}]}),
+            '{"id": "number", "components": [{"kind": "mono", "d": "two", "volume": 1}]}',
+            '{"id": "number2", "components": [{"kind": "mono", "d": 1e999, "volume": 1}]}',
+            json.dumps({"id": "field", "components": [lognormal(1, 0.5)], "tolerance": 1e-3}),
+            json.dumps({"id": "good1", "components": [lognormal(1, 0.5)]}),
+            json.dumps({"components": [lognormal(1, 0.5)]}),
+            json.dumps({"id": "range", "components": [lognormal(1, 7)]}),
+            json.dumps({"id": "nofile", "components": [{"kind": "psd", "path": "no/such.csv"}]}),
+            json.dumps({"id": "empty", "components": [lognormal(1, 0.5, 0)]}),
+            json.dumps({"id": "n", "components": [lognormal(1, 0.5)], "n": 2.5}),
+            "[1, 2]",
+            json.dumps({"id": "good2", "components": [lognormal(2, 0.1)], "n": 2000}),
+        ]
+        jobs = write("bad.jsonl", "\n".join(lines) + "\n")
+        p = run(["batch", jobs, "--output-format", "jsonl"])
+        self.assertEqual(p.returncode, 1, p.stderr)
+        rows = [json.loads(l) for l in p.stdout.decode().splitlines()[1:]]
+        self.assertEqual([r["line"] for r in rows], list(range(1, len(lines) + 1)))
+        status = {r["line"]: r for r in rows}
+        self.assertEqual(status[1]["status"], "ok")
+        self.assertEqual(status[15]["status"], "ok")
+        expect = {2: "not JSON", 3: "unknown kind", 4: '"sigma" is missing', 5: "finite number",
+                  6: "finite number", 7: 'unknown field "tolerance"', 8: "id of line 1",
+                  9: '"id" is missing', 10: "supported range", 11: "no/such.csv", 12: "volume is 0",
+                  13: "whole number", 14: "JSON object"}
+        for line, words in expect.items():
+            self.assertEqual(status[line]["status"], "bad_job", status[line])
+            self.assertIn(words, status[line]["message"], status[line])
+            self.assertIsNone(status[line]["phi"])
+
+    def test_csv_rows_with_errors(self):
+        p = run(["batch", write("bad.csv", "id,d43,sigma,volume\na,1,0.5,1\nb,1,x,1\nc,1,0.5\nd,-1,0.5,1\n"), "-n",
+                 "1000"])
+        self.assertEqual(p.returncode, 1, p.stderr)
+        rows = csv_rows(p.stdout)
+        self.assertEqual([r["status"] for r in rows], ["ok", "bad_job", "bad_job", "bad_job"])
+        self.assertIn("sigma 'x' is not a finite number", rows[1]["message"])
+        self.assertIn("3 fields where the header has 4", rows[2]["message"])
+        self.assertIn("d43 '-1' must be > 0", rows[3]["message"])
+
+    def assert_refused(self, args, words, untouched=None):
+        before = None
+        if untouched:
+            with open(untouched, "rb") as f:
+                before = f.read()
+        p = run(["batch"] + args)
+        self.assertEqual(p.returncode, 2, (args, p.stderr))
+        self.assertIn(words, p.stderr.decode(), args)
+        self.assertEqual(p.stderr.decode().count("\n"), 1, p.stderr)
+        if untouched:
+            with open(untouched, "rb") as f:
+                self.assertEqual(f.read(), before, "the existing output was changed")
+        return p
+
+    def test_bad_inputs_outputs_and_resumes(self):
+        jobs = write("ok.jsonl", random_jobs(4, seed=1))
+        other = write("other.jsonl", random_jobs(5, seed=2))
+        self.assert_refused([path("none.jsonl")], "cannot open")
+        self.assert_refused([WORK], "is a directory")
+        self.assert_refused([write("hdr.csv", "id,d43,sigam\na,1,1\n")], "unknown column 'sigam'")
+        self.assert_refused([write("noid.csv", "d43,sigma\n1,1\n")], "no id column")
+        self.assertFalse(os.path.exists(path("never.csv")))
+        self.assert_refused([path("none.jsonl"), "-o", path("never.csv")], "cannot open")
+        self.assertFalse(os.path.exists(path("never.csv")), "an output was made for an unreadable input")
+        self.assert_refused([jobs, "-o", WORK], "is a directory")
+        self.assert_refused([jobs, "-o", path("no/such/dir/out.csv")], "cannot open for writing")
+        if os.path.exists("/dev/full"):
+            self.assert_refused([jobs, "-o", "/dev/full"], "No space left")
+        self.assert_refused([jobs, "-o", jobs], "is the input file", untouched=jobs)
+        self.assert_refused([jobs, "--resume"], "needs -o")
+        out = path("prev.csv")
+        p = run(["batch", jobs, "-o", out])
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assert_refused([jobs, "-o", out], "--resume continues it", untouched=out)
+        self.assert_refused([other, "-o", out, "--resume"], "first line differs", untouched=out)
+        self.assert_refused([jobs, "-o", out, "--resume", "--tol", "1e-3"], "first line differs", untouched=out)
+        self.assert_refused([jobs, "-o", out, "--resume", "--output-format", "jsonl"], "first line differs",
+                            untouched=out)
+        self.assert_refused([jobs, "-o", write("notours.csv", "a,b\n1,2\n"), "--resume"], "not the output",
+                            untouched=path("notours.csv"))
+        # the same head but rows of other jobs
+        with open(out, "rb") as f:
+            text = f.read()
+        forged = write("forged.csv", "")
+        with open(forged, "wb") as f:
+            f.write(text.replace(b"job-0001,2,", b"job-0009,2,"))
+        self.assert_refused([jobs, "-o", forged, "--resume"], "row 2 is not job 2", untouched=forged)
+        q = run(["batch", jobs, "-o", out, "--overwrite"])
+        self.assertEqual(q.returncode, 0, q.stderr)
+        self.assertEqual(read("prev.csv"), text)
+
+    def test_bad_arguments(self):
+        jobs = write("ok2.jsonl", random_jobs(2, seed=1))
+        for args, words in ([[], "no INPUT"], [[jobs, "-j", "0"], "-j '0'"], [[jobs, "--frobnicate"], "unknown option"],
+                            [[jobs, "--output-format", "xml"], "expected csv or jsonl"],
+                            [[jobs, jobs], "a second INPUT"], [[jobs, "--tol", "-1"], "--tol '-1'"],
+                            [[jobs, "-o", path("x.csv"), "--resume", "--overwrite"], "give one"]):
+            self.assert_refused(args, words)
+
+
+class Progress(unittest.TestCase):
+    def test_progress_line_on_a_terminal_only(self):
+        jobs = write("progress.jsonl", random_jobs(120, seed=7, n=1000000))
+        script = shutil.which("script")
+        self.assertIsNotNone(script, "script(1) (package bsdutils) is needed to give stderr a terminal")
+        cmd = " ".join([EXE, "batch", jobs, "-j", "1", "-o", path("progress.csv")])
+        p = subprocess.run([script, "-qec", cmd, "/dev/null"], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                           timeout=600)
+        self.assertEqual(p.returncode, 0, p.stdout)
+        tty = p.stdout.decode(errors="replace")
+        self.assertRegex(tty, r"rcpack batch: \d+/120 jobs, 0 not ok, [0-9.]+ jobs/s, \d+ (s|min) left")
+        self.assertIn("120/120 jobs, 0 not ok", tty)
+        q = run(["batch", jobs, "-j", "1", "-o", path("progress2.csv")])
+        self.assertEqual(q.returncode, 0, q.stderr)
+        self.assertEqual(q.stderr, b"")
+        self.assertEqual(read("progress.csv"), read("progress2.csv"))
+
+
+class Mpi(unittest.TestCase):
+    def test_two_ranks_give_the_same_bytes(self):
+        jobs = write("mpi.jsonl", random_jobs(150, seed=11))
+        p = run(["batch", jobs, "-j", "1", "-o", path("mpi_serial.csv")])
+        self.assertEqual(p.returncode, 0, p.stderr)
+        env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+        version = subprocess.run([MPIEXEC, "--version"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                                 env=env).stdout.decode()
+        extra = ["--oversubscribe"] if ("Open MPI" in version or "OpenRTE" in version) else []
+        q = subprocess.run([MPIEXEC, "-n", "2"] + extra + [EXE, "batch", jobs, "-j", "1", "-o", path("mpi_2.csv")],
+                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=900, env=env)
+        self.assertEqual(q.returncode, 0, q.stderr)
+        self.assertEqual(read("mpi_serial.csv"), read("mpi_2.csv"))
+        # a failing job: rank 0's exit status is the run's
+        bad = write("mpi_bad.jsonl", random_jobs(6, seed=12) + "not json\n")
+        r = subprocess.run([MPIEXEC, "-n", "2"] + extra + [EXE, "batch", bad, "-j", "1"], stdout=subprocess.PIPE,
+                           stderr=subprocess.PIPE, timeout=900, env=env)
+        self.assertEqual(r.returncode, 1, r.stderr)
+        self.assertEqual(r.stdout, run(["batch", bad]).stdout)
+
+
+if __name__ == "__main__":
+    EXE = os.path.abspath(sys.argv.pop(1))
+    DATA = os.path.abspath(sys.argv.pop(1))
+    WORK = os.path.abspath(sys.argv.pop(1))
+    if len(sys.argv) > 1 and os.path.sep in sys.argv[1]:
+        MPIEXEC = sys.argv.pop(1)
+    shutil.rmtree(WORK, ignore_errors=True)
+    os.makedirs(WORK)
+    unittest.main(verbosity=2)
