@@ -35,19 +35,13 @@ add_executable(soak soak.cpp)
 target_link_libraries(soak PRIVATE rcpack)
 
 # ---- Design: figures, sweeps, benchmarks --------------------------------------
-# OpenMP and MPI are optional here; the tests that need them
-# (tests/reference, fig6_*_identical) are skipped only if the package is missing.
+# OpenMP is optional here. fig6 runs its grid through rcpack batch (threads,
+# and MPI ranks under a launcher); its identity tests are tests/reference.
 find_package(OpenMP COMPONENTS CXX)
-find_package(MPI COMPONENTS CXX)
 add_executable(fig6 fig6.cpp)
 target_link_libraries(fig6 PRIVATE rcpack)
-if(OpenMP_CXX_FOUND)
-  target_link_libraries(fig6 PRIVATE OpenMP::OpenMP_CXX)
-endif()
-if(MPI_CXX_FOUND)
-  target_link_libraries(fig6 PRIVATE MPI::MPI_CXX)
-  target_compile_definitions(fig6 PRIVATE RCPACK_WITH_MPI=1)
-endif()
+target_compile_definitions(fig6 PRIVATE RCPACK_CLI_PATH="$<TARGET_FILE:rcpack_cli>")
+add_dependencies(fig6 rcpack_cli)
 # Figures and timings (docs/design.md); OpenMP where it helps.
 foreach(prog optimize_time fig5 fig1_2 practical packed_line)
   add_executable(${prog} ${prog}.cpp)

@@ -147,9 +147,11 @@ static int number_field(const cJSON *obj, const char *name, int required, double
     return 1;
 }
 
-static const char *const job_keys[] = {"id", "components", "n", "tol", NULL};
+static const char *const job_keys[] = {"id", "task", "components", "n", "tol", "lower", "upper", NULL};
 static const char *const lognormal_keys[] = {"kind", "d43", "sigma", "volume", NULL};
 static const char *const mono_keys[] = {"kind", "d", "volume", NULL};
+static const char *const optimize_lognormal_keys[] = {"kind", "d43", "sigma", NULL};
+static const char *const optimize_mono_keys[] = {"kind", "d", NULL};
 static const char *const psd_keys[] = {"kind", "path", "volume", "format", "unit", NULL};
 
 /* A psd "format" or "unit" name: its RCP_PSD_* or RCP_UNIT_* value, or -1. */
@@ -163,6 +165,7 @@ static int name_value(const char *value, int is_format) {
 }
 
 static void parse_json_component(const cJSON *c, int index, const struct batch_defaults *d, struct batch_job *job) {
+    const int optimize = job->opt.action == CLI_OPTIMIZE;
     char where[48];
     snprintf(where, sizeof where, "components[%d]: ", index);
     if (!cJSON_IsObject(c)) {
@@ -180,7 +183,20 @@ static void parse_json_component(const cJSON *c, int index, const struct batch_d
         job_fail(job, "%sunknown kind \"%s\" (expected \"lognormal\", \"mono\" or \"psd\")", where, show(k).s);
         return;
     }
-    if (!check_keys(c, lognormal ? lognormal_keys : mono ? mono_keys : psd_keys, where, job)) return;
+    if (optimize && psd) {
+        job_fail(job, "%san optimize job takes lognormal and mono components", where);
+        return;
+    }
+    if (optimize && cJSON_GetObjectItemCaseSensitive(c, "volume")) {
+        job_fail(job, "%san optimize job's components take no \"volume\": the shares are the result", where);
+        return;
+    }
+    if (!check_keys(c,
+                    lognormal ? (optimize ? optimize_lognormal_keys : lognormal_keys)
+                    : mono    ? (optimize ? optimize_mono_keys : mono_keys)
+                              : psd_keys,
+                    where, job))
+        return;
     struct cli_component *out = add_component(job);
     if (!out) {
         job_fail(job, "out of memory");
@@ -212,7 +228,7 @@ static void parse_json_component(const cJSON *c, int index, const struct batch_d
         out->mono = mono;
         if (!number_field(c, mono ? "d" : "d43", 1, 0.0, &out->d43, where, job)) return;
         if (!mono && !number_field(c, "sigma", 1, 0.0, &out->sigma, where, job)) return;
-        if (!number_field(c, "volume", 1, 0.0, &out->volume, where, job)) return;
+        if (!optimize && !number_field(c, "volume", 1, 0.0, &out->volume, where, job)) return;
         if (!(out->d43 > 0.0)) job_fail(job, "%s\"%s\" must be > 0", where, mono ? "d" : "d43");
         if (!(out->sigma >= 0.0)) job_fail(job, "%s\"sigma\" must be >= 0", where);
     }
@@ -243,12 +259,18 @@ static void parse_json_job(char *text, const struct batch_defaults *d, struct ba
         job_fail(job, id ? "\"id\" must be a string of 1 to 256 printable bytes, or a whole number"
                          : "\"id\" is missing");
     }
-    if (check_keys(root, job_keys, "", job)) {
+    const cJSON *task = cJSON_GetObjectItemCaseSensitive(root, "task");
+    if (task && !(cJSON_IsString(task) && (!strcmp(task->valuestring, "phi") || !strcmp(task->valuestring, "optimize"))))
+        job_fail(job, "\"task\" must be \"phi\" (the default) or \"optimize\"");
+    else if (task && !strcmp(task->valuestring, "optimize"))
+        job->opt.action = CLI_OPTIMIZE;
+    const int optimize = job->opt.action == CLI_OPTIMIZE;
+    if (!job->error && check_keys(root, job_keys, "", job)) {
         const cJSON *comps = cJSON_GetObjectItemCaseSensitive(root, "components");
         if (!cJSON_IsArray(comps) || !comps->child) {
             job_fail(job, "\"components\" must be a non-empty array of components");
-        } else if (cJSON_GetArraySize(comps) > BATCH_MAX_COMPONENTS) {
-            job_fail(job, "\"components\": more than %d", BATCH_MAX_COMPONENTS);
+        } else if (cJSON_GetArraySize(comps) > (optimize ? RCPACK_OPT_MAX_COMPONENTS : BATCH_MAX_COMPONENTS)) {
+            job_fail(job, "\"components\": more than %d", optimize ? RCPACK_OPT_MAX_COMPONENTS : BATCH_MAX_COMPONENTS);
         } else {
             int i = 0;
             for (const cJSON *c = comps->child; c && !job->error; c = c->next) parse_json_component(c, i++, d, job);
@@ -260,7 +282,44 @@ static void parse_json_job(char *text, const struct batch_defaults *d, struct ba
             job_fail(job, "\"n\" must be a whole number from 1 to %lld", (long long)RCPACK_MAX_RODS);
         if (have_tol && number_field(root, "tol", 1, 0.0, &tol, "", job) && !(tol > 0.0))
             job_fail(job, "\"tol\" must be > 0");
-        set_n_tol(job, have_n, (int64_t)n, have_tol, tol, d);
+        for (int b = 0; b < 2; ++b) {
+            const char *key = b ? "upper" : "lower";
+            const cJSON *v = cJSON_GetObjectItemCaseSensitive(root, key);
+            if (!v) continue;
+            if (!optimize) {
+                job_fail(job, "\"%s\": only an optimize job (\"task\": \"optimize\") takes bounds", key);
+                break;
+            }
+            const int k = cJSON_GetArraySize(v);
+            if (!cJSON_IsArray(v) || k != (int)job->opt.n_components) {
+                job_fail(job, "\"%s\" must be an array of %zu numbers, one per component", key,
+                         job->opt.n_components);
+                break;
+            }
+            double *x = malloc((size_t)(k ? k : 1) * sizeof *x);
+            if (!x) {
+                job_fail(job, "out of memory");
+                break;
+            }
+            *(b ? &job->opt.upper : &job->opt.lower) = x;
+            int i = 0;
+            for (const cJSON *e = v->child; e; e = e->next, ++i) {
+                if (!cJSON_IsNumber(e) || !(e->valuedouble >= 0.0 && e->valuedouble <= 1.0)) {
+                    job_fail(job, "\"%s\"[%d] must be a number in [0, 1]", key, i);
+                    break;
+                }
+                x[i] = e->valuedouble;
+            }
+        }
+        if (optimize) {
+            if (have_tol) job_fail(job, "an optimize job takes no \"tol\" (its phi_RP are at a fixed \"n\")");
+            job->opt.quiet = 1;
+            job->opt.tol = 0.0;
+            job->opt.n = have_n ? (int64_t)n : CLI_DEFAULT_N;
+            job->opt.have_n = have_n;
+        } else {
+            set_n_tol(job, have_n, (int64_t)n, have_tol, tol, d);
+        }
     }
     cJSON_Delete(root);
 }

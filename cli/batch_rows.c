@@ -14,7 +14,7 @@
 #include "cli_common.h"
 #include "rcpack.h"
 
-const char batch_csv_columns[] = "id,line,status,phi,err,n_used,mode,warnings,message";
+const char batch_csv_columns[] = "id,line,status,phi,err,n_used,mode,shares,warnings,message";
 
 /* A CSV field: quoted if it holds a comma, a quote or a blank at either end
  * (quotes doubled); NULL is the empty field. */
@@ -38,18 +38,20 @@ static void csv_field(FILE *out, const char *s) {
 /* The row of a job: status "ok", "not_converged", "bad_job" (the line or
  * its distribution is not valid) or "failed" (the computation failed). */
 static void write_row(FILE *out, enum batch_format format, const struct batch_job *job, const char *status,
-                      const struct phi_result *r, const char *message) {
+                      const struct phi_result *r, const char *message, const double *shares, int k) {
     char phi[32] = "", err[32] = "", n_used[24] = "";
     const char *mode = NULL;
     if (r) {
         snprintf(phi, sizeof phi, "%s", num(r->phi).s);
         if (r->limit && !isinf(r->err)) snprintf(err, sizeof err, "%s", num(r->err).s);
         snprintf(n_used, sizeof n_used, "%lld", (long long)r->n);
-        mode = r->limit ? "limit" : "fixed";
+        mode = shares ? "optimize" : r->limit ? "limit" : "fixed";
     }
     if (format == BATCH_CSV) {
         csv_field(out, job->id);
         fprintf(out, ",%lld,%s,%s,%s,%s,%s,", (long long)job->line, status, phi, err, n_used, mode ? mode : "");
+        for (int i = 0; shares && i < k; ++i) fprintf(out, "%s%s", i ? ";" : "", num(shares[i]).s);
+        fputc(',', out);
         if (r && r->n_warnings) {
             size_t len = 0;
             for (int i = 0; i < r->n_warnings; ++i) len += strlen(r->warnings[i]) + 3;
@@ -74,6 +76,14 @@ static void write_row(FILE *out, enum batch_format format, const struct batch_jo
     fprintf(out, ", \"line\": %lld, \"status\": \"%s\", \"phi\": %s, \"err\": %s, \"n_used\": %s, \"mode\": ",
             (long long)job->line, status, r ? phi : "null", err[0] ? err : "null", r ? n_used : "null");
     json_string(out, mode);
+    fputs(", \"shares\": ", out);
+    if (shares) {
+        fputc('[', out);
+        for (int i = 0; i < k; ++i) fprintf(out, "%s%s", i ? ", " : "", num(shares[i]).s);
+        fputc(']', out);
+    } else {
+        fputs("null", out);
+    }
     fputs(", ", out);
     if (r) {
         json_warnings(out, r);
@@ -85,18 +95,52 @@ static void write_row(FILE *out, enum batch_format format, const struct batch_jo
     fputs("}\n", out);
 }
 
+/* An optimize job (rcp_optimize_shares, as rcpack optimize): 1 if ok. */
+static int run_optimize(FILE *out, enum batch_format output, const struct batch_job *job) {
+    const struct cli_options *o = &job->opt;
+    const int k = (int)o->n_components; /* <= RCPACK_OPT_MAX_COMPONENTS (batch_parse) */
+    double d43[RCPACK_OPT_MAX_COMPONENTS], sigma[RCPACK_OPT_MAX_COMPONENTS], shares[RCPACK_OPT_MAX_COMPONENTS];
+    for (int i = 0; i < k; ++i) {
+        d43[i] = o->components[i].d43;
+        sigma[i] = o->components[i].sigma;
+    }
+    struct phi_result r;
+    memset(&r, 0, sizeof r);
+    r.n = o->n;
+    int64_t evaluations = 0;
+    double simplex = 0.0;
+    const int s = rcp_optimize_shares(k, d43, sigma, o->lower, o->upper, o->n, shares, &r.phi, &evaluations, &simplex);
+    if (s == RCP_SUCCESS) {
+        write_row(out, output, job, "ok", &r, NULL, shares, k);
+        return 1;
+    }
+    char msg[CLI_MESSAGE_SIZE];
+    if (s == RCP_EINVAL && (o->lower || o->upper))
+        snprintf(msg, sizeof msg, "lower/upper: %s (lower <= upper for each component, sum of lower <= 1 <= sum of "
+                                  "upper)", rcp_strerror(s));
+    else if (s == RCP_ERANGE || s == RCP_EINVAL)
+        snprintf(msg, sizeof msg, "optimize: %s (sigma <= 6, d43 ratios <= 1e12)", rcp_strerror(s));
+    else
+        snprintf(msg, sizeof msg, "optimize with n %lld: %s", (long long)o->n, rcp_strerror(s));
+    write_row(out, output, job, s == RCP_EUNSUPPORTED || exit_status_of(s) != EXIT_USAGE ? "failed" : "bad_job", NULL,
+              msg, NULL, 0);
+    return 0;
+}
+
 int batch_run_job(const struct batch_job *job, enum batch_format output, struct batch_row *row) {
     memset(row, 0, sizeof *row);
     FILE *out = open_memstream(&row->text, &row->len);
     if (!out) return -1;
     char msg[CLI_MESSAGE_SIZE];
-    if (job->error || !job->id) {
-        write_row(out, output, job, "bad_job", NULL, job->error ? job->error : "out of memory");
+    if (!job->error && job->id && job->opt.action == CLI_OPTIMIZE) {
+        row->ok = run_optimize(out, output, job);
+    } else if (job->error || !job->id) {
+        write_row(out, output, job, "bad_job", NULL, job->error ? job->error : "out of memory", NULL, 0);
     } else {
         rcp_dist *d = NULL;
         const int built = build_distribution_msg(&job->opt, &d, NULL, msg);
         if (built != 0) {
-            write_row(out, output, job, built == EXIT_USAGE ? "bad_job" : "failed", NULL, msg);
+            write_row(out, output, job, built == EXIT_USAGE ? "bad_job" : "failed", NULL, msg, NULL, 0);
         } else {
             struct phi_result *r = malloc(sizeof *r);
             struct progress none;
@@ -110,13 +154,13 @@ int batch_run_job(const struct batch_job *job, enum batch_format output, struct 
                              rcp_strerror(s));
                 else
                     snprintf(msg, sizeof msg, "phi at N = %lld: %s", (long long)job->opt.n, rcp_strerror(s));
-                write_row(out, output, job, exit_status_of(s) == EXIT_USAGE ? "bad_job" : "failed", NULL, msg);
+                write_row(out, output, job, exit_status_of(s) == EXIT_USAGE ? "bad_job" : "failed", NULL, msg, NULL, 0);
             } else if (!r->converged) {
                 r->seconds = 0.0; /* the message names no time: rows do not depend on the run */
                 tol_not_reached_text(&job->opt, r, "phi is the best estimate, err its error bar", msg, sizeof msg);
-                write_row(out, output, job, "not_converged", r, msg);
+                write_row(out, output, job, "not_converged", r, msg, NULL, 0);
             } else {
-                write_row(out, output, job, "ok", r, NULL);
+                write_row(out, output, job, "ok", r, NULL, NULL, 0);
                 row->ok = 1;
             }
             free(r);
@@ -178,11 +222,11 @@ static int row_id_line(const char *row, enum batch_format format, char **id, lon
     *id = NULL;
     if (format == BATCH_CSV) {
         char *buf = malloc(strlen(row) + 1);
-        char *fields[10];
+        char *fields[11];
         if (!buf) return 0;
-        const int n = batch_split_csv(row, buf, fields, 9);
+        const int n = batch_split_csv(row, buf, fields, 10);
         char *end = NULL;
-        int ok = n == 9;
+        int ok = n == 10;
         if (ok) {
             *line = strtoll(fields[1], &end, 10);
             ok = end != fields[1] && *end == '\0';

@@ -264,20 +264,18 @@ if(RCPACK_LONG_TESTS)
   add_test(NAME convergence_coverage_long COMMAND rcpack_convergence_long_tests)
   set_tests_properties(convergence_coverage_long PROPERTIES LABELS long TIMEOUT 3600)
 endif()
-# bench/fig6 (Fig. 6 sweep): the CSV does not depend on how the grid points
-# are distributed, over OpenMP threads or over MPI ranks. Skipped (not run)
-# only if OpenMP or MPI is missing; the README's install command has both.
-find_package(OpenMP COMPONENTS CXX)
-find_package(MPI COMPONENTS CXX)
+# bench/fig6 (Fig. 6 sweep, through rcpack batch): the CSV does not depend
+# on how the grid points are spread, over threads or over MPI ranks (the
+# latter only where rcpack is built with MPI).
 set(fig6_work ${CMAKE_CURRENT_BINARY_DIR}/fig6_identical)
-if(RCPACK_HAVE_GSL AND OpenMP_CXX_FOUND)
-  add_test(NAME fig6_openmp_identical COMMAND ${CMAKE_COMMAND} -DFIG6=$<TARGET_FILE:fig6>
-    -DWORK=${fig6_work}/openmp -DMODE=openmp -P ${TESTS}/reference/fig6_identical.cmake)
+if(RCPACK_HAVE_GSL)
+  add_test(NAME fig6_threads_identical COMMAND ${CMAKE_COMMAND} -DFIG6=$<TARGET_FILE:fig6>
+    -DWORK=${fig6_work}/threads -DMODE=threads -P ${TESTS}/reference/fig6_identical.cmake)
 else()
-  add_test(NAME fig6_openmp_identical COMMAND ${CMAKE_COMMAND} -E echo "skipped: no OpenMP or GSL")
-  set_tests_properties(fig6_openmp_identical PROPERTIES SKIP_REGULAR_EXPRESSION "skipped:")
+  add_test(NAME fig6_threads_identical COMMAND ${CMAKE_COMMAND} -E echo "skipped: no GSL")
+  set_tests_properties(fig6_threads_identical PROPERTIES SKIP_REGULAR_EXPRESSION "skipped:")
 endif()
-if(RCPACK_HAVE_GSL AND MPI_CXX_FOUND)
+if(RCPACK_HAVE_GSL AND MPI_C_FOUND AND MPIEXEC_EXECUTABLE)
   add_test(NAME fig6_mpi_identical COMMAND ${CMAKE_COMMAND} -DFIG6=$<TARGET_FILE:fig6>
     -DWORK=${fig6_work}/mpi -DMODE=mpi -DMPIEXEC=${MPIEXEC_EXECUTABLE} -DNPFLAG=${MPIEXEC_NUMPROC_FLAG}
     -P ${TESTS}/reference/fig6_identical.cmake)

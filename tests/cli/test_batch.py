@@ -122,6 +122,21 @@ class Values(unittest.TestCase):
             self.assertEqual(row["warnings"], ref["warnings"])
         self.assertAlmostEqual(rows[1]["phi"], 0.707259088814, delta=5e-13)  # docs/algorithm.md
 
+    def test_optimize_jobs_equal_rcpack_optimize(self):
+        job = {"id": "opt", "task": "optimize", "n": 4000,
+               "components": [{"kind": "mono", "d": 1}, {"kind": "lognormal", "d43": 5, "sigma": 0.2},
+                              {"kind": "mono", "d": 30}], "lower": [0.1, 0, 0]}
+        p = run(["batch", write("opt.jsonl", json.dumps(job) + "\n"), "--output-format", "jsonl"])
+        self.assertEqual(p.returncode, 0, p.stderr)
+        row = json.loads(p.stdout.decode().splitlines()[1])
+        q = run(["optimize", "--mono", "1", "--lognormal", "5,0.2", "--mono", "30", "--lower", "0.1,0,0", "-n", "4000",
+                 "--json"])
+        self.assertEqual(q.returncode, 0, q.stderr)
+        ref = json.loads(q.stdout)
+        self.assertEqual((row["status"], row["mode"], row["n_used"]), ("ok", "optimize", 4000))
+        self.assertEqual(row["phi"], ref["phi"])
+        self.assertEqual(row["shares"], [c["share"] for c in ref["components"]])
+
     def test_csv_input_and_output(self):
         csv_in = write("values.csv", "id,d43_1,sigma_1,volume_1,d43_2,sigma_2,volume_2,n\n"
                                      "a,1,0.3,0.5,2,0,0.5,\n"

@@ -1,23 +1,22 @@
-# CTest driver: runs bench/fig6 twice on a small grid, the second time in a
-# different way (more OpenMP threads, or under mpirun), and requires the two
-# CSV files to be byte-identical.
-#   cmake -DFIG6=... -DWORK=dir -DMODE=openmp|mpi [-DMPIEXEC=... -DNPFLAG=-n] -P fig6_identical.cmake
+# CTest driver: runs bench/fig6 (which runs its grid through rcpack batch)
+# twice on a small grid to size ratio 100, the second time spread another
+# way (2 threads, or 2 MPI ranks under mpiexec), and requires the two CSV
+# files to be byte-identical.
+#   cmake -DFIG6=... -DWORK=dir -DMODE=threads|mpi [-DMPIEXEC=... -DNPFLAG=-n] -P fig6_identical.cmake
 # MODE=mpi runs 2 ranks of 1 thread each (Open MPI: as root allowed through
 # its environment variables, --oversubscribe for machines with 1 core).
+file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
 set(args --grid 5 --n 1500 --no-plot)
-set(ENV{OMP_NUM_THREADS} 1)
-execute_process(COMMAND ${FIG6} ${args} --out ${WORK}/serial RESULT_VARIABLE rc)
+execute_process(COMMAND ${FIG6} ${args} -j 1 --out ${WORK}/serial RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "serial run failed: ${rc}")
 endif()
-if(MODE STREQUAL "openmp")
-  set(ENV{OMP_NUM_THREADS} 2)
-  execute_process(COMMAND ${FIG6} ${args} --out ${WORK}/other RESULT_VARIABLE rc)
+if(MODE STREQUAL "threads")
+  execute_process(COMMAND ${FIG6} ${args} -j 2 --out ${WORK}/other RESULT_VARIABLE rc)
 elseif(MODE STREQUAL "mpi")
   # Open MPI never frees some of its own allocations: under LeakSanitizer
-  # (.ci/run's ASan stage) only the MPI run is spared leak detection; the
-  # same program without MPI (fig6_openmp_identical) keeps it.
+  # (.ci/run's ASan stage) only the MPI run is spared leak detection.
   if(DEFINED ENV{ASAN_OPTIONS})
     set(ENV{ASAN_OPTIONS} "$ENV{ASAN_OPTIONS}:detect_leaks=0")
   else()
@@ -28,11 +27,12 @@ elseif(MODE STREQUAL "mpi")
   execute_process(COMMAND ${MPIEXEC} --version OUTPUT_VARIABLE version ERROR_QUIET)
   set(extra "")
   if(version MATCHES "Open MPI|OpenRTE")
-    set(extra --oversubscribe)
+    set(extra " --oversubscribe")
   endif()
-  execute_process(COMMAND ${MPIEXEC} ${NPFLAG} 2 ${extra} ${FIG6} ${args} --out ${WORK}/other RESULT_VARIABLE rc)
+  execute_process(COMMAND ${FIG6} ${args} -j 1 --launcher "${MPIEXEC} ${NPFLAG} 2${extra}" --out ${WORK}/other
+                  RESULT_VARIABLE rc)
 else()
-  message(FATAL_ERROR "MODE must be openmp or mpi")
+  message(FATAL_ERROR "MODE must be threads or mpi")
 endif()
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "${MODE} run failed: ${rc}")
