@@ -21,6 +21,7 @@ const char cli_usage[] =
     "                  [--lower X1,X2,...] [--upper X1,X2,...] [-n N] [--json]\n"
     "       rcpack viscosity --phi PHI[,PHI...] (--phi-max PHI_MAX | COMPONENTS [-n N] [--tol TOL])\n"
     "                  [--intrinsic ETA] [--json]\n"
+    "       rcpack batch INPUT ...  (many jobs: rcpack batch --help)\n"
     "       rcpack --help | --version\n"
     "\n"
     "Random close packing fraction phi_RP of a mixture of spheres by 1D rod\n"
@@ -400,10 +401,10 @@ int cli_parse(int argc, char *const argv[], struct cli_options *opt, char err[CL
         command = FOR_VISCOSITY;
     } else {
         if (cmd[0] == '-')
-            fail(err, "'%s': expected a command first: phi, optimize or viscosity (try 'rcpack --help')",
+            fail(err, "'%s': expected a command first: phi, optimize, viscosity or batch (try 'rcpack --help')",
                  quote(cmd).s);
         else
-            fail(err, "unknown command '%s' (expected phi, optimize or viscosity; try 'rcpack --help')",
+            fail(err, "unknown command '%s' (expected phi, optimize, viscosity or batch; try 'rcpack --help')",
                  quote(cmd).s);
         return 2;
     }

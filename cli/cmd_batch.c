@@ -535,23 +535,34 @@ static int serve(struct pool *p, int *ranks_done) {
     return 1;
 }
 
-/* A rank other than 0: asks for jobs while its threads have room, sends
- * each row to rank 0 as it finishes, then says it is done. */
+/* A rank other than 0: asks for jobs while its threads have room (one
+ * request in flight, non-blocking, so that the main thread sleeps instead
+ * of spinning in MPI while rank 0 answers), sends each row to rank 0 as it
+ * finishes, then says it is done. */
 static void work_for_rank0(struct pool *p, int threads) {
     size_t outstanding = 0;
+    int asking = 0, dummy = 0;
+    long long answer = 0;
+    MPI_Request req[2];
     for (;;) {
         int busy = 0;
-        while (!p->exhausted && outstanding < (size_t)threads + 1) {
-            int dummy = 0;
-            long long i;
-            MPI_Send(&dummy, 1, MPI_INT, 0, TAG_REQUEST, MPI_COMM_WORLD);
-            MPI_Recv(&i, 1, MPI_LONG_LONG, 0, TAG_JOB, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-            pthread_mutex_lock(&p->lock);
-            if (i < 0) p->exhausted = 1;
-            else p->queue[p->q_tail++] = (size_t)i, ++outstanding;
-            pthread_cond_broadcast(&p->work_wake);
-            pthread_mutex_unlock(&p->lock);
-            busy = 1;
+        if (!asking && !p->exhausted && outstanding < (size_t)threads + 1) {
+            MPI_Isend(&dummy, 1, MPI_INT, 0, TAG_REQUEST, MPI_COMM_WORLD, &req[0]);
+            MPI_Irecv(&answer, 1, MPI_LONG_LONG, 0, TAG_JOB, MPI_COMM_WORLD, &req[1]);
+            asking = 1;
+        }
+        if (asking) {
+            int flag = 0;
+            MPI_Testall(2, req, &flag, MPI_STATUSES_IGNORE);
+            if (flag) {
+                asking = 0;
+                busy = 1;
+                pthread_mutex_lock(&p->lock);
+                if (answer < 0) p->exhausted = 1;
+                else p->queue[p->q_tail++] = (size_t)answer, ++outstanding;
+                pthread_cond_broadcast(&p->work_wake);
+                pthread_mutex_unlock(&p->lock);
+            }
         }
         for (;;) {
             pthread_mutex_lock(&p->lock);
@@ -577,14 +588,13 @@ static void work_for_rank0(struct pool *p, int threads) {
             --outstanding;
             busy = 1;
         }
-        if (p->exhausted && outstanding == 0) break;
+        if (p->exhausted && outstanding == 0 && !asking) break;
         if (!busy) {
             pthread_mutex_lock(&p->lock);
-            if (p->f_head == p->f_tail) wait_a_while(p, 0.05);
+            if (p->f_head == p->f_tail) wait_a_while(p, asking ? 0.0005 : 0.05);
             pthread_mutex_unlock(&p->lock);
         }
     }
-    int dummy = 0;
     MPI_Send(&dummy, 1, MPI_INT, 0, TAG_DONE, MPI_COMM_WORLD);
 }
 #endif

@@ -27,3 +27,16 @@ foreach(h capi cli psd)
 endforeach()
 target_sources(fuzz_cli PRIVATE ${RCPACK_CLI_PARSER_SOURCES})
 target_include_directories(fuzz_cli PRIVATE ${RCPACK_TOP}/cli)
+
+# fuzz_batch: rcpack batch's input reader (JSON Lines through cJSON, CSV)
+# and its --resume check.
+find_package(cJSON REQUIRED)
+find_package(Threads REQUIRED)
+add_executable(fuzz_batch fuzz_batch.cpp ${LIB_SOURCES} ${RCPACK_CLI_PARSER_SOURCES} ${RCPACK_TOP}/cli/cli_common.c
+               ${RCPACK_TOP}/cli/batch_jobs.c ${RCPACK_TOP}/cli/batch_rows.c)
+target_include_directories(fuzz_batch PRIVATE ${RCPACK_TOP}/include ${RCPACK_TOP}/libsrc ${RCPACK_TOP}/capi
+                           ${RCPACK_TOP}/cli ${GSL_INCLUDE_DIRS} ${CJSON_INCLUDE_DIRS})
+target_compile_definitions(fuzz_batch PRIVATE RCPACK_HAVE_GSL=1)
+target_compile_options(fuzz_batch PRIVATE ${FUZZ_FLAGS})
+target_link_options(fuzz_batch PRIVATE ${FUZZ_FLAGS})
+target_link_libraries(fuzz_batch PRIVATE Boost::headers GSL::gsl ${CJSON_LIBRARIES} Threads::Threads m)
