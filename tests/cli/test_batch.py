@@ -3,7 +3,7 @@
 
   cli_batch_values     each row is what rcpack phi --json gives for the job;
                        CSV and JSON Lines input and output agree
-  cli_batch_threads    the same bytes with 1, 2 and 5 threads
+  cli_batch_threads    the same bytes with 1, 2, 5 and the default (all) threads
   cli_batch_resume     a run killed with SIGKILL at several moments leaves only
                        whole rows, and --resume completes it to the bytes of
                        an uninterrupted run; a row cut short is dropped
@@ -165,12 +165,12 @@ class Threads(unittest.TestCase):
     def test_same_bytes_any_thread_count(self):
         jobs = write("threads.jsonl", random_jobs(120, seed=3))
         outs = []
-        for j in ("1", "2", "5"):
-            p = run(["batch", jobs, "-j", j, "-o", path("threads_%s.csv" % j)])
+        for j in ("1", "2", "5", None):  # None: the default, every core
+            p = run(["batch", jobs, "-o", path("threads_%s.csv" % j)] + (["-j", j] if j else []))
             self.assertEqual(p.returncode, 0, p.stderr)
             outs.append(read("threads_%s.csv" % j))
-        self.assertEqual(outs[0], outs[1])
-        self.assertEqual(outs[0], outs[2])
+        for other in outs[1:]:
+            self.assertEqual(outs[0], other)
         rows = csv_rows(outs[0])
         self.assertEqual(len(rows), 120)
         self.assertEqual([r["id"] for r in rows], ["job-%04d" % i for i in range(120)])
