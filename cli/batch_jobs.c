@@ -94,10 +94,10 @@ static char *psd_path_of(const char *path, const struct batch_defaults *d) {
     return out;
 }
 
-/* An id: printable, not empty, at most 256 bytes. */
+/* An id: printable UTF-8, not empty, at most 256 bytes. */
 static int valid_id(const char *s) {
     const size_t len = strlen(s);
-    if (len == 0 || len > 256) return 0;
+    if (len == 0 || len > 256 || !cli_valid_utf8(s)) return 0;
     for (const unsigned char *p = (const unsigned char *)s; *p; ++p)
         if (*p < 0x20 || *p == 0x7f) return 0;
     return 1;
@@ -237,6 +237,12 @@ static void parse_json_component(const cJSON *c, int index, const struct batch_d
 
 static void parse_json_job(char *text, const struct batch_defaults *d, struct batch_job *job) {
     const char *end = NULL;
+    /* cJSON would end a string at an escaped NUL: "mono\u0000x" read as
+     * "mono". Refused (so is a literal backslash before u0000, rarer). */
+    if (strstr(text, "\\u0000")) {
+        job_fail(job, "a NUL character (\\u0000) in a string");
+        return;
+    }
     cJSON *root = cJSON_ParseWithOpts(text, &end, 1);
     if (!root) {
         const size_t at = end && end >= text ? (size_t)(end - text) : 0;
@@ -256,7 +262,7 @@ static void parse_json_job(char *text, const struct batch_defaults *d, struct ba
         snprintf(buf, sizeof buf, "%.0f", id->valuedouble);
         job->id = strdup(buf);
     } else {
-        job_fail(job, id ? "\"id\" must be a string of 1 to 256 printable bytes, or a whole number"
+        job_fail(job, id ? "\"id\" must be a string of 1 to 256 bytes of printable UTF-8, or a whole number"
                          : "\"id\" is missing");
     }
     const cJSON *task = cJSON_GetObjectItemCaseSensitive(root, "task");
@@ -315,7 +321,7 @@ static void parse_json_job(char *text, const struct batch_defaults *d, struct ba
             if (have_tol) job_fail(job, "an optimize job takes no \"tol\" (its phi_RP are at a fixed \"n\")");
             job->opt.quiet = 1;
             job->opt.tol = 0.0;
-            job->opt.n = have_n ? (int64_t)n : CLI_DEFAULT_N;
+            job->opt.n = have_n && valid_n(n) ? (int64_t)n : CLI_DEFAULT_N;
             job->opt.have_n = have_n;
         } else {
             set_n_tol(job, have_n, (int64_t)n, have_tol, tol, d);
@@ -503,7 +509,7 @@ static void parse_csv_row(const char *line, const struct csv_layout *L, const st
     for (int i = 0; i < n; ++i)
         if (L->what[i] == COL_ID) {
             if (valid_id(fields[i])) job->id = strdup(fields[i]);
-            else job_fail(job, "the id must be 1 to 256 printable bytes");
+            else job_fail(job, "the id must be 1 to 256 bytes of printable UTF-8");
         }
     for (int i = 0; i < n && !job->error; ++i) {
         const char *f = fields[i];
@@ -557,7 +563,7 @@ static void parse_csv_row(const char *line, const struct csv_layout *L, const st
         c->volume = L->components || given[0][2] ? v[k][2] : 1.0;
     }
     if (job->opt.n_components == 0) job_fail(job, "no component: every component's cells are empty");
-    set_n_tol(job, have_n, (int64_t)n_rods, have_tol, tol, d);
+    set_n_tol(job, have_n, valid_n(n_rods) ? (int64_t)n_rods : 1, have_tol, tol, d);
 out:
     free(buf);
     free(fields);

@@ -175,8 +175,7 @@ int batch_run_job(const struct batch_job *job, enum batch_format output, struct 
     return 0;
 }
 
-static unsigned long long fnv1a64(const char *p, size_t n) {
-    unsigned long long h = 14695981039346656037ULL;
+unsigned long long batch_fnv1a64(const char *p, size_t n, unsigned long long h) {
     for (size_t i = 0; i < n; ++i) {
         h ^= (unsigned char)p[i];
         h *= 1099511628211ULL;
@@ -185,22 +184,24 @@ static unsigned long long fnv1a64(const char *p, size_t n) {
 }
 
 char *batch_output_head(enum batch_format output, const char *input_bytes, size_t input_len, size_t n_jobs,
-                        const struct batch_defaults *d) {
+                        const struct batch_defaults *d, unsigned long long psd_hash, size_t psd_files) {
     char *text = NULL;
     size_t len = 0;
     FILE *out = open_memstream(&text, &len);
     if (!out) return NULL;
     int a = 0, b = 0, c = 0;
     rcp_version(&a, &b, &c);
-    const unsigned long long h = fnv1a64(input_bytes, input_len);
+    const unsigned long long h = batch_fnv1a64(input_bytes, input_len, BATCH_FNV_START);
+    char psd[64] = "";
     char tol[32] = "none", n[24] = "auto";
     if (d->tol > 0.0) snprintf(tol, sizeof tol, "%s", num(d->tol).s);
     if (d->n != RCPACK_N_AUTO) snprintf(n, sizeof n, "%lld", (long long)d->n);
     if (output == BATCH_CSV) {
+        if (psd_files) snprintf(psd, sizeof psd, "; psd files fnv1a64 %016llx (%zu)", psd_hash, psd_files);
         fprintf(out,
                 "# rcpack batch %d.%d.%d: input fnv1a64 %016llx, %zu bytes, %zu jobs; jobs without n or tol: tol %s, "
-                "n %s\n%s\n",
-                a, b, c, h, input_len, n_jobs, tol, n, batch_csv_columns);
+                "n %s%s\n%s\n",
+                a, b, c, h, input_len, n_jobs, tol, n, psd, batch_csv_columns);
     } else {
         fprintf(out,
                 "{\"rcpack_batch\": \"%d.%d.%d\", \"input_fnv1a64\": \"%016llx\", \"input_bytes\": %zu, \"jobs\": %zu, "
@@ -208,6 +209,7 @@ char *batch_output_head(enum batch_format output, const char *input_bytes, size_
                 a, b, c, h, input_len, n_jobs, d->tol > 0.0 ? tol : "null");
         if (d->n == RCPACK_N_AUTO) fputs("\"auto\"", out);
         else fputs(n, out);
+        if (psd_files) fprintf(out, ", \"psd_fnv1a64\": \"%016llx\", \"psd_files\": %zu", psd_hash, psd_files);
         fputs("}\n", out);
     }
     if (fclose(out) != 0) {

@@ -24,11 +24,16 @@ struct batch_row {
 int batch_run_job(const struct batch_job *job, enum batch_format output, struct batch_row *row);
 
 /* What the output starts with: a line that identifies the run (rcpack's
- * version, the input's FNV-1a hash, size and number of jobs, the defaults),
- * then for CSV the column names. Equal for equal inputs and options,
- * whatever the threads or ranks. malloc'd. */
+ * version, the input's FNV-1a hash, size and number of jobs, the defaults,
+ * and if psd_files > 0 the hash of the psd files' paths and contents), then
+ * for CSV the column names. Equal for equal inputs and options, whatever
+ * the threads or ranks. malloc'd. */
 char *batch_output_head(enum batch_format output, const char *input_bytes, size_t input_len, size_t n_jobs,
-                        const struct batch_defaults *defaults);
+                        const struct batch_defaults *defaults, unsigned long long psd_hash, size_t psd_files);
+
+/* FNV-1a (64 bits) of n bytes, continuing from h (BATCH_FNV_START to begin). */
+#define BATCH_FNV_START 14695981039346656037ULL
+unsigned long long batch_fnv1a64(const char *p, size_t n, unsigned long long h);
 
 /* --resume: checks that text (an existing output's content, len bytes) is
  * head followed by the rows of the first k jobs, in order (a row's id and

@@ -7,11 +7,16 @@
 #include <stdarg.h>
 #include <stddef.h>
 
-/* vsnprintf into out (size bytes), control characters then turned into '?'. */
+/* 1 if s is valid UTF-8. */
+int cli_valid_utf8(const char *s);
+
+/* vsnprintf into out (size bytes), control characters and bytes that are
+ * not valid UTF-8 then turned into '?' (a sequence cut at the end dropped). */
 void cli_vformat(char *out, size_t size, const char *fmt, va_list ap);
 
-/* text for a message into buf (size >= 4 bytes): control characters as '?';
- * if it does not fit, its first size - 4 bytes and "...". Returns buf. */
+/* text for a message into buf (size >= 4 bytes): control characters and
+ * invalid UTF-8 as '?'; if it does not fit, its first size - 4 bytes (or
+ * fewer, not to split a character) and "...". Returns buf. */
 const char *cli_printable(const char *text, char *buf, size_t size);
 
 #endif

@@ -17,11 +17,13 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <limits.h>
+#include <math.h>
 #include <pthread.h>
 #include <sched.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
@@ -98,6 +100,7 @@ static int parse_args(int argc, char **argv, struct batch_args *a) {
     a->defaults.tol = CLI_DEFAULT_TOL;
     a->defaults.n = RCPACK_N_AUTO;
     const char *psd_dir = NULL;
+    int have_output = 0;
     for (int i = 2; i < argc; ++i) {
         const char *arg = argv[i], *value = NULL;
         char name[32];
@@ -135,9 +138,10 @@ static int parse_args(int argc, char **argv, struct batch_args *a) {
             value = argv[++i];
         }
         if (!strcmp(name, "-o") || !strcmp(name, "--output")) {
-            if (a->output) return usage_error("%s given twice", name);
+            if (a->output || have_output) return usage_error("%s given twice", name);
+            have_output = 1;
             if (!value[0]) return usage_error("%s: empty file name", name);
-            a->output = value;
+            a->output = strcmp(value, "-") ? value : NULL; /* '-': stdout */
         } else if (!strcmp(name, "--output-format") || !strcmp(name, "--input-format")) {
             const int k = !strcmp(value, "csv") ? BATCH_CSV : !strcmp(value, "jsonl") ? BATCH_JSONL : -1;
             if (k < 0) return usage_error(name[2] == 'o' ? "--output-format '%s': expected csv or jsonl"
@@ -154,8 +158,8 @@ static int parse_args(int argc, char **argv, struct batch_args *a) {
         } else if (!strcmp(name, "-n")) {
             double v;
             if (a->have_n) return usage_error("-n given twice%s", NULL);
-            if (!cli_parse_number(value, strlen(value), &v) || v != (double)(int64_t)v || v < 1 ||
-                v > (double)RCPACK_MAX_RODS)
+            if (!cli_parse_number(value, strlen(value), &v) || !(v >= 1.0 && v <= (double)RCPACK_MAX_RODS) ||
+                v != floor(v))
                 return usage_error("-n '%s': expected a whole number of rods from 1 to RCPACK_MAX_RODS", value);
             a->defaults.n = (int64_t)v;
             a->have_n = 1;
@@ -232,6 +236,33 @@ static int read_all(const char *path, char **bytes, size_t *len) {
     return 0;
 }
 
+/* The psd files the jobs read, by path and content (a file that cannot be
+ * read counts as such): resuming a run whose files changed is refused. */
+static unsigned long long psd_fingerprint(const struct batch_input *in, size_t *files) {
+    unsigned long long h = BATCH_FNV_START;
+    *files = 0;
+    char buf[1 << 15];
+    for (size_t i = 0; i < in->n_jobs; ++i) {
+        const struct batch_job *job = &in->jobs[i];
+        if (job->error) continue;
+        for (size_t k = 0; k < job->opt.n_components; ++k) {
+            const char *path = job->opt.components[k].psd_path;
+            if (!path) continue;
+            ++*files;
+            h = batch_fnv1a64(path, strlen(path) + 1, h);
+            FILE *f = fopen(path, "rb");
+            if (!f) {
+                h = batch_fnv1a64("\0missing", 8, h);
+                continue;
+            }
+            size_t got;
+            while ((got = fread(buf, 1, sizeof buf, f)) > 0) h = batch_fnv1a64(buf, got, h);
+            fclose(f);
+        }
+    }
+    return h;
+}
+
 /* Writes all of buf. 0, or errno. */
 static int write_all(int fd, const char *buf, size_t len) {
     while (len > 0) {
@@ -254,19 +285,34 @@ struct output {
     const char *path; /* NULL: stdout */
 };
 
+/* An exclusive lock on an output file, so that two runs never append to
+ * one file. 1 if taken. */
+static int lock_output(int fd, const char *shown) {
+    if (flock(fd, LOCK_EX | LOCK_NB) == 0) return 1;
+    if (errno == EWOULDBLOCK)
+        fprintf(stderr, "rcpack: batch: -o '%s': another rcpack batch run is writing it\n", shown);
+    else
+        fprintf(stderr, "rcpack: batch: -o '%s': cannot lock: %s\n", shown, strerror(errno));
+    return 0;
+}
+
 /* Opens the output and, unless resuming, writes its head; on --resume,
  * checks the existing rows and sets *start. 0, or EXIT_USAGE after a
- * message, the existing file as it was. */
+ * message, an existing file as it was. --overwrite writes the head to a
+ * new file next to it and renames that over it, so a failed start keeps
+ * the old one. */
 static int open_output(const struct batch_args *a, const char *head, enum batch_format format,
                        const struct batch_input *in, struct output *o, size_t *start, size_t *failed_before) {
     char shown[CLI_SHOWN_SIZE];
     memset(o, 0, sizeof *o);
+    o->fd = -1;
     o->path = a->output;
     *start = 0;
     *failed_before = 0;
+    const size_t head_len = strlen(head);
     if (!a->output) {
         o->fd = STDOUT_FILENO;
-        const int e = write_all(o->fd, head, strlen(head));
+        const int e = write_all(o->fd, head, head_len);
         if (e) {
             fprintf(stderr, "rcpack: batch: writing to stdout failed: %s\n", strerror(e));
             return EXIT_USAGE;
@@ -286,66 +332,111 @@ static int open_output(const struct batch_args *a, const char *head, enum batch_
         return EXIT_USAGE;
     }
     o->regular = !exists || S_ISREG(st.st_mode);
+    if (a->resume && !o->regular) {
+        fprintf(stderr, "rcpack: batch: --resume '%s': not a regular file (nothing to continue)\n", shown);
+        return EXIT_USAGE;
+    }
     if (exists && o->regular && st.st_size > 0 && !a->resume && !a->overwrite) {
         fprintf(stderr,
                 "rcpack: batch: -o '%s' exists (%lld bytes): --resume continues it, --overwrite replaces it\n",
                 shown, (long long)st.st_size);
         return EXIT_USAGE;
     }
-    if (a->resume && exists && o->regular) {
+    int old_fd = -1; /* the existing file, locked */
+    if (exists && o->regular) {
+        old_fd = open(a->output, a->resume ? O_WRONLY | O_APPEND : O_RDONLY);
+        if (old_fd < 0) {
+            fprintf(stderr, "rcpack: batch: -o '%s': cannot open: %s\n", shown, strerror(errno));
+            return EXIT_USAGE;
+        }
+        if (!lock_output(old_fd, shown)) {
+            close(old_fd);
+            return EXIT_USAGE;
+        }
+    }
+    if (a->resume && old_fd >= 0) {
         char *old = NULL;
         size_t len = 0, keep = 0;
         int s = read_all(a->output, &old, &len);
-        if (s != 0) return s;
         char err[BATCH_ERROR_SIZE];
-        s = batch_resume_point(old, len, head, format, in, start, &keep, failed_before, err);
+        if (s == 0) {
+            s = batch_resume_point(old, len, head, format, in, start, &keep, failed_before, err);
+            if (s != 0)
+                fprintf(stderr, "rcpack: batch: --resume '%s': %s; the file is left as it was\n", shown, err);
+        }
         free(old);
-        if (s != 0) {
-            fprintf(stderr, "rcpack: batch: --resume '%s': %s; the file is left as it was\n", shown, err);
-            return EXIT_USAGE;
-        }
-        o->fd = open(a->output, O_WRONLY | O_APPEND);
-        if (o->fd < 0) {
-            fprintf(stderr, "rcpack: batch: --resume '%s': cannot open for writing: %s\n", shown, strerror(errno));
-            return EXIT_USAGE;
-        }
-        if (len == 0) { /* an empty file: a new run */
-            const int e = write_all(o->fd, head, strlen(head));
-            if (e) {
-                if (ftruncate(o->fd, 0) != 0) { /* as it was: empty */
-                }
-                fprintf(stderr, "rcpack: batch: -o '%s': cannot write: %s\n", shown, strerror(e));
-                close(o->fd);
-                return EXIT_USAGE;
-            }
-            o->size = (off_t)strlen(head);
-            return 0;
-        }
-        if (keep < len) {
+        if (s == 0 && keep < len && len > 0) {
             fprintf(stderr, "rcpack: batch: --resume '%s': dropping a row cut short at its end (%zu bytes)\n", shown,
                     len - keep);
-            if (ftruncate(o->fd, (off_t)keep) != 0) {
+            if (ftruncate(old_fd, (off_t)keep) != 0) {
                 fprintf(stderr, "rcpack: batch: --resume '%s': cannot truncate: %s\n", shown, strerror(errno));
-                close(o->fd);
-                return EXIT_USAGE;
+                s = EXIT_USAGE;
             }
         }
+        if (s == 0 && len == 0) { /* an empty file: a new run */
+            const int e = write_all(old_fd, head, head_len);
+            if (e) {
+                if (ftruncate(old_fd, 0) != 0) { /* as it was: empty */
+                }
+                fprintf(stderr, "rcpack: batch: -o '%s': cannot write: %s\n", shown, strerror(e));
+                s = EXIT_USAGE;
+            }
+            keep = head_len;
+        }
+        if (s != 0) {
+            close(old_fd);
+            return EXIT_USAGE;
+        }
+        o->fd = old_fd;
         o->size = (off_t)keep;
         return 0;
     }
-    o->fd = open(a->output, O_WRONLY | O_CREAT | (o->regular ? O_TRUNC : 0) | O_APPEND, 0666);
+    if (old_fd >= 0 && st.st_size > 0) { /* --overwrite: a new file renamed over the old one */
+        char *tmp = malloc(strlen(a->output) + sizeof ".rcpack-XXXXXX");
+        if (tmp) sprintf(tmp, "%s.rcpack-XXXXXX", a->output);
+        const int fd = tmp ? mkstemp(tmp) : -1;
+        int e = fd < 0 ? (tmp ? errno : ENOMEM) : 0;
+        if (fd >= 0) {
+            if (fchmod(fd, st.st_mode & 07777) != 0) { /* mkstemp made it 0600: best effort */
+            }
+            e = write_all(fd, head, head_len);
+            if (!e && (flock(fd, LOCK_EX | LOCK_NB) != 0 || rename(tmp, a->output) != 0)) e = errno;
+            if (e) {
+                close(fd);
+                unlink(tmp);
+            }
+        }
+        free(tmp);
+        close(old_fd);
+        if (e) {
+            fprintf(stderr, "rcpack: batch: -o '%s': cannot write a new file next to it: %s; the old one is kept\n",
+                    shown, strerror(e));
+            return EXIT_USAGE;
+        }
+        o->fd = fd;
+        o->size = (off_t)head_len;
+        return 0;
+    }
+    if (old_fd >= 0) close(old_fd); /* an empty file: written in place */
+    /* A new file (never one that appeared since the stat), an empty one, or
+     * a device or pipe, written in place. */
+    o->fd = open(a->output, O_WRONLY | O_APPEND | (!exists ? O_CREAT | O_EXCL : 0) | (o->regular ? O_TRUNC : 0), 0666);
     if (o->fd < 0) {
         fprintf(stderr, "rcpack: batch: -o '%s': cannot open for writing: %s\n", shown, strerror(errno));
         return EXIT_USAGE;
     }
-    const int e = write_all(o->fd, head, strlen(head));
+    if (o->regular && !lock_output(o->fd, shown)) {
+        close(o->fd);
+        return EXIT_USAGE;
+    }
+    const int e = write_all(o->fd, head, head_len);
     if (e) {
         fprintf(stderr, "rcpack: batch: -o '%s': cannot write: %s\n", shown, strerror(e));
         close(o->fd);
         if (!exists) unlink(a->output);
         return EXIT_USAGE;
     }
-    o->size = (off_t)strlen(head);
+    o->size = (off_t)head_len;
     return 0;
 }
 
@@ -631,7 +722,8 @@ static size_t run(const struct batch_input *in, enum batch_format format, int th
     pthread_cond_init(&p.main_wake, NULL);
     pthread_cond_init(&p.work_wake, NULL);
     int started = 0;
-    for (int t = 0; t < threads; ++t) started += pthread_create(&tids[t], NULL, worker, &p) == 0;
+    for (int t = 0; t < threads; ++t)
+        if (pthread_create(&tids[started], NULL, worker, &p) == 0) ++started;
     if (started == 0) {
         fprintf(stderr, "rcpack: batch: cannot start a thread\n");
         exit(EXIT_FAILED);
@@ -761,7 +853,9 @@ int cmd_batch(int argc, char **argv) {
         }
     }
     if (status == 0 && rank == 0) {
-        head = batch_output_head(out_format, bytes, len, in.n_jobs, &a.defaults);
+        size_t psd_files = 0;
+        const unsigned long long psd_hash = psd_fingerprint(&in, &psd_files);
+        head = batch_output_head(out_format, bytes, len, in.n_jobs, &a.defaults, psd_hash, psd_files);
         if (!head) {
             fprintf(stderr, "rcpack: batch: out of memory\n");
             status = EXIT_FAILED;

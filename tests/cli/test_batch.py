@@ -233,6 +233,55 @@ class Resume(unittest.TestCase):
         self.assertIn(b"cut short", p.stderr)
         self.assertEqual(read("resume_partial.csv"), full)
 
+    def test_resume_refused_when_the_psd_files_changed(self):
+        src = os.path.join(DATA, "psd")
+        for d, name in (("A", "microtrac_pass.csv"), ("B", "sieve_en933_passing.csv")):
+            os.makedirs(path(d), exist_ok=True)
+            shutil.copy(os.path.join(src, name), os.path.join(path(d), "p.csv"))
+        jobs = write("psd.jsonl", "".join(json.dumps({"id": "p%d" % i, "components": [
+            {"kind": "psd", "path": "p.csv", "volume": 1}, lognormal(1, 0.1 * i)]}) + "\n" for i in range(4)))
+        out = path("psd_out.csv")
+        p = run(["batch", jobs, "-o", out, "--psd-dir", path("A")])
+        self.assertEqual(p.returncode, 0, p.stderr)
+        full = read("psd_out.csv")
+        lines = full.splitlines(True)
+        with open(out, "wb") as f:
+            f.write(b"".join(lines[:4]))  # the head, 2 rows
+        cut = read("psd_out.csv")
+        # another directory; the same one spelt otherwise (its paths, which messages name, differ)
+        for args in (["--psd-dir", path("B")], ["--psd-dir", path("A") + "/."]):
+            q = run(["batch", jobs, "-o", out, "--resume"] + args)
+            self.assertEqual(q.returncode, 2, q.stderr)
+            self.assertIn(b"first line differs", q.stderr)
+            self.assertEqual(read("psd_out.csv"), cut)
+        with open(os.path.join(path("A"), "p.csv"), "ab") as f:  # the same path, new content
+            f.write(b"\n")
+        q = run(["batch", jobs, "-o", out, "--resume", "--psd-dir", path("A")])
+        self.assertEqual(q.returncode, 2, q.stderr)
+        self.assertEqual(read("psd_out.csv"), cut)
+
+    def test_a_second_run_on_the_same_output_is_refused(self):
+        out = path("locked.csv")
+        if os.path.exists(out):
+            os.remove(out)
+        proc = subprocess.Popen([EXE, "batch", path("resume.jsonl"), "-j", "1", "-o", out], stdout=subprocess.DEVNULL,
+                                stderr=subprocess.DEVNULL)
+        try:
+            deadline = time.time() + 60
+            while time.time() < deadline and not (os.path.exists(out) and read("locked.csv").count(b"\n") >= 3):
+                time.sleep(0.005)
+            before = read("locked.csv")
+            q = run(["batch", path("resume.jsonl"), "-o", out, "--resume"])
+            self.assertIsNone(proc.poll(), "the first run ended before the second started")
+            self.assertEqual(q.returncode, 2, q.stderr)
+            self.assertIn(b"another rcpack batch run is writing it", q.stderr)
+            q = run(["batch", path("resume.jsonl"), "-o", out, "--overwrite"])
+            self.assertEqual(q.returncode, 2, q.stderr)
+            self.assertTrue(read("locked.csv").startswith(before))
+        finally:
+            proc.kill()
+            proc.wait()
+
     def test_resume_of_a_complete_output_runs_nothing(self):
         out = write("resume_done.csv", "")
         with open(out, "wb") as f:
@@ -277,6 +326,45 @@ class Bad(unittest.TestCase):
             self.assertEqual(status[line]["status"], "bad_job", status[line])
             self.assertIn(words, status[line]["message"], status[line])
             self.assertIsNone(status[line]["phi"])
+
+    def test_nul_escapes_and_utf8(self):
+        lines = [
+            '{"id": "a\\u0000b", "components": [{"kind": "mono", "d": 1, "volume": 1}]}',
+            '{"id": "k", "components": [{"kind": "mono\\u0000x", "d": 1, "volume": 1}]}',
+            json.dumps({"id": "\u00e9" * 30, "components": [{"kind": "\u00e9" * 40, "d": 1}]}, ensure_ascii=False),
+            json.dumps({"id": "\u00e9" * 20, "components": [lognormal(1, 0.5)], "n": 1000}, ensure_ascii=False),
+        ]
+        with open(path("utf8.jsonl"), "wb") as f:
+            f.write(("\n".join(lines) + "\n").encode())
+            f.write(b'{"id": "bad\xff", "components": [{"kind": "mono", "d": 1, "volume": 1}]}\n')
+        for fmt in ("jsonl", "csv"):
+            p = run(["batch", path("utf8.jsonl"), "--output-format", fmt])
+            self.assertEqual(p.returncode, 1, p.stderr)
+            text = p.stdout.decode("utf-8")  # valid UTF-8, whatever was cut short
+            if fmt == "jsonl":
+                rows = [json.loads(l) for l in text.splitlines()[1:]]
+                self.assertEqual([r["status"] for r in rows], ["bad_job", "bad_job", "bad_job", "ok", "bad_job"])
+                self.assertIn("NUL character", rows[0]["message"])
+                self.assertIn("NUL character", rows[1]["message"])
+                self.assertEqual(rows[3]["id"], "\u00e9" * 20)
+                self.assertIn('"id" must be', rows[4]["message"])
+
+    def test_stdout_dash_and_overwrite_that_fails_keeps_the_old_file(self):
+        jobs = write("ok3.jsonl", random_jobs(3, seed=4, n=1000))
+        p = run(["batch", jobs, "-o", "-"])
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertTrue(p.stdout.startswith(b"# rcpack batch "))
+        self.assertFalse(os.path.exists(os.path.join(os.getcwd(), "-")))
+        out = path("keep.csv")
+        self.assertEqual(run(["batch", jobs, "-o", out]).returncode, 0)
+        before = read("keep.csv")
+        # a file size limit of 0: the new file's first write fails (EFBIG)
+        q = subprocess.run(["sh", "-c", "trap '' XFSZ; ulimit -f 0; exec \"$0\" batch \"$1\" -o \"$2\" --overwrite",
+                            EXE, jobs, out], stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=60)
+        self.assertEqual(q.returncode, 2, q.stderr)
+        self.assertIn(b"the old one is kept", q.stderr)
+        self.assertEqual(read("keep.csv"), before)
+        self.assertEqual([f for f in os.listdir(WORK) if ".rcpack-" in f], [])
 
     def test_csv_rows_with_errors(self):
         p = run(["batch", write("bad.csv", "id,d43,sigma,volume\na,1,0.5,1\nb,1,x,1\nc,1,0.5\nd,-1,0.5,1\n"), "-n",

@@ -43,7 +43,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
             }
         }
     }
-    char* head = batch_output_head(format, text, len, in.n_jobs, &defaults);
+    char* head = batch_output_head(format, text, len, in.n_jobs, &defaults, 0, 0);
     if (!head) std::abort();
     if (nul) {
         std::string old = head;
