@@ -324,7 +324,7 @@ static void parse_json_job(char *text, const struct batch_defaults *d, struct ba
             job->opt.n = have_n && valid_n(n) ? (int64_t)n : CLI_DEFAULT_N;
             job->opt.have_n = have_n;
         } else {
-            set_n_tol(job, have_n, (int64_t)n, have_tol, tol, d);
+            set_n_tol(job, have_n, valid_n(n) ? (int64_t)n : 1, have_tol, tol, d);
         }
     }
     cJSON_Delete(root);
