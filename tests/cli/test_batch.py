@@ -122,6 +122,35 @@ class Values(unittest.TestCase):
             self.assertEqual(row["warnings"], ref["warnings"])
         self.assertAlmostEqual(rows[1]["phi"], 0.707259088814, delta=5e-13)  # docs/algorithm.md
 
+    def test_a_directory_of_instrument_exports(self):
+        """A quality-control lab's directory: every export of the corpus
+        (laser diffraction, sieves, image analysis; good and bad) as a job,
+        against rcpack phi --psd on the same file."""
+        src = os.path.join(DATA, "psd")
+        names = sorted(n for n in os.listdir(src) if not n.endswith(".py"))
+        self.assertGreater(len(names), 15)
+        jobs = write("lab.jsonl", "".join(json.dumps({"id": n, "components": [
+            {"kind": "psd", "path": n, "volume": 1}]}) + "\n" for n in names))
+        p = run(["batch", jobs, "--psd-dir", src, "--output-format", "jsonl"])
+        self.assertEqual(p.returncode, 1, p.stderr)  # the corpus has bad files
+        rows = [json.loads(l) for l in p.stdout.decode().splitlines()[1:]]
+        self.assertEqual([r["id"] for r in rows], names)
+        bad = 0
+        for row in rows:
+            q = run(["phi", "--json", "--psd", os.path.join(src, row["id"])])
+            if q.returncode == 0:
+                ref = json.loads(q.stdout)
+                self.assertEqual((row["status"], row["phi"], row["err"], row["n_used"]),
+                                 ("ok", ref["phi"], ref["err"], ref["n"]), row["id"])
+            else:
+                bad += 1
+                self.assertEqual(q.returncode, 2, q.stderr)
+                self.assertEqual(row["status"], "bad_job", row)
+                reason = q.stderr.decode().split("': ", 1)[1].strip()  # the reader's own words
+                self.assertTrue(row["message"].endswith(reason), (row["message"], reason))
+        self.assertGreater(bad, 5)
+        self.assertGreater(len(rows) - bad, 5)
+
     def test_optimize_jobs_equal_rcpack_optimize(self):
         job = {"id": "opt", "task": "optimize", "n": 4000,
                "components": [{"kind": "mono", "d": 1}, {"kind": "lognormal", "d43": 5, "sigma": 0.2},
