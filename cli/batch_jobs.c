@@ -36,15 +36,6 @@ static void set_err(char err[BATCH_ERROR_SIZE], const char *fmt, ...) {
     va_end(ap);
 }
 
-/* A value quoted in a message: at most 40 bytes. */
-struct shown {
-    char s[48];
-};
-static struct shown show(const char *v) {
-    struct shown q;
-    cli_printable(v, q.s, 41);
-    return q;
-}
 
 /* ---- what jobs share ---- */
 
@@ -115,12 +106,12 @@ static int check_keys(const cJSON *obj, const char *const *names, const char *wh
             char list[160] = "";
             for (const char *const *n = names; *n; ++n)
                 snprintf(list + strlen(list), sizeof list - strlen(list), "%s%s", n == names ? "" : ", ", *n);
-            job_fail(job, "%sunknown field \"%s\" (expected %s)", where, show(k->string).s, list);
+            job_fail(job, "%sunknown field \"%s\" (expected %s)", where, cli_quote(k->string).s, list);
             return 0;
         }
         for (const cJSON *e = obj->child; e != k; e = e->next)
             if (!strcmp(e->string, k->string)) {
-                job_fail(job, "%sfield \"%s\" given twice", where, show(k->string).s);
+                job_fail(job, "%sfield \"%s\" given twice", where, cli_quote(k->string).s);
                 return 0;
             }
     }
@@ -180,7 +171,7 @@ static void parse_json_component(const cJSON *c, int index, const struct batch_d
     const char *k = kind->valuestring;
     const int lognormal = !strcmp(k, "lognormal"), mono = !strcmp(k, "mono"), psd = !strcmp(k, "psd");
     if (!lognormal && !mono && !psd) {
-        job_fail(job, "%sunknown kind \"%s\" (expected \"lognormal\", \"mono\" or \"psd\")", where, show(k).s);
+        job_fail(job, "%sunknown kind \"%s\" (expected \"lognormal\", \"mono\" or \"psd\")", where, cli_quote(k).s);
         return;
     }
     if (optimize && psd) {
@@ -246,7 +237,7 @@ static void parse_json_job(char *text, const struct batch_defaults *d, struct ba
     cJSON *root = cJSON_ParseWithOpts(text, &end, 1);
     if (!root) {
         const size_t at = end && end >= text ? (size_t)(end - text) : 0;
-        job_fail(job, "not JSON (at byte %zu: '%s')", at + 1, show(text + (at < strlen(text) ? at : 0)).s);
+        job_fail(job, "not JSON (at byte %zu: '%s')", at + 1, cli_quote(text + (at < strlen(text) ? at : 0)).s);
         return;
     }
     if (!cJSON_IsObject(root)) {
@@ -433,12 +424,12 @@ static int parse_csv_header(const char *line, struct csv_layout *L, char err[BAT
             set_err(err,
                     "CSV header: unknown column '%s' (expected id, d43, sigma, volume or d43_K, sigma_K, "
                     "volume_K for K = 1, 2, ..., and optionally n, tol)",
-                    show(fields[i]).s);
+                    cli_quote(fields[i]).s);
             goto out;
         }
         for (int j = 0; j < i; ++j)
             if (L->what[j] == kind && L->component[j] == k) {
-                set_err(err, "CSV header: column '%s' given twice", show(fields[i]).s);
+                set_err(err, "CSV header: column '%s' given twice", cli_quote(fields[i]).s);
                 goto out;
             }
         L->what[i] = kind;
@@ -521,24 +512,24 @@ static void parse_csv_row(const char *line, const struct csv_layout *L, const st
         if (!f[0]) continue; /* empty: n, tol the default; a component absent (checked below) */
         double x;
         if (!cli_parse_number(f, strlen(f), &x)) {
-            job_fail(job, "%s '%s' is not a finite number", col, show(f).s);
+            job_fail(job, "%s '%s' is not a finite number", col, cli_quote(f).s);
             break;
         }
         if (L->what[i] == COL_N) {
-            if (!valid_n(x)) job_fail(job, "n '%s' must be a whole number from 1 to %lld", show(f).s,
+            if (!valid_n(x)) job_fail(job, "n '%s' must be a whole number from 1 to %lld", cli_quote(f).s,
                                       (long long)RCPACK_MAX_RODS);
             n_rods = x;
             have_n = 1;
         } else if (L->what[i] == COL_TOL) {
-            if (!(x > 0.0)) job_fail(job, "tol '%s' must be > 0", show(f).s);
+            if (!(x > 0.0)) job_fail(job, "tol '%s' must be > 0", cli_quote(f).s);
             tol = x;
             have_tol = 1;
         } else {
             const int k = L->component[i], w = L->what[i] - COL_D43;
             v[k][w] = x;
             given[k][w] = 1;
-            if (w == 0 && !(x > 0.0)) job_fail(job, "%s '%s' must be > 0", col, show(f).s);
-            if (w > 0 && !(x >= 0.0)) job_fail(job, "%s '%s' must be >= 0", col, show(f).s);
+            if (w == 0 && !(x > 0.0)) job_fail(job, "%s '%s' must be > 0", col, cli_quote(f).s);
+            if (w > 0 && !(x >= 0.0)) job_fail(job, "%s '%s' must be >= 0", col, cli_quote(f).s);
         }
     }
     if (job->error) goto out;
@@ -698,7 +689,7 @@ int batch_parse(const char *bytes, size_t len, enum batch_format format, const s
                 size_t first = i - 1;
                 while (first > 0 && !strcmp(in->jobs[order[first - 1]].id, job->id)) --first;
                 job_fail(job, "id '%s' is the id of line %lld too: ids name rows and must be unique",
-                         show(job->id).s, (long long)in->jobs[order[first]].line);
+                         cli_quote(job->id).s, (long long)in->jobs[order[first]].line);
             }
         }
         free(tmp);

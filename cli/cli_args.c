@@ -88,16 +88,6 @@ static void fail(char err[CLI_ERROR_SIZE], const char *fmt, ...) {
     va_end(ap);
 }
 
-/* A user value quoted for a message: at most 40 bytes, then "...". */
-struct quoted {
-    char s[48];
-};
-
-static struct quoted quote(const char *v) {
-    struct quoted q;
-    cli_printable(v, q.s, 41);
-    return q;
-}
 
 int cli_parse_number(const char *s, size_t len, double *out) {
     char buf[64];
@@ -136,9 +126,9 @@ static int parse_component(const char *opt, const char *value, int mono, int wit
                 char field[48];
                 snprintf(field, sizeof field, "%.*s", (int)(len < 40 ? len : 40), p);
                 if (len == 0)
-                    fail(err, "%s '%s': %s is missing (expected %s)", opt, quote(value).s, names[count], expect);
+                    fail(err, "%s '%s': %s is missing (expected %s)", opt, cli_quote(value).s, names[count], expect);
                 else
-                    fail(err, "%s '%s': %s '%s' is not a finite number", opt, quote(value).s, names[count],
+                    fail(err, "%s '%s': %s '%s' is not a finite number", opt, cli_quote(value).s, names[count],
                          field);
                 return 0;
             }
@@ -148,7 +138,7 @@ static int parse_component(const char *opt, const char *value, int mono, int wit
         p = comma + 1;
     }
     if (count != k) {
-        fail(err, "%s '%s': expected %d number%s %s, got %d%s", opt, quote(value).s, k, k == 1 ? "" : "s", expect,
+        fail(err, "%s '%s': expected %d number%s %s, got %d%s", opt, cli_quote(value).s, k, k == 1 ? "" : "s", expect,
              count, !with_volume && count == k + 1 ? " (optimize takes no VOLUME: the shares are the result)" : "");
         return 0;
     }
@@ -159,15 +149,15 @@ static int parse_component(const char *opt, const char *value, int mono, int wit
     c->sigma = mono ? 0.0 : v[1];
     c->volume = with_volume ? (mono ? v[1] : v[2]) : 0.0;
     if (!(c->d43 > 0.0)) {
-        fail(err, "%s '%s': %s must be > 0", opt, quote(value).s, names[0]);
+        fail(err, "%s '%s': %s must be > 0", opt, cli_quote(value).s, names[0]);
         return 0;
     }
     if (!mono && !(c->sigma >= 0.0)) {
-        fail(err, "%s '%s': SIGMA must be >= 0", opt, quote(value).s);
+        fail(err, "%s '%s': SIGMA must be >= 0", opt, cli_quote(value).s);
         return 0;
     }
     if (!(c->volume >= 0.0)) {
-        fail(err, "%s '%s': VOLUME must be >= 0", opt, quote(value).s);
+        fail(err, "%s '%s': VOLUME must be >= 0", opt, cli_quote(value).s);
         return 0;
     }
     return 1;
@@ -181,7 +171,7 @@ static int parse_n(const char *opt, const char *value, int64_t *out, char err[CL
         const long long v = strtoll(value, &end, 10);
         if (*end == '\0' && errno == 0) {
             if (v < 1 || v > RCPACK_MAX_RODS) {
-                fail(err, "%s '%s': the number of rods must be between 1 and %lld", opt, quote(value).s,
+                fail(err, "%s '%s': the number of rods must be between 1 and %lld", opt, cli_quote(value).s,
                      (long long)RCPACK_MAX_RODS);
                 return 0;
             }
@@ -191,11 +181,11 @@ static int parse_n(const char *opt, const char *value, int64_t *out, char err[CL
     }
     double d;
     if (!parse_double(value, len, &d) || d != floor(d)) {
-        fail(err, "%s '%s': not a whole number", opt, quote(value).s);
+        fail(err, "%s '%s': not a whole number", opt, cli_quote(value).s);
         return 0;
     }
     if (!(d >= 1.0 && d <= (double)RCPACK_MAX_RODS)) {
-        fail(err, "%s '%s': the number of rods must be between 1 and %lld", opt, quote(value).s,
+        fail(err, "%s '%s': the number of rods must be between 1 and %lld", opt, cli_quote(value).s,
              (long long)RCPACK_MAX_RODS);
         return 0;
     }
@@ -240,9 +230,9 @@ static int parse_list(const char *opt, const char *value, size_t max, double **o
             char field[48];
             snprintf(field, sizeof field, "%.*s", (int)(len < 40 ? len : 40), p);
             if (len == 0)
-                fail(err, "%s '%s': value %zu is missing", opt, quote(value).s, i + 1);
+                fail(err, "%s '%s': value %zu is missing", opt, cli_quote(value).s, i + 1);
             else
-                fail(err, "%s '%s': '%s' is not a finite number", opt, quote(value).s, field);
+                fail(err, "%s '%s': '%s' is not a finite number", opt, cli_quote(value).s, field);
             free(v);
             return 0;
         }
@@ -256,7 +246,7 @@ static int parse_list(const char *opt, const char *value, size_t max, double **o
 /* One finite number. */
 static int parse_one(const char *opt, const char *value, double *out, char err[CLI_ERROR_SIZE]) {
     if (!parse_double(value, strlen(value), out)) {
-        fail(err, "%s '%s': not a finite number", opt, quote(value).s);
+        fail(err, "%s '%s': not a finite number", opt, cli_quote(value).s);
         return 0;
     }
     return 1;
@@ -285,16 +275,16 @@ static int parse_range(const char *value, struct cli_options *opt, size_t *cap, 
     const double dmin = v[0], dmax = k > 1 ? v[1] : 0.0, kk = k > 2 ? v[2] : 0.0;
     free(v);
     if (k != 3) {
-        fail(err, "--range '%s': expected DMIN,DMAX,K", quote(value).s);
+        fail(err, "--range '%s': expected DMIN,DMAX,K", cli_quote(value).s);
         return 0;
     }
     if (!(dmin > 0.0) || !(dmax >= dmin)) {
-        fail(err, "--range '%s': need 0 < DMIN <= DMAX", quote(value).s);
+        fail(err, "--range '%s': need 0 < DMIN <= DMAX", cli_quote(value).s);
         return 0;
     }
     if (kk != floor(kk) || kk < 1 || kk > RCPACK_OPT_MAX_COMPONENTS || (kk > 1) != (dmax > dmin)) {
         fail(err, "--range '%s': K must be a whole number from 1 to %d, and DMAX > DMIN exactly when K > 1",
-             quote(value).s, RCPACK_OPT_MAX_COMPONENTS);
+             cli_quote(value).s, RCPACK_OPT_MAX_COMPONENTS);
         return 0;
     }
     const int n = (int)kk;
@@ -320,12 +310,12 @@ static int parse_psd(const char *value, struct cli_component *c, char err[CLI_ER
         len = (size_t)(comma - value);
         c->psd_split = 1;
         if (!(v >= 0.0)) {
-            fail(err, "--psd '%s': VOLUME must be >= 0", quote(value).s);
+            fail(err, "--psd '%s': VOLUME must be >= 0", cli_quote(value).s);
             return 0;
         }
     }
     if (len == 0) {
-        fail(err, "--psd '%s': empty file name", quote(value).s);
+        fail(err, "--psd '%s': empty file name", cli_quote(value).s);
         return 0;
     }
     char *path = malloc(len + 1);
@@ -402,10 +392,10 @@ int cli_parse(int argc, char *const argv[], struct cli_options *opt, char err[CL
     } else {
         if (cmd[0] == '-')
             fail(err, "'%s': expected a command first: phi, optimize, viscosity or batch (try 'rcpack --help')",
-                 quote(cmd).s);
+                 cli_quote(cmd).s);
         else
             fail(err, "unknown command '%s' (expected phi, optimize, viscosity or batch; try 'rcpack --help')",
-                 quote(cmd).s);
+                 cli_quote(cmd).s);
         return 2;
     }
     size_t cap = 0, n_lower = 0, n_upper = 0;
@@ -422,7 +412,7 @@ int cli_parse(int argc, char *const argv[], struct cli_options *opt, char err[CL
         if (eq) {
             const size_t len = (size_t)(eq - arg);
             if (len >= sizeof name) {
-                fail(err, "unknown option '%s' (try 'rcpack --help')", quote(arg).s);
+                fail(err, "unknown option '%s' (try 'rcpack --help')", cli_quote(arg).s);
                 goto bad;
             }
             memcpy(name, arg, len);
@@ -434,16 +424,16 @@ int cli_parse(int argc, char *const argv[], struct cli_options *opt, char err[CL
         } else {
             snprintf(name, sizeof name, "%s", strlen(arg) < sizeof name ? arg : "?");
             if (strlen(arg) >= sizeof name) {
-                fail(err, "unknown option '%s' (try 'rcpack --help')", quote(arg).s);
+                fail(err, "unknown option '%s' (try 'rcpack --help')", cli_quote(arg).s);
                 goto bad;
             }
         }
         const struct option_spec *spec = find_option(name);
         if (!spec) {
             if (arg[0] == '-' && arg[1] != '\0')
-                fail(err, "unknown option '%s' (try 'rcpack --help')", quote(arg).s);
+                fail(err, "unknown option '%s' (try 'rcpack --help')", cli_quote(arg).s);
             else
-                fail(err, "unexpected argument '%s' (try 'rcpack --help')", quote(arg).s);
+                fail(err, "unexpected argument '%s' (try 'rcpack --help')", cli_quote(arg).s);
             goto bad;
         }
         if (!(spec->commands & command)) {
@@ -452,7 +442,7 @@ int cli_parse(int argc, char *const argv[], struct cli_options *opt, char err[CL
         }
         if (!spec->takes_value) {
             if (value) {
-                fail(err, "%s takes no value (got '%s')", name, quote(value).s);
+                fail(err, "%s takes no value (got '%s')", name, cli_quote(value).s);
                 goto bad;
             }
             if (!strcmp(name, "--json")) {
@@ -490,7 +480,7 @@ int cli_parse(int argc, char *const argv[], struct cli_options *opt, char err[CL
             const int is_format = name[6] == 'f';
             const int k = parse_name(value, is_format);
             if (k < 0) {
-                fail(err, "%s '%s': expected %s", name, quote(value).s,
+                fail(err, "%s '%s': expected %s", name, cli_quote(value).s,
                      is_format ? "auto, classes, lower-edges, upper-edges, undersize, oversize or sample"
                                : "nm, um, mm or none");
                 goto bad;
@@ -513,7 +503,7 @@ int cli_parse(int argc, char *const argv[], struct cli_options *opt, char err[CL
             }
             if (!parse_one(name, value, &opt->tol, err)) goto bad;
             if (!(opt->tol > 0.0)) {
-                fail(err, "--tol '%s': must be > 0", quote(value).s);
+                fail(err, "--tol '%s': must be > 0", cli_quote(value).s);
                 goto bad;
             }
             have_tol = 1;
@@ -527,7 +517,7 @@ int cli_parse(int argc, char *const argv[], struct cli_options *opt, char err[CL
             if (!parse_list(name, value, RCPACK_OPT_MAX_COMPONENTS, list, count, err)) goto bad;
             for (size_t k = 0; k < *count; ++k)
                 if (!((*list)[k] >= 0.0 && (*list)[k] <= 1.0)) {
-                    fail(err, "%s '%s': value %zu is outside [0, 1]", name, quote(value).s, k + 1);
+                    fail(err, "%s '%s': value %zu is outside [0, 1]", name, cli_quote(value).s, k + 1);
                     goto bad;
                 }
         } else if (!strcmp(name, "--phi")) {
@@ -538,7 +528,7 @@ int cli_parse(int argc, char *const argv[], struct cli_options *opt, char err[CL
             if (!parse_list(name, value, CLI_MAX_PHIS, &opt->phis, &opt->n_phis, err)) goto bad;
             for (size_t k = 0; k < opt->n_phis; ++k)
                 if (!(opt->phis[k] >= 0.0 && opt->phis[k] < 1.0)) {
-                    fail(err, "--phi '%s': value %zu is outside [0, 1)", quote(value).s, k + 1);
+                    fail(err, "--phi '%s': value %zu is outside [0, 1)", cli_quote(value).s, k + 1);
                     goto bad;
                 }
         } else if (!strcmp(name, "--phi-max")) {
@@ -548,7 +538,7 @@ int cli_parse(int argc, char *const argv[], struct cli_options *opt, char err[CL
             }
             if (!parse_one(name, value, &opt->phi_max, err)) goto bad;
             if (!(opt->phi_max > 0.0 && opt->phi_max <= 1.0)) {
-                fail(err, "--phi-max '%s': must be in (0, 1]", quote(value).s);
+                fail(err, "--phi-max '%s': must be in (0, 1]", cli_quote(value).s);
                 goto bad;
             }
             have_phi_max = 1;
@@ -559,7 +549,7 @@ int cli_parse(int argc, char *const argv[], struct cli_options *opt, char err[CL
             }
             if (!parse_one(name, value, &opt->intrinsic, err)) goto bad;
             if (!(opt->intrinsic >= 0.0)) {
-                fail(err, "--intrinsic '%s': must be >= 0", quote(value).s);
+                fail(err, "--intrinsic '%s': must be >= 0", cli_quote(value).s);
                 goto bad;
             }
             have_intrinsic = 1;
@@ -642,7 +632,7 @@ int cli_parse(int argc, char *const argv[], struct cli_options *opt, char err[CL
         }
     }
     if (opt->rods_path && opt->positions_path && !strcmp(opt->rods_path, opt->positions_path)) {
-        fail(err, "--rods and --positions name the same file '%s'", quote(opt->rods_path).s);
+        fail(err, "--rods and --positions name the same file '%s'", cli_quote(opt->rods_path).s);
         goto bad;
     }
     /* phi and viscosity of components: the limit unless -n alone asks for a

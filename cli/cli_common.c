@@ -177,7 +177,7 @@ static int add_psd(rcp_dist *d, const struct cli_component *c, rcp_psd_info *inf
     cli_printable(c->psd_path, shown, sizeof shown);
     if (c->psd_split && access(c->text, F_OK) == 0) {
         char whole[CLI_SHOWN_SIZE];
-        snprintf(msg, CLI_MESSAGE_SIZE, "--psd '%s': is the file '%s' (write '%s,1'), or '%s' with VOLUME %s?",
+        snprintf(msg, CLI_MESSAGE_SIZE, "--psd '%s': is the file '%s' (write '%s,1'), or '%s' with VOLUME %.40s?",
                  cli_printable(c->text, whole, sizeof whole), whole, whole, shown, strrchr(c->text, ',') + 1);
         return EXIT_USAGE;
     }

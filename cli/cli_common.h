@@ -54,7 +54,7 @@ const char *component_option(const struct cli_component *c);
 const char *component_name(const struct cli_component *c, char *buf, size_t size);
 
 /* Room for a one-line message about a job or a component. */
-#define CLI_MESSAGE_SIZE 640
+#define CLI_MESSAGE_SIZE 1024
 
 /* A distribution of the parsed components (--psd files read here, by
  * rcp_dist_add_psd_file; infos, if not NULL, has one entry per component

@@ -81,3 +81,9 @@ const char *cli_printable(const char *text, char *buf, size_t size) {
     if (keep < n) memcpy(buf + keep, "...", 4);
     return buf;
 }
+
+struct cli_quoted cli_quote(const char *v) {
+    struct cli_quoted q;
+    cli_printable(v, q.s, 41);
+    return q;
+}

@@ -19,4 +19,11 @@ void cli_vformat(char *out, size_t size, const char *fmt, va_list ap);
  * fewer, not to split a character) and "...". Returns buf. */
 const char *cli_printable(const char *text, char *buf, size_t size);
 
+/* A user value quoted in a message: at most 40 bytes (then "..."), as
+ * cli_printable. */
+struct cli_quoted {
+    char s[48];
+};
+struct cli_quoted cli_quote(const char *v);
+
 #endif
