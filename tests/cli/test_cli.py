@@ -529,9 +529,9 @@ class Design(unittest.TestCase):
 
 
 class Progress(unittest.TestCase):
-    # About 3 s on the project's 2-core machine (docs/algorithm.md section 4: sigma = 3
+    # About 3 to 4 s on the project's 2-core machine (docs/algorithm.md section 4: sigma = 3
     # converges slowly, so big N is what a user would run).
-    LONG = ["phi", "--lognormal", "1,3,1", "-n", "40000000"]
+    LONG = ["phi", "--lognormal", "1,3,1", "-n", "100000000"]
 
     def test_progress_on_a_terminal_only(self):
         script = shutil.which("script")
