@@ -145,15 +145,6 @@ static const char *const optimize_lognormal_keys[] = {"kind", "d43", "sigma", NU
 static const char *const optimize_mono_keys[] = {"kind", "d", NULL};
 static const char *const psd_keys[] = {"kind", "path", "volume", "format", "unit", NULL};
 
-/* A psd "format" or "unit" name: its RCP_PSD_* or RCP_UNIT_* value, or -1. */
-static int name_value(const char *value, int is_format) {
-    for (int k = 0; k < 16; ++k) {
-        const char *n = is_format ? rcp_psd_kind_name(k) : rcp_unit_name(k);
-        if (!n) break;
-        if (!strcmp(n, value)) return k;
-    }
-    return -1;
-}
 
 static void parse_json_component(const cJSON *c, int index, const struct batch_defaults *d, struct batch_job *job) {
     const int optimize = job->opt.action == CLI_OPTIMIZE;
@@ -204,7 +195,7 @@ static void parse_json_component(const cJSON *c, int index, const struct batch_d
             const char *key = f == 0 ? "format" : "unit";
             const cJSON *v = cJSON_GetObjectItemCaseSensitive(c, key);
             if (!v) continue;
-            const int value = cJSON_IsString(v) ? name_value(v->valuestring, f == 0) : -1;
+            const int value = cJSON_IsString(v) ? cli_psd_name_value(v->valuestring, f == 0) : -1;
             if (value < 0) {
                 job_fail(job, "%s\"%s\" must be %s", where, key,
                          f == 0 ? "one of auto, classes, lower-edges, upper-edges, undersize, oversize, sample"

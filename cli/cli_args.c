@@ -331,8 +331,7 @@ static int parse_psd(const char *value, struct cli_component *c, char err[CLI_ER
     return 1;
 }
 
-/* A --psd-format or --psd-unit name: its RCP_PSD_* or RCP_UNIT_* value, or -1. */
-static int parse_name(const char *value, int is_format) {
+int cli_psd_name_value(const char *value, int is_format) {
     for (int k = 0; k < 16; ++k) {
         const char *n = is_format ? rcp_psd_kind_name(k) : rcp_unit_name(k);
         if (!n) break;
@@ -478,7 +477,7 @@ int cli_parse(int argc, char *const argv[], struct cli_options *opt, char err[CL
             ++opt->n_components;
         } else if (!strcmp(name, "--psd-format") || !strcmp(name, "--psd-unit")) {
             const int is_format = name[6] == 'f';
-            const int k = parse_name(value, is_format);
+            const int k = cli_psd_name_value(value, is_format);
             if (k < 0) {
                 fail(err, "%s '%s': expected %s", name, cli_quote(value).s,
                      is_format ? "auto, classes, lower-edges, upper-edges, undersize, oversize or sample"
