@@ -555,10 +555,17 @@ out:
 
 /* ---- the whole input ---- */
 
-enum batch_format batch_guess_format(const char *name, const char *bytes, size_t len) {
+int batch_format_of_name(const char *name, enum batch_format *format) {
     const char *dot = name ? strrchr(name, '.') : NULL;
-    if (dot && (!strcmp(dot, ".jsonl") || !strcmp(dot, ".ndjson") || !strcmp(dot, ".json"))) return BATCH_JSONL;
-    if (dot && !strcmp(dot, ".csv")) return BATCH_CSV;
+    if (dot && (!strcmp(dot, ".jsonl") || !strcmp(dot, ".ndjson") || !strcmp(dot, ".json"))) *format = BATCH_JSONL;
+    else if (dot && !strcmp(dot, ".csv")) *format = BATCH_CSV;
+    else return 0;
+    return 1;
+}
+
+enum batch_format batch_guess_format(const char *name, const char *bytes, size_t len) {
+    enum batch_format f;
+    if (batch_format_of_name(name, &f)) return f;
     size_t i = len >= 3 && !memcmp(bytes, "\xEF\xBB\xBF", 3) ? 3 : 0;
     while (i < len && isspace((unsigned char)bytes[i])) ++i;
     return i < len && bytes[i] == '{' ? BATCH_JSONL : BATCH_CSV;

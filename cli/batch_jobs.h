@@ -45,6 +45,10 @@ int batch_parse(const char *bytes, size_t len, enum batch_format format, const s
 
 void batch_input_free(struct batch_input *in);
 
+/* The format a file name says (.jsonl, .ndjson, .json; .csv): 1 with
+ * *format set, 0 if it says none. */
+int batch_format_of_name(const char *name, enum batch_format *format);
+
 /* The format of an input: from its name (.jsonl, .ndjson, .json; .csv),
  * else from its first byte that is not blank ('{': JSON Lines, else CSV). */
 enum batch_format batch_guess_format(const char *name, const char *bytes, size_t len);

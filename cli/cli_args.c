@@ -104,8 +104,6 @@ int cli_parse_number(const char *s, size_t len, double *out) {
     return 1;
 }
 
-static int parse_double(const char *s, size_t len, double *out) { return cli_parse_number(s, len, out); }
-
 static const char *const lognormal_fields[] = {"D43", "SIGMA", "VOLUME"};
 static const char *const mono_fields[] = {"D", "VOLUME"};
 
@@ -122,7 +120,7 @@ static int parse_component(const char *opt, const char *value, int mono, int wit
         const char *comma = strchr(p, ',');
         const size_t len = comma ? (size_t)(comma - p) : strlen(p);
         if (count < k) {
-            if (!parse_double(p, len, &v[count])) {
+            if (!cli_parse_number(p, len, &v[count])) {
                 char field[48];
                 snprintf(field, sizeof field, "%.*s", (int)(len < 40 ? len : 40), p);
                 if (len == 0)
@@ -163,7 +161,7 @@ static int parse_component(const char *opt, const char *value, int mono, int wit
     return 1;
 }
 
-static int parse_n(const char *opt, const char *value, int64_t *out, char err[CLI_ERROR_SIZE]) {
+int cli_parse_n(const char *opt, const char *value, int64_t *out, char err[CLI_ERROR_SIZE]) {
     const size_t len = strlen(value);
     char *end;
     if (len > 0 && !isspace((unsigned char)value[0])) {
@@ -180,7 +178,7 @@ static int parse_n(const char *opt, const char *value, int64_t *out, char err[CL
         }
     }
     double d;
-    if (!parse_double(value, len, &d) || d != floor(d)) {
+    if (!cli_parse_number(value, len, &d) || d != floor(d)) {
         fail(err, "%s '%s': not a whole number", opt, cli_quote(value).s);
         return 0;
     }
@@ -226,7 +224,7 @@ static int parse_list(const char *opt, const char *value, size_t max, double **o
     for (size_t i = 0; i < k; ++i) {
         const char *comma = strchr(p, ',');
         const size_t len = comma ? (size_t)(comma - p) : strlen(p);
-        if (!parse_double(p, len, &v[i])) {
+        if (!cli_parse_number(p, len, &v[i])) {
             char field[48];
             snprintf(field, sizeof field, "%.*s", (int)(len < 40 ? len : 40), p);
             if (len == 0)
@@ -245,7 +243,7 @@ static int parse_list(const char *opt, const char *value, size_t max, double **o
 
 /* One finite number. */
 static int parse_one(const char *opt, const char *value, double *out, char err[CLI_ERROR_SIZE]) {
-    if (!parse_double(value, strlen(value), out)) {
+    if (!cli_parse_number(value, strlen(value), out)) {
         fail(err, "%s '%s': not a finite number", opt, cli_quote(value).s);
         return 0;
     }
@@ -306,7 +304,7 @@ static int parse_psd(const char *value, struct cli_component *c, char err[CLI_ER
     const char *comma = strrchr(value, ',');
     double v = 1.0;
     size_t len = strlen(value);
-    if (comma && parse_double(comma + 1, strlen(comma + 1), &v)) {
+    if (comma && cli_parse_number(comma + 1, strlen(comma + 1), &v)) {
         len = (size_t)(comma - value);
         c->psd_split = 1;
         if (!(v >= 0.0)) {
@@ -493,7 +491,7 @@ int cli_parse(int argc, char *const argv[], struct cli_options *opt, char err[CL
                 fail(err, "-n given twice");
                 goto bad;
             }
-            if (!parse_n(name, value, &opt->n, err)) goto bad;
+            if (!cli_parse_n(name, value, &opt->n, err)) goto bad;
             opt->have_n = 1;
         } else if (!strcmp(name, "--tol")) {
             if (have_tol) {

@@ -65,6 +65,10 @@ void cli_free(struct cli_options *opt);
  * no inf or nan): 1 with *out set, else 0. */
 int cli_parse_number(const char *s, size_t len, double *out);
 
+/* A number of rods for option opt (-n): a whole number from 1 to
+ * RCPACK_MAX_RODS. 1 with *out set, else 0 with a message naming opt. */
+int cli_parse_n(const char *opt, const char *value, int64_t *out, char err[CLI_ERROR_SIZE]);
+
 /* A psd format or unit name (auto, classes, ...; nm, um, mm, none): its
  * RCP_PSD_* or RCP_UNIT_* value, or -1. */
 int cli_psd_name_value(const char *value, int is_format);

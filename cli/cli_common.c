@@ -260,7 +260,7 @@ int build_distribution(const struct cli_options *opt, rcp_dist **out, rcp_psd_in
 
 /* ---- phi: fixed N or the limit ---- */
 
-static double now_seconds(void) {
+double cli_now(void) {
     struct timespec t;
     clock_gettime(CLOCK_MONOTONIC, &t);
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
@@ -309,7 +309,7 @@ static void warn_under_resolved(const rcp_dist *d, const struct cli_options *opt
 int compute_phi(const rcp_dist *d, const struct cli_options *opt, struct progress *progress, double *rods,
                 struct phi_result *r) {
     memset(r, 0, sizeof *r);
-    const double t0 = now_seconds();
+    const double t0 = cli_now();
     int s;
     if (opt->tol > 0.0) {
         r->limit = 1;
@@ -334,7 +334,7 @@ int compute_phi(const rcp_dist *d, const struct cli_options *opt, struct progres
         r->converged = 1;
         if (s == RCP_SUCCESS) warn_under_resolved(d, opt, r);
     }
-    r->seconds = now_seconds() - t0;
+    r->seconds = cli_now() - t0;
     return s;
 }
 

@@ -29,6 +29,9 @@ void progress_start(struct progress *p);
 void progress_stage(struct progress *p, const char *stage); /* stage: a string literal */
 void progress_stop(struct progress *p);                     /* idempotent */
 
+/* Seconds on the monotonic clock. */
+double cli_now(void);
+
 /* The shortest "%.Ng" that reads back as v (v finite): 0.7654, not
  * 0.76539999999999997. */
 struct num {

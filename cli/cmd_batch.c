@@ -17,7 +17,6 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <limits.h>
-#include <math.h>
 #include <pthread.h>
 #include <sched.h>
 #include <stdio.h>
@@ -158,12 +157,9 @@ static int parse_args(int argc, char **argv, struct batch_args *a) {
                 return usage_error("-j '%s': expected a whole number of threads from 1 to 4096", value);
             a->threads = (int)v;
         } else if (!strcmp(name, "-n")) {
-            double v;
+            char err[CLI_ERROR_SIZE];
             if (a->have_n) return usage_error("-n given twice%s", NULL);
-            if (!cli_parse_number(value, strlen(value), &v) || !(v >= 1.0 && v <= (double)RCPACK_MAX_RODS) ||
-                v != floor(v))
-                return usage_error("-n '%s': expected a whole number of rods from 1 to RCPACK_MAX_RODS", value);
-            a->defaults.n = (int64_t)v;
+            if (!cli_parse_n("-n", value, &a->defaults.n, err)) return usage_error("%s", err);
             a->have_n = 1;
         } else if (!strcmp(name, "--tol")) {
             double v;
@@ -484,12 +480,6 @@ struct pool {
     int out_of_memory;
 };
 
-static double now(void) {
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
 static void *worker(void *arg) {
     struct pool *p = arg;
     for (;;) {
@@ -539,7 +529,7 @@ struct meter {
 
 static void meter_show(struct meter *m, size_t written, size_t failed, int final) {
     if (!m->on) return;
-    const double t = now();
+    const double t = cli_now();
     if (!final && (t - m->t0 < 1.0 || t - m->last < 0.5)) return;
     if (final && !m->shown) return;
     m->last = t;
@@ -739,7 +729,7 @@ static size_t run(const struct batch_input *in, enum batch_format format, int th
 #else
     (void)size;
 #endif
-    struct meter m = {progress, 0, now(), 0.0, start, n};
+    struct meter m = {progress, 0, cli_now(), 0.0, start, n};
     int ranks_done = 0;
     while (rank == 0) {
         write_ready(&p, o, &written, &failed);
@@ -840,11 +830,7 @@ int cmd_batch(int argc, char **argv) {
 #endif
     if (status == 0) {
         out_format = a.output_format >= 0 ? (enum batch_format)a.output_format : BATCH_CSV;
-        if (a.output_format < 0 && a.output) {
-            const char *dot = strrchr(a.output, '.');
-            if (dot && (!strcmp(dot, ".jsonl") || !strcmp(dot, ".ndjson") || !strcmp(dot, ".json")))
-                out_format = BATCH_JSONL;
-        }
+        if (a.output_format < 0 && a.output) batch_format_of_name(a.output, &out_format);
         char err[BATCH_ERROR_SIZE];
         if (batch_parse(bytes, len, in_format, &a.defaults, &in, err) != 0) {
             char shown[CLI_SHOWN_SIZE];
