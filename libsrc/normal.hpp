@@ -1,8 +1,13 @@
-// The standard normal distribution from Boost.Math, with a policy that never
-// throws (underflow returns 0) so that no exception can reach the C ABI, and
-// that evaluates double in double (Boost's double erfc is accurate to about
-// 2 ulp without promotion to long double, and six times faster).
+// The standard normal distribution. Phi and Phic in double from the C
+// library's erfc (glibc: within 1.6 ulp of a 50-digit reference over the
+// range the kernels use, tests/unit/test_normal.cpp; Boost.Math's double
+// erfc, within 2.2 ulp, costs 1.6 times as much: it splits the argument to
+// evaluate exp(-x^2) in two exps). The inverse from Boost.Math, with a policy
+// that never throws (underflow returns 0) so that no exception can reach the
+// C ABI, evaluated in double.
 #pragma once
+
+#include <cmath>
 
 #include <boost/math/special_functions/erf.hpp>
 #include <boost/math/policies/policy.hpp>
@@ -20,11 +25,11 @@ constexpr double kSqrt2 = 1.41421356237309504880;
 
 // Phi(z) = P(Z <= z)
 inline double normal_p(double z) {
-    return 0.5 * boost::math::erfc(-z * detail::kInvSqrt2, detail::NoThrow());
+    return 0.5 * std::erfc(-z * detail::kInvSqrt2);
 }
 // Phic(z) = P(Z > z) = 1 - Phi(z), computed directly
 inline double normal_q(double z) {
-    return 0.5 * boost::math::erfc(z * detail::kInvSqrt2, detail::NoThrow());
+    return 0.5 * std::erfc(z * detail::kInvSqrt2);
 }
 // z with Phic(z) = q, 0 < q < 1
 inline double normal_q_inv(double q) {

@@ -32,6 +32,8 @@ rcpack_unit_test(rcpack_kernel_tests unit/test_fast_paths.cpp)
 rcpack_unit_test(rcpack_order_list_tests unit/test_order_list.cpp)
 rcpack_unit_test(rcpack_psd_kernel_tests unit/test_psd_kernels.cpp)
 rcpack_unit_test(rcpack_convergence_kernel_tests unit/test_convergence_kernel.cpp)
+# Special functions against high precision (Boost.Multiprecision).
+rcpack_unit_test(rcpack_normal_tests unit/test_normal.cpp)
 # Numerics at the extremes that need no extended reference (the public API,
 # and libsrc/summation.hpp).
 rcpack_api_test(rcpack_numerics_tests unit/test_numerics.cpp)

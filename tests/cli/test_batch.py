@@ -182,12 +182,17 @@ class Values(unittest.TestCase):
         for x, y in zip(ra, rb):
             for k in ("id", "status", "phi", "err", "n_used", "mode"):
                 self.assertEqual(x[k], y[k], k)
-        self.assertEqual(ra[1]["phi"], "0.7072590888137728")
+        # the CSV row's n applies: rcpack phi's double at N = 16000, printed as CSV prints it
+        q = run(["phi", "--json", "--lognormal", "1.0,0.5,1", "-n", "16000"])
+        self.assertEqual(q.returncode, 0, q.stderr)
+        ref = json.loads(q.stdout)["phi"]
+        self.assertEqual(float(ra[1]["phi"]), ref)
+        self.assertAlmostEqual(ref, 0.707259088814, delta=5e-13)  # docs/algorithm.md
         self.assertEqual(ra[1]["err"], "")
         # a single lognormal a row, volume optional
         c = run(["batch", write("one.csv", "id,d43,sigma\nx,1,0.5\n"), "-n", "16000"])
         self.assertEqual(c.returncode, 0, c.stderr)
-        self.assertEqual(csv_rows(c.stdout)[0]["phi"], "0.7072590888137728")
+        self.assertEqual(float(csv_rows(c.stdout)[0]["phi"]), ref)
 
 
 class Threads(unittest.TestCase):
