@@ -12,7 +12,11 @@ namespace {
 // ending the solve, when that is below a quarter ulp and F is analytic over
 // the step (no kink crossed); the O(h^4) term is then smaller still, as each
 // derivative of G / G1 grows by the same scale (1/sigma of a component).
-bool halley_finish(const RodCdf::Eval& e, double g, double x, double lo, double hi, double& L) {
+//
+// The density at the new point (the table's slopes, QuantileTable) from the
+// same expansion: L dF/dL = G1 + G2 h + G3 h^2 / 2, off by O(G4 h^3), as
+// small relative to G1 as the step's own error.
+bool halley_finish(const RodCdf::Eval& e, double g, double x, double lo, double hi, double& L, double& density) {
     const double g1 = x * e.density;
     if (!(g1 > 0.0) || !(std::fabs(e.d2x) < HUGE_VAL)) return false;  // no derivatives (NaN)
     const double hn = -g / g1;
@@ -26,6 +30,7 @@ bool halley_finish(const RodCdf::Eval& e, double g, double x, double lo, double 
     const double y = x + x * (h * (1.0 + h * (0.5 + h * (1.0 / 6.0))));
     if (!(y > lo && y < hi && y > e.smooth_lo && y < e.smooth_hi)) return false;
     L = y;
+    density = (g1 + h * (e.d2x + 0.5 * h * e.d3x)) / y;
     return true;
 }
 
@@ -52,8 +57,8 @@ Status solve_quantile(const RodCdf& cdf, bool upper, double s, double lo, double
             return Status::ok;
         }
         if (g < 0.0) lo = x; else hi = x;
-        if (halley_finish(e, g, x, lo, hi, L)) {
-            if (density) *density = e.density;
+        if (double d; halley_finish(e, g, x, lo, hi, L, d)) {
+            if (density) *density = d;
             return Status::ok;
         }
         // Newton on ln F (ln Q) against ln L, where tails are nearly linear

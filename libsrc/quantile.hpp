@@ -20,7 +20,8 @@ namespace rcpack {
 
 // lo < hi, lo > 0, with g(lo) <= 0 <= g(hi) for g = s - Q or F - s. guess is
 // clamped into the bracket. internal_error if 200 iterations do not converge.
-// density (if not null): dF/dL at the last evaluation, next to L.
+// density (if not null): dF/dL at L (from the last evaluation, carried to L
+// by the last step's expansion where that step is a Halley finish).
 Status solve_quantile(const RodCdf& cdf, bool upper, double s, double lo, double hi, double guess,
                       double& L, double* density = nullptr);
 

@@ -11,26 +11,31 @@ namespace rcpack {
 
 namespace {
 
-constexpr int kMaxD = QuantileTable::kMaxDegree;
+constexpr int kMaxLevel = QuantileTable::kMaxLevel;
+constexpr int kMaxDegree = QuantileTable::kMaxDegree;
 constexpr double kPi = 3.14159265358979323846;
 
-// cos(pi k j / D), k, j <= D, for the degrees D the tables use (computed
-// once: constants, no state).
-using Cosines = double[kMaxD + 1][kMaxD + 1];
+// cos(pi k j / D), k, j <= D, for the node grids D the tables use (8, 12,
+// 16; computed once: constants, no state).
+using Cosines = double[kMaxLevel + 1][kMaxLevel + 1];
 const Cosines& cosines_of(int D) {
     struct Table {
         Cosines c[3] = {};
         Table() {
             for (int d = 0; d < 3; ++d) {
-                const int D = 16 + 8 * d;
+                const int D = 8 + 4 * d;
                 for (int k = 0; k <= D; ++k)
                     for (int j = 0; j <= D; ++j) c[d][k][j] = std::cos(kPi * ((k * j) % (2 * D)) / D);
             }
         }
     };
     static const Table table;
-    return table.c[(D - 16) / 8];
+    return table.c[(D - 8) / 4];
 }
+
+struct Kink {
+    double s, L;  // where F is not analytic, in s and in L
+};
 
 struct Builder {
     const RodCdf& cdf;
@@ -39,9 +44,10 @@ struct Builder {
     double floor, ceil;  // F(floor) < 1/(2n), Q(ceil) < 1/(2n)
     std::vector<QuantileTable::Piece>& pieces;
     std::vector<double>& coefs;
-    int D2;              // the doubled degree 2 d0: nodes of a piece
+    int D2;              // the node grid 2 m0: nodes j = 0 .. D2 of a piece
     int expected_nodes;  // per piece, for the exact-or-table choice
-    const Cosines& cosines;  // of degree D2
+    const Cosines& cosines;  // of grid D2
+    const std::vector<Kink>& kinks;  // ascending s
 
     // L is decreasing in s for the upper half, increasing for the lower. The
     // end shared by two pieces is solved once.
@@ -56,51 +62,104 @@ struct Builder {
         }
         double density = 0.0;
         const Status st = solve_quantile(cdf, upper, s, floor, ceil, guess, L, &density);
-        // dL/dv = dL/ds ds/dv, ds/dv = 4 v^3, dL/ds = -+1 / density.
-        const double dldv = density > 0.0 ? (upper ? -4.0 : 4.0) * v * v * v / density : 0.0;
+        const double dldv = slope_of(v, density);
         last_s = s, last_L = L, last_slope = dldv;
         if (slope) *slope = dldv;
         if (st == Status::ok) history.remember(v, L, dldv);
         return st;
+    }
+    // dL/dv = dL/ds ds/dv, ds/dv = 4 v^3, dL/ds = -+1 / density.
+    double slope_of(double v, double density) const {
+        return density > 0.0 ? (upper ? -4.0 : 4.0) * v * v * v / density : 0.0;
+    }
+
+    // At an end of the piece that is a kink of F, dL/dv from the piece's own
+    // side (the density jumps there): at the kink's L nudged 2^-48 inward.
+    // (The upper half's L decreases in s: its piece lies below the kink's L
+    // at the lower end a; the lower half's above it.)
+    bool kink_slope(double s, double v, bool at_a, double& slope) const {
+        const auto k = std::lower_bound(kinks.begin(), kinks.end(), s, [](const Kink& q, double x) { return q.s < x; });
+        if (k == kinks.end() || k->s != s) return false;
+        const bool below = upper == at_a;  // the piece's L lies below the kink's
+        const double L = k->L * (below ? 1.0 - 0x1p-48 : 1.0 + 0x1p-48);
+        slope = slope_of(v, cdf.eval(L, upper).density);
+        return true;
     }
 
     QuantileGuess history;  // the last nodes solved
     // (ceil and floor are twice and half an estimate: RodCdf::upper_bound, lower_bound)
     double guess(double v) const { return history.at(v, upper ? 0.5 * ceil : 2.0 * floor); }
 
-    // Chebyshev coefficients c[0..d] of the degree-d interpolant through the
-    // nodes f[j], j = 0, D2/d, ..., D2 (Lobatto points of degree D2 = 2 d0,
-    // which hold those of degree d0); true if the last three are below kTol
-    // of the smallest node (rods must be right relative to themselves: L
-    // varies by orders of magnitude over a piece of a wide component).
-    bool coefficients(const double* f, int d, double* c) const {
-        const int st = D2 / d;
-        double smallest = HUGE_VAL;
-        for (int i = 0; i <= d; ++i) smallest = std::min(smallest, std::fabs(f[i * st]));
-        // cos(pi k (d - i) / d) = (-1)^k cos(pi k i / d): fold the nodes into
-        // sums and differences of mirror pairs (half the products).
-        const int h = d / 2;  // d is even
-        double e[kMaxD / 2 + 1], o[kMaxD / 2 + 1];
+    // Chebyshev coefficients c[0..m] of the degree-m interpolant through
+    // f[i st], i = 0..m, at the Lobatto points x_i = cos(pi i / m).
+    // cos(pi k (m - i) / m) = (-1)^k cos(pi k i / m): the nodes fold into
+    // sums and differences of mirror pairs (half the products).
+    void lobatto(const double* f, int m, double* c) const {
+        const int st = D2 / m;
+        const int h = m / 2;  // m is even
+        double e[kMaxLevel / 2 + 1], o[kMaxLevel / 2 + 1];
         for (int i = 0; i < h; ++i) {
-            e[i] = f[i * st] + f[(d - i) * st];
-            o[i] = f[i * st] - f[(d - i) * st];
+            e[i] = f[i * st] + f[(m - i) * st];
+            o[i] = f[i * st] - f[(m - i) * st];
         }
         e[0] *= 0.5, o[0] *= 0.5;  // the end terms count half
         e[h] = f[h * st], o[h] = 0.0;
-        for (int k = 0; k <= d; ++k) {
+        for (int k = 0; k <= m; ++k) {
             const double* g = k % 2 ? o : e;
             double sum = g[0];
             for (int i = 1; i <= h; ++i) sum += g[i] * cosines[k][i * st];
-            c[k] = sum * (2.0 / d);
+            c[k] = sum * (2.0 / m);
         }
         c[0] *= 0.5;
-        c[d] *= 0.5;
-        const double tail = std::fabs(c[d]) + std::fabs(c[d - 1]) + std::fabs(c[d - 2]);
+        c[m] *= 0.5;
+    }
+
+    // Chebyshev coefficients c[0..2m+1] of the Hermite interpolant through
+    // the values f and the slopes df (dL/dv, times dv/dx = hw) at the m + 1
+    // Lobatto points of the grid (i st, st = D2 / m): the degree-m
+    // interpolant p of the values, plus w q, where w = (1 - x^2) U_(m-1) =
+    // (T_(m-1) - T_(m+1)) / 2 vanishes at every node and q is the degree-m
+    // interpolant of (f' - p') / w' (w' = -(-1)^i m inside, -2 m at both
+    // ends, m even). The correction is small where p is good, so node noise
+    // stays near its size (a solve of the full Hermite system would multiply
+    // it by the system's condition, 1e3 at m = 16). True if the last three
+    // coefficients are below kTol of the smallest node (rods must be right
+    // relative to themselves: L varies by orders of magnitude over a piece
+    // of a wide component).
+    bool coefficients(const double* f, const double* df, double hw, int m, double* c) const {
+        const int st = D2 / m;
+        double smallest = HUGE_VAL;
+        for (int i = 0; i <= m; ++i) smallest = std::min(smallest, std::fabs(f[i * st]));
+        double p[kMaxLevel + 2], dp[kMaxLevel + 2], r[kMaxLevel + 1], q[kMaxLevel + 1];
+        lobatto(f, m, p);
+        // p' = sum dp_k T_k: dp_(k-1) = dp_(k+1) + 2 k p_k.
+        dp[m] = dp[m + 1] = 0.0;
+        for (int k = m; k >= 1; --k) dp[k - 1] = dp[k + 1] + 2.0 * k * p[k];
+        dp[0] *= 0.5;
+        for (int i = 0; i <= m; ++i) {
+            double d = dp[0];
+            for (int k = 1; k < m; ++k) d += dp[k] * cosines[k][i * st];
+            const double wp = (i == 0 || i == m ? -2.0 * m : (i % 2 ? m : -m));
+            r[i * st] = (df[i * st] * hw - d) / wp;
+        }
+        lobatto(r, m, q);
+        const int N = 2 * m + 1;
+        for (int k = 0; k <= N; ++k) c[k] = k <= m ? p[k] : 0.0;
+        // w T_k = (T_(m-1+k) + T_|m-1-k| - T_(m+1+k) - T_|m+1-k|) / 4
+        for (int k = 0; k <= m; ++k) {
+            const double qk = 0.25 * q[k];
+            c[m - 1 + k] += qk;
+            c[std::abs(m - 1 - k)] += qk;
+            c[m + 1 + k] -= qk;
+            c[std::abs(m + 1 - k)] -= qk;
+        }
+        const double tail = std::fabs(c[N]) + std::fabs(c[N - 1]) + std::fabs(c[N - 2]);
         return tail <= QuantileTable::kTol * smallest;
     }
 
-    // Degree d0 first, then the d0 nodes in between for degree 2 d0 (guessed
-    // by the degree-d0 interpolant), then halves.
+    // The m0 + 1 nodes of grid m0 first (values and slopes: degree 2 m0 + 1),
+    // then the m0 nodes in between for degree 4 m0 + 1 (guessed by the
+    // Hermite cubic of their neighbours), then halves.
     Status fit(double a, double b, int depth) {
         // Chebyshev in v = s^(1/4) (QuantileTable::v_of): x = k1 v + k0.
         const double va = QuantileTable::v_of(a), vb = QuantileTable::v_of(b);
@@ -111,37 +170,38 @@ struct Builder {
             pieces.push_back(p);
             return Status::ok;
         }
-        double f[kMaxD + 1], c[kMaxD + 1];
+        double f[kMaxLevel + 1], df[kMaxLevel + 1], c[kMaxDegree + 1];
         const QuantileGuess history0 = history;
         auto v_at = [&](int j) {
             return j == D2 ? va : (j == 0 ? vb : 0.5 * (va + vb) + 0.5 * (vb - va) * cosines[1][j]);
         };
         auto s_at = [&](int j, double v) { return j == D2 ? a : (j == 0 ? b : (v * v) * (v * v)); };
-        double df[kMaxD + 1];  // dL/dv at the nodes of degree d0
         for (int j = D2; j >= 0; j -= 2) {  // ascending s
             const double v = v_at(j);
             if (const Status st = node(s_at(j, v), v, guess(v), f[j], &df[j]); st != Status::ok) return st;
         }
-        int degree = D2 / 2;
-        if (!coefficients(f, degree, c)) {
+        kink_slope(a, va, true, df[D2]);
+        kink_slope(b, vb, false, df[0]);
+        const double hw = 0.5 * (vb - va);  // dv/dx
+        int m = D2 / 2;
+        if (!coefficients(f, df, hw, m, c)) {
             for (int j = D2 - 1; j >= 1; j -= 2) {
                 // Guess: the cubic through the two neighbouring nodes with
-                // their slopes (Hermite), which knows more than the
-                // degree-d0 interpolant that just failed.
+                // their slopes (Hermite).
                 const double v = v_at(j), va1 = v_at(j + 1), vb1 = v_at(j - 1);
                 const double h = vb1 - va1, t = (v - va1) / h;
                 const double h00 = (1.0 + 2.0 * t) * (1.0 - t) * (1.0 - t), h10 = t * (1.0 - t) * (1.0 - t);
                 const double h01 = t * t * (3.0 - 2.0 * t), h11 = t * t * (t - 1.0);
                 const double g = h00 * f[j + 1] + h10 * h * df[j + 1] + h01 * f[j - 1] + h11 * h * df[j - 1];
-                if (const Status st = node(s_at(j, v), v, g, f[j]); st != Status::ok) return st;
+                if (const Status st = node(s_at(j, v), v, g, f[j], &df[j]); st != Status::ok) return st;
             }
-            degree = D2;
-            if (!coefficients(f, degree, c)) degree = 0;
+            m = D2;
+            if (!coefficients(f, df, hw, m, c)) m = 0;
         }
-        if (degree > 0) {
+        if (m > 0) {
             p.coef = static_cast<std::int32_t>(coefs.size());
-            p.degree = degree;
-            coefs.insert(coefs.end(), c, c + degree + 1);
+            p.degree = 2 * m + 1;
+            coefs.insert(coefs.end(), c, c + p.degree + 1);
             pieces.push_back(p);
             return Status::ok;
         }
@@ -168,21 +228,27 @@ Status QuantileTable::build(const RodCdf& cdf, bool upper, std::int64_t n, doubl
         // sqrt(alpha^2 - 1), alpha = (r + 1) / (r - 1); the test on the last
         // three coefficients then asks rho^(d - 2) >= 2e14: s-ratio 4 for
         // d0 = 16, 1.8 for 12, 1.07 for 8 (a singularity at s = 0 only;
-        // harder pieces go to 2 d0, then halves).
+        // harder pieces go to 2 d0, then halves). A piece's d0/2 + 1 nodes
+        // give degree d0 + 1 with their slopes (Hermite).
         const int d0 = n <= (std::int64_t(1) << 14) ? 16 : (n <= (std::int64_t(1) << 20) ? 12 : 8);
         const double ratio = d0 == 16 ? 0.25 : (d0 == 12 ? 0.55 : 0.93);  // in s
-        Builder bld{cdf, upper, static_cast<double>(n), floor, ceil,
-                    t.pieces_, t.coefs_, 2 * d0, d0 + 1, cosines_of(2 * d0), 0.0, 0.0, 0.0, {}};
-        // Breakpoints: octaves of s and the s of each monodisperse kink.
+        // Breakpoints: octaves of s and the s of each kink of F.
         std::vector<double> cuts;
+        std::vector<Kink> kinks;
         for (double s = 0.5; s > s_min; s *= ratio) cuts.push_back(s);
         cuts.push_back(s_min);
         for (const double kink : cdf.kinks()) {  // mono diameters, class edges, ...
             const double s = upper ? cdf.tail(kink) : cdf.cdf(kink);
-            if (s > s_min && s < 0.5) cuts.push_back(s);
+            if (s > s_min && s < 0.5) {
+                cuts.push_back(s);
+                kinks.push_back({s, kink});
+            }
         }
         std::sort(cuts.begin(), cuts.end());
         cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
+        std::sort(kinks.begin(), kinks.end(), [](const Kink& x, const Kink& y) { return x.s < y.s; });
+        Builder bld{cdf, upper, static_cast<double>(n), floor, ceil, t.pieces_, t.coefs_, d0, d0 / 2 + 1,
+                    cosines_of(d0), kinks, 0.0, 0.0, 0.0, {}};
         for (std::size_t i = 0; i + 1 < cuts.size(); ++i)
             if (const Status st = bld.fit(cuts[i], cuts[i + 1], 0); st != Status::ok) return st;
         out = std::move(t);

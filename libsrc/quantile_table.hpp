@@ -28,7 +28,8 @@ namespace rcpack {
 
 class QuantileTable {
 public:
-    static constexpr int kMaxDegree = 32;
+    static constexpr int kMaxLevel = 16;                  // nodes per piece: at most kMaxLevel + 1
+    static constexpr int kMaxDegree = 2 * kMaxLevel + 1;  // Hermite: values and slopes
     // Relative size of the last three coefficients: node values carry a few
     // ulps of noise, which puts a floor near 1.5e-15 under them.
     static constexpr double kTol = 5e-15;
