@@ -1,49 +1,73 @@
 // Starting points for quantile solves along a sequence (rods, table nodes):
 // the polynomial through the last few solved points (x, y), Neville's scheme,
-// or with one point the line with its slope. Table nodes use x = v = s^(1/4)
-// (QuantileTable::v_of) and y = L, in which L is smooth down to the tail;
-// rods of exact pieces x = ln v, y = ln L. Close enough, the solver ends
-// after one evaluation (quantile.hpp).
+// or, for points known with their slopes, the Hermite polynomial through the
+// newest of them; with one point the line with its slope. Table nodes use
+// x = v = s^(1/4) (QuantileTable::v_of) and y = L, in which L is smooth down
+// to the tail, with slopes; rods of exact pieces x = ln v, y = ln L. Close
+// enough, the solver ends after one evaluation (quantile.hpp).
 #pragma once
-
-#include <algorithm>
 
 namespace rcpack {
 
 class QuantileGuess {
 public:
     static constexpr int kHeld = 5;
+    static constexpr int kSloped = 4;  // points of at_with_slopes (degree 7)
 
-    // fallback: returned while nothing is held; with one point, the line
-    // through it with the slope given with it.
+    // Through the values of the points held (degree held - 1). fallback:
+    // returned while nothing is held; with one point, the line through it
+    // with the slope given with it.
     double at(double v, double fallback) const {
         if (held_ == 0) return fallback;
-        if (held_ == 1) return l_[0] + slope_ * (v - v_[0]);
+        if (held_ == 1) return l_[0] + s_[0] * (v - v_[0]);
         double p[kHeld];
-        std::copy(l_, l_ + held_, p);
+        for (int i = 0; i < held_; ++i) p[i] = l_[i];
         for (int k = 1; k < held_; ++k)
             for (int i = 0; i + k < held_; ++i)
-                p[i] = ((v - v_[i + k]) * p[i] - (v - v_[i]) * p[i + 1]) * inv_[i][k];
+                p[i] = ((v - v_[i + k]) * p[i] - (v - v_[i]) * p[i + 1]) / (v_[i] - v_[i + k]);
         return p[0];
     }
-    // slope: dy/dx at the point (used while it is the only one).
+
+    // Through the values and the slopes of the newest k <= kSloped points
+    // (Hermite, degree 2k - 1, by confluent divided differences): for points
+    // remembered with their slopes.
+    double at_with_slopes(double v, double fallback) const {
+        const int k = held_ < kSloped ? held_ : kSloped;
+        if (k == 0) return fallback;
+        if (k == 1) return l_[0] + s_[0] * (v - v_[0]);
+        double z[2 * kSloped] = {}, q[2 * kSloped] = {}, coef[2 * kSloped] = {};
+        for (int i = 0; i < k; ++i) {
+            z[2 * i] = z[2 * i + 1] = v_[i];
+            q[2 * i] = q[2 * i + 1] = l_[i];
+        }
+        // The distinct differences of the points, inverted once.
+        double inv[kSloped][kSloped] = {};
+        for (int a = 0; a < k; ++a)
+            for (int b = a + 1; b < k; ++b) inv[b][a] = -(inv[a][b] = 1.0 / (v_[a] - v_[b]));
+        // After round j, q[i] is the divided difference over z[i - j .. i]
+        // (over a repeated point: its slope).
+        coef[0] = q[0];
+        for (int j = 1; j < 2 * k; ++j) {
+            for (int i = 2 * k - 1; i >= j; --i)
+                q[i] = (j == 1 && i % 2 == 1) ? s_[i / 2] : (q[i] - q[i - 1]) * inv[i / 2][(i - j) / 2];
+            coef[j] = q[j];
+        }
+        double p = coef[2 * k - 1];
+        for (int j = 2 * k - 2; j >= 0; --j) p = p * (v - z[j]) + coef[j];
+        return p;
+    }
+
+    // slope: dy/dx at the point.
     void remember(double v, double L, double slope = 0.0) {
         if (held_ > 0 && v == v_[0]) return;  // the same point again (a shared end)
-        slope_ = slope;
-        std::copy_backward(v_, v_ + kHeld - 1, v_ + kHeld);
-        std::copy_backward(l_, l_ + kHeld - 1, l_ + kHeld);
-        for (int i = kHeld - 1; i > 0; --i) std::copy(inv_[i - 1], inv_[i - 1] + kHeld, inv_[i]);
-        v_[0] = v, l_[0] = L;
+        for (int i = kHeld - 1; i > 0; --i) v_[i] = v_[i - 1], l_[i] = l_[i - 1], s_[i] = s_[i - 1];
+        v_[0] = v, l_[0] = L, s_[0] = slope;
         held_ = held_ < kHeld ? held_ + 1 : kHeld;
-        // 1 / (v_0 - v_k): the new point's Neville denominators, once.
-        for (int k = 1; k < held_; ++k) inv_[0][k] = 1.0 / (v_[0] - v_[k]);
     }
     void forget() { held_ = 0; }
 
 private:
-    double v_[kHeld] = {}, l_[kHeld] = {};  // newest first
-    double inv_[kHeld][kHeld] = {};          // inv_[i][k] = 1 / (v_i - v_(i+k))
-    double slope_ = 0.0;
+    double v_[kHeld] = {}, l_[kHeld] = {}, s_[kHeld] = {};  // newest first
     int held_ = 0;
 };
 

@@ -88,7 +88,7 @@ struct Builder {
 
     QuantileGuess history;  // the last nodes solved
     // (ceil and floor are twice and half an estimate: RodCdf::upper_bound, lower_bound)
-    double guess(double v) const { return history.at(v, upper ? 0.5 * ceil : 2.0 * floor); }
+    double guess(double v) const { return history.at_with_slopes(v, upper ? 0.5 * ceil : 2.0 * floor); }
 
     // Chebyshev coefficients c[0..m] of the degree-m interpolant through
     // f[i st], i = 0..m, at the Lobatto points x_i = cos(pi i / m).
