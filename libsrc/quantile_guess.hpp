@@ -31,10 +31,11 @@ public:
     // Through the values and the slopes of the newest k <= kSloped points
     // (Hermite, degree 2k - 1, by confluent divided differences): for points
     // remembered with their slopes.
+    // With fewer than two such points newest: at().
     double at_with_slopes(double v, double fallback) const {
-        const int k = held_ < kSloped ? held_ : kSloped;
-        if (k == 0) return fallback;
-        if (k == 1) return l_[0] + s_[0] * (v - v_[0]);
+        int k = 0;
+        while (k < held_ && k < kSloped && sloped_[k]) ++k;
+        if (k < 2) return at(v, fallback);
         double z[2 * kSloped] = {}, q[2 * kSloped] = {}, coef[2 * kSloped] = {};
         for (int i = 0; i < k; ++i) {
             z[2 * i] = z[2 * i + 1] = v_[i];
@@ -57,17 +58,23 @@ public:
         return p;
     }
 
-    // slope: dy/dx at the point.
-    void remember(double v, double L, double slope = 0.0) {
-        if (held_ > 0 && v == v_[0]) return;  // the same point again (a shared end)
-        for (int i = kHeld - 1; i > 0; --i) v_[i] = v_[i - 1], l_[i] = l_[i - 1], s_[i] = s_[i - 1];
-        v_[0] = v, l_[0] = L, s_[0] = slope;
-        held_ = held_ < kHeld ? held_ + 1 : kHeld;
-    }
+    // A point with its slope dy/dx.
+    void remember(double v, double L, double slope) { add(v, L, slope, true); }
+    // A point whose slope is not known.
+    void remember(double v, double L) { add(v, L, 0.0, false); }
     void forget() { held_ = 0; }
 
 private:
+    void add(double v, double L, double slope, bool sloped) {
+        if (held_ > 0 && v == v_[0]) return;  // the same point again (a shared end)
+        for (int i = kHeld - 1; i > 0; --i)
+            v_[i] = v_[i - 1], l_[i] = l_[i - 1], s_[i] = s_[i - 1], sloped_[i] = sloped_[i - 1];
+        v_[0] = v, l_[0] = L, s_[0] = slope, sloped_[0] = sloped;
+        held_ = held_ < kHeld ? held_ + 1 : kHeld;
+    }
+
     double v_[kHeld] = {}, l_[kHeld] = {}, s_[kHeld] = {};  // newest first
+    bool sloped_[kHeld] = {};
     int held_ = 0;
 };
 

@@ -65,7 +65,10 @@ struct Builder {
         const double dldv = slope_of(v, density);
         last_s = s, last_L = L, last_slope = dldv;
         if (slope) *slope = dldv;
-        if (st == Status::ok) history.remember(v, L, dldv);
+        if (st == Status::ok) {
+            if (density > 0.0) history.remember(v, L, dldv);
+            else history.remember(v, L);
+        }
         return st;
     }
     // dL/dv = dL/ds ds/dv, ds/dv = 4 v^3, dL/ds = -+1 / density.
@@ -157,6 +160,23 @@ struct Builder {
         return tail <= QuantileTable::kTol * smallest;
     }
 
+    // Whether the degree-(2 m + 1) coefficients c, which failed the test,
+    // decay fast enough that twice the nodes may pass it: their decay over
+    // the last six (the sums of three, six apart), carried over the degree
+    // doubling, must come within kMargin of the test. Else the piece is
+    // split at once, and the nodes in between are not solved.
+    static constexpr double kMargin = 10.0;
+    bool doubling_may_converge(const double* f, const double* c, int m) const {
+        const int N = 2 * m + 1, st = D2 / m;
+        double smallest = HUGE_VAL;
+        for (int i = 0; i <= m; ++i) smallest = std::min(smallest, std::fabs(f[i * st]));
+        const double hi = std::fabs(c[N]) + std::fabs(c[N - 1]) + std::fabs(c[N - 2]);
+        const double mid = std::fabs(c[N - 6]) + std::fabs(c[N - 7]) + std::fabs(c[N - 8]);
+        if (!(hi < mid)) return false;  // no decay
+        const double predicted = hi * std::pow(hi / mid, (N - 1) / 6.0);
+        return predicted <= kMargin * QuantileTable::kTol * smallest;
+    }
+
     // The m0 + 1 nodes of grid m0 first (values and slopes: degree 2 m0 + 1),
     // then the m0 nodes in between for degree 4 m0 + 1 (guessed by the
     // Hermite cubic of their neighbours), then halves.
@@ -184,7 +204,11 @@ struct Builder {
         kink_slope(b, vb, false, df[0]);
         const double hw = 0.5 * (vb - va);  // dv/dx
         int m = D2 / 2;
-        if (!coefficients(f, df, hw, m, c)) {
+        if (coefficients(f, df, hw, m, c)) {
+            // degree 2 m0 + 1 passes
+        } else if (!doubling_may_converge(f, c, m)) {
+            m = 0;
+        } else {
             for (int j = D2 - 1; j >= 1; j -= 2) {
                 // Guess: the cubic through the two neighbouring nodes with
                 // their slopes (Hermite).

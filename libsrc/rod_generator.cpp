@@ -43,12 +43,14 @@ Status RodGenerator::exact_rod(bool upper, double s, double& L) {
     // nearly straight there, and rods of exact pieces are far apart), kept
     // inside the bracket (floor_, prev_]: the new rod is at most the last.
     const double lv = 0.25 * std::log(s);  // ln v
-    const double guess = std::min(prev_, std::exp(guess_.at(lv, std::log(0.5 * prev_))));  // (ceil_: twice an estimate)
+    const double guess = std::min(prev_, std::exp(guess_.at_with_slopes(lv, std::log(0.5 * prev_))));  // (ceil_: twice an estimate)
     double density = 0.0;
     const Status st = solve_quantile(*cdf_, upper, s, floor_, prev_, guess, L, &density);
     // d ln L / d ln v = 4 d ln L / d ln s = -+4 s / (L density).
-    if (st == Status::ok)
-        guess_.remember(lv, std::log(L), density > 0.0 ? (upper ? -4.0 : 4.0) * s / (L * density) : 0.0);
+    if (st == Status::ok) {
+        if (density > 0.0) guess_.remember(lv, std::log(L), (upper ? -4.0 : 4.0) * s / (L * density));
+        else guess_.remember(lv, std::log(L));
+    }
     return st;
 }
 
