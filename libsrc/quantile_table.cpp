@@ -210,13 +210,16 @@ struct Builder {
             m = 0;
         } else {
             for (int j = D2 - 1; j >= 1; j -= 2) {
-                // Guess: the cubic through the two neighbouring nodes with
-                // their slopes (Hermite).
-                const double v = v_at(j), va1 = v_at(j + 1), vb1 = v_at(j - 1);
-                const double h = vb1 - va1, t = (v - va1) / h;
-                const double h00 = (1.0 + 2.0 * t) * (1.0 - t) * (1.0 - t), h10 = t * (1.0 - t) * (1.0 - t);
-                const double h01 = t * t * (3.0 - 2.0 * t), h11 = t * t * (t - 1.0);
-                const double g = h00 * f[j + 1] + h10 * h * df[j + 1] + h01 * f[j - 1] + h11 * h * df[j - 1];
+                // Guess: the degree-(2 m0 + 1) polynomial that just failed
+                // the test (Clenshaw at x_j), far closer than the tolerance
+                // of the solver's last step.
+                const double v = v_at(j), x = cosines[1][j], x2 = 2.0 * x;
+                double b1 = 0.0, b2 = 0.0;
+                for (int k = 2 * m + 1; k >= 1; --k) {
+                    const double b0 = x2 * b1 - b2 + c[k];
+                    b2 = b1, b1 = b0;
+                }
+                const double g = x * b1 - b2 + c[0];
                 if (const Status st = node(s_at(j, v), v, g, f[j], &df[j]); st != Status::ok) return st;
             }
             m = D2;
