@@ -16,7 +16,8 @@ namespace {
 // The density at the new point (the table's slopes, QuantileTable) from the
 // same expansion: L dF/dL = G1 + G2 h + G3 h^2 / 2, off by O(G4 h^3), as
 // small relative to G1 as the step's own error.
-bool halley_finish(const RodCdf::Eval& e, double g, double x, double lo, double hi, double& L, double& density) {
+bool halley_finish(const RodCdf::Eval& e, double g, double target, double x, double lo, double hi, double& L,
+                   double& density) {
     const double g1 = x * e.density;
     if (!(g1 > 0.0) || !(std::fabs(e.d2x) < HUGE_VAL)) return false;  // no derivatives (NaN)
     const double hn = -g / g1;
@@ -28,7 +29,11 @@ bool halley_finish(const RodCdf::Eval& e, double g, double x, double lo, double 
     if (!(err <= 0x1p-54)) return false;
     // e^h - 1 for |h| <= 1e-4: the cubic is exact to h^4 / 24 < 5e-18.
     const double y = x + x * (h * (1.0 + h * (0.5 + h * (1.0 / 6.0))));
-    if (!(y > lo && y < hi && y > e.smooth_lo && y < e.smooth_hi)) return false;
+    // y == x where the step is below half an ulp: x is then the end of the
+    // bracket it was just made, and the answer if F(x) is within rounding of
+    // the target (not so where F is a near step, sigma -> 0: bisect on).
+    const bool inside = (y > lo && y < hi) || (y == x && std::fabs(g) <= 0x1p-40 * target);
+    if (!(inside && y > e.smooth_lo && y < e.smooth_hi)) return false;
     L = y;
     density = (g1 + h * (e.d2x + 0.5 * h * e.d3x)) / y;
     return true;
@@ -57,7 +62,7 @@ Status solve_quantile(const RodCdf& cdf, bool upper, double s, double lo, double
             return Status::ok;
         }
         if (g < 0.0) lo = x; else hi = x;
-        if (double d; halley_finish(e, g, x, lo, hi, L, d)) {
+        if (double d; halley_finish(e, g, s, x, lo, hi, L, d)) {
             if (density) *density = d;
             return Status::ok;
         }
@@ -70,7 +75,10 @@ Status solve_quantile(const RodCdf& cdf, bool upper, double s, double lo, double
             const double slope = (upper ? -x : x) * dg / e.value;  // d ln(value) / d ln L
             newton = x * std::exp(-std::log(e.value / s) / slope);
         }
-        const bool newton_ok = dg > 0.0 && newton > lo && newton < hi &&
+        // (newton == x: a step below half an ulp from a bracket end; done, as
+        // in halley_finish, if F(x) is within rounding of the target.)
+        const bool newton_ok = dg > 0.0 &&
+                               ((newton > lo && newton < hi) || (newton == x && std::fabs(g) <= 0x1p-40 * s)) &&
                                2.0 * std::fabs(x - newton) <= std::fabs(dx_old);
         dx_old = dx;
         if (newton_ok) {
