@@ -4,17 +4,22 @@
 //
 // The variable is v = s^(1/4) (v_of): the quantile is singular at s = 0 only
 // (and beyond s = 1/2), and a piece [a, 4a] in s is [v, sqrt(2) v] in v,
-// which converges like 11.7^-k. Pieces start by n (build): few rods, two
-// octaves of s and degree 16 (few nodes); many rods, narrower pieces and
-// degree 12 or 8 (a cheaper polynomial per rod). They split at the kinks of
-// F (RodCdf::kinks: monodisperse diameters, class edges, power-law ends); a
-// piece whose last three coefficients exceed kTol of its smallest rod gets
-// the nodes in between (degree doubled, the Lobatto nodes nest), then is
-// halved. A piece that holds fewer rods than it would need nodes, or that
-// will not converge (a kink, a very narrow component), is marked exact: its
-// rods are solved one by one. Nodes are exact quantiles (solve_quantile),
-// started from the polynomial through the nodes before (QuantileGuess) or,
-// for the nodes of a doubled degree, the Hermite cubic of their neighbours.
+// which converges like 11.7^-k. Each node is an exact quantile
+// (solve_quantile) and brings its slope dL/dv from the density, so a piece
+// interpolates values and slopes (Hermite): m + 1 Lobatto nodes give degree
+// 2m + 1. Pieces start by n (build): few rods, two octaves of s and 9 nodes
+// (degree 17); many rods, narrower pieces and 7 or 5 nodes (a cheaper
+// polynomial per rod). They split at the kinks of F (RodCdf::kinks:
+// monodisperse diameters, class edges, power-law ends), where a node's
+// slope is taken from its own piece's side. A piece whose last three
+// coefficients exceed kTol of its smallest rod gets the nodes in between
+// (m doubled, the Lobatto nodes nest), unless its coefficients decay too
+// slowly for that to pass; then it is halved. A piece that holds fewer rods
+// than it would need nodes, or that will not converge (a kink, a very
+// narrow component), is marked exact: its rods are solved one by one. Nodes
+// start from the Hermite polynomial through the nodes before
+// (QuantileGuess) or, for the nodes of a doubled m, the polynomial that just
+// failed the test.
 #pragma once
 
 #include <cmath>
