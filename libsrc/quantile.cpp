@@ -6,6 +6,14 @@ namespace rcpack {
 
 namespace {
 
+// A step that rounds to nothing from x (a bracket end) ends the solve where
+// F(x) is within rounding of the target and F is analytic from x to the next
+// double towards the root.
+bool zero_step_is_root(const RodCdf::Eval& e, double g, double target, double x) {
+    if (!(std::fabs(g) <= 0x1p-40 * target)) return false;
+    return g < 0.0 ? std::nextafter(x, HUGE_VAL) < e.smooth_hi : std::nextafter(x, 0.0) > e.smooth_lo;
+}
+
 // The last step, in y = ln L where G(y) = F(e^y) has derivatives
 // G1 = L dF/dL, G2, G3 (RodCdf::Eval): a Halley step h from y0 leaves an
 // error of (G2^2 / (4 G1^2) - G3 / (6 G1)) h^3 + O(h^4), relative in L. Taken,
@@ -31,8 +39,11 @@ bool halley_finish(const RodCdf::Eval& e, double g, double target, double x, dou
     const double y = x + x * (h * (1.0 + h * (0.5 + h * (1.0 / 6.0))));
     // y == x where the step is below half an ulp: x is then the end of the
     // bracket it was just made, and the answer if F(x) is within rounding of
-    // the target (not so where F is a near step, sigma -> 0: bisect on).
-    const bool inside = (y > lo && y < hi) || (y == x && std::fabs(g) <= 0x1p-40 * target);
+    // the target (not so where F is a near step, sigma -> 0: bisect on) and
+    // F is analytic up to the next double towards the root (x just below a
+    // kink whose other side holds the root: the step, from this side's
+    // density, can round to zero, and bisection must decide).
+    const bool inside = (y > lo && y < hi) || (y == x && zero_step_is_root(e, g, target, x));
     if (!(inside && y > e.smooth_lo && y < e.smooth_hi)) return false;
     L = y;
     density = (g1 + h * (e.d2x + 0.5 * h * e.d3x)) / y;
@@ -76,9 +87,11 @@ Status solve_quantile(const RodCdf& cdf, bool upper, double s, double lo, double
             newton = x * std::exp(-std::log(e.value / s) / slope);
         }
         // (newton == x: a step below half an ulp from a bracket end; done, as
-        // in halley_finish, if F(x) is within rounding of the target.)
-        const bool newton_ok = dg > 0.0 &&
-                               ((newton > lo && newton < hi) || (newton == x && std::fabs(g) <= 0x1p-40 * s)) &&
+        // in halley_finish, if F(x) is within rounding of the target and F is
+        // known analytic up to the next double: where the rod CDF reports its
+        // smooth interval with its derivatives, not for other shapes.)
+        const bool zero_step = newton == x && std::fabs(e.d2x) < HUGE_VAL && zero_step_is_root(e, g, s, x);
+        const bool newton_ok = dg > 0.0 && ((newton > lo && newton < hi) || zero_step) &&
                                2.0 * std::fabs(x - newton) <= std::fabs(dx_old);
         dx_old = dx;
         if (newton_ok) {
