@@ -100,7 +100,7 @@ struct Builder {
     void lobatto(const double* f, int m, double* c) const {
         const int st = D2 / m;
         const int h = m / 2;  // m is even
-        double e[kMaxLevel / 2 + 1], o[kMaxLevel / 2 + 1];
+        double e[kMaxLevel / 2 + 1] = {}, o[kMaxLevel / 2 + 1] = {};
         for (int i = 0; i < h; ++i) {
             e[i] = f[i * st] + f[(m - i) * st];
             o[i] = f[i * st] - f[(m - i) * st];
@@ -129,10 +129,16 @@ struct Builder {
     // coefficients are below kTol of the smallest node (rods must be right
     // relative to themselves: L varies by orders of magnitude over a piece
     // of a wide component).
+    // The smallest of the m + 1 node values of grid m (the test's scale).
+    double smallest(const double* f, int m) const {
+        const int st = D2 / m;
+        double s = HUGE_VAL;
+        for (int i = 0; i <= m; ++i) s = std::min(s, std::fabs(f[i * st]));
+        return s;
+    }
+
     bool coefficients(const double* f, const double* df, double hw, int m, double* c) const {
         const int st = D2 / m;
-        double smallest = HUGE_VAL;
-        for (int i = 0; i <= m; ++i) smallest = std::min(smallest, std::fabs(f[i * st]));
         double p[kMaxLevel + 2], dp[kMaxLevel + 2], r[kMaxLevel + 1], q[kMaxLevel + 1];
         lobatto(f, m, p);
         // p' = sum dp_k T_k: dp_(k-1) = dp_(k+1) + 2 k p_k.
@@ -157,7 +163,7 @@ struct Builder {
             c[std::abs(m + 1 - k)] -= qk;
         }
         const double tail = std::fabs(c[N]) + std::fabs(c[N - 1]) + std::fabs(c[N - 2]);
-        return tail <= QuantileTable::kTol * smallest;
+        return tail <= QuantileTable::kTol * smallest(f, m);
     }
 
     // Whether the degree-(2 m + 1) coefficients c, which failed the test,
@@ -167,14 +173,12 @@ struct Builder {
     // split at once, and the nodes in between are not solved.
     static constexpr double kMargin = 10.0;
     bool doubling_may_converge(const double* f, const double* c, int m) const {
-        const int N = 2 * m + 1, st = D2 / m;
-        double smallest = HUGE_VAL;
-        for (int i = 0; i <= m; ++i) smallest = std::min(smallest, std::fabs(f[i * st]));
+        const int N = 2 * m + 1;
         const double hi = std::fabs(c[N]) + std::fabs(c[N - 1]) + std::fabs(c[N - 2]);
         const double mid = std::fabs(c[N - 6]) + std::fabs(c[N - 7]) + std::fabs(c[N - 8]);
         if (!(hi < mid)) return false;  // no decay
         const double predicted = hi * std::pow(hi / mid, (N - 1) / 6.0);
-        return predicted <= kMargin * QuantileTable::kTol * smallest;
+        return predicted <= kMargin * QuantileTable::kTol * smallest(f, m);
     }
 
     // The m0 + 1 nodes of grid m0 first (values and slopes: degree 2 m0 + 1),
