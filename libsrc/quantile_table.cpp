@@ -181,6 +181,19 @@ struct Builder {
         return predicted <= kMargin * QuantileTable::kTol * smallest(f, m);
     }
 
+    // The degree a passed piece keeps: its trailing coefficients go while
+    // their sum stays within kTrunc of the smallest node, so that each rod
+    // costs fewer Clenshaw steps and moves by no more than that. (A piece
+    // that needed twice the nodes converges a few coefficients past the
+    // degree that failed; the rest is node rounding, about 1e-17 each.)
+    static constexpr double kTrunc = 0.25 * QuantileTable::kTol;
+    int truncated_degree(const double* f, const double* c, int m) const {
+        const double budget = kTrunc * smallest(f, m);
+        int d = 2 * m + 1;
+        for (double dropped = std::fabs(c[d]); d > 1 && dropped <= budget; dropped += std::fabs(c[d])) --d;
+        return d;
+    }
+
     // The m0 + 1 nodes of grid m0 first (values and slopes: degree 2 m0 + 1),
     // then the m0 nodes in between for degree 4 m0 + 1 (guessed by the
     // Hermite cubic of their neighbours), then halves.
@@ -231,7 +244,7 @@ struct Builder {
         }
         if (m > 0) {
             p.coef = static_cast<std::int32_t>(coefs.size());
-            p.degree = 2 * m + 1;
+            p.degree = truncated_degree(f, c, m);
             coefs.insert(coefs.end(), c, c + p.degree + 1);
             pieces.push_back(p);
             return Status::ok;
