@@ -63,6 +63,7 @@ public:
     // A point whose slope is not known.
     void remember(double v, double L) { add(v, L, 0.0, false); }
     void forget() { held_ = 0; }
+    bool empty() const { return held_ == 0; }
 
 private:
     void add(double v, double L, double slope, bool sloped) {

@@ -48,6 +48,7 @@ struct Builder {
     int expected_nodes;  // per piece, for the exact-or-table choice
     const Cosines& cosines;  // of grid D2
     const std::vector<Kink>& kinks;  // ascending s
+    std::vector<QuantileTable::ExactRod>& exact;  // rods of exact pieces, as solved
 
     // L is decreasing in s for the upper half, increasing for the lower. The
     // end shared by two pieces is solved once.
@@ -89,9 +90,53 @@ struct Builder {
         return true;
     }
 
+    // Exact pieces [run, pieces.size()) wait for their rods: solved when a
+    // table piece follows them, from its lowest nodes down (run_rods).
+    static constexpr std::size_t kNoRun = ~std::size_t(0);
+    std::size_t run = kNoRun;
+
+    // The rods j of the exact pieces [first, last), s_j = (2j + 1) / (2n)
+    // as the rod generator computes it, walking down in s: their guesses
+    // come from the polynomial through the rods just solved in ln v -> ln L
+    // (with slopes), started by k seed points (v, L, dL/dv; the farthest
+    // first) of the table piece above, or without them from the bracket.
+    Status run_rods(std::size_t first, std::size_t last, const double* sv, const double* sL, const double* sd,
+                    int k) {
+        const double a = pieces[first].a, b = pieces[last - 1].b, two_n = 2.0 * n;
+        auto s_of = [two_n](std::int64_t j) { return static_cast<double>(2 * j + 1) / two_n; };
+        std::int64_t j = static_cast<std::int64_t>(std::floor(0.5 * (b * two_n - 1.0))) + 1;
+        while (j >= 0 && s_of(j) > b) --j;
+        QuantileGuess g;
+        for (int i = 0; i < k; ++i) {
+            const double lv = std::log(sv[i]), lL = std::log(sL[i]);
+            if (sd[i] != 0.0) g.remember(lv, lL, sv[i] / sL[i] * sd[i]);
+            else g.remember(lv, lL);
+        }
+        const double fallback = 0.5 * (std::log(floor) + std::log(ceil));
+        for (; j >= 0 && s_of(j) >= a; --j) {
+            const double s = s_of(j), lv = 0.25 * std::log(s);
+            double L, density = 0.0;
+            const Status st = solve_quantile(cdf, upper, s, floor, ceil, std::exp(g.at_with_slopes(lv, fallback)), L,
+                                             &density);
+            if (st != Status::ok) return st;
+            exact.push_back({j, L});
+            // d ln L / d ln v = 4 d ln L / d ln s = -+4 s / (L density)
+            if (density > 0.0) g.remember(lv, std::log(L), (upper ? -4.0 : 4.0) * s / (L * density));
+            else g.remember(lv, std::log(L));
+        }
+        return Status::ok;
+    }
+
     QuantileGuess history;  // the last nodes solved
-    // (ceil and floor are twice and half an estimate: RodCdf::upper_bound, lower_bound)
-    double guess(double v) const { return history.at_with_slopes(v, upper ? 0.5 * ceil : 2.0 * floor); }
+    // The first node of a half starts from the rod CDF's estimate at its own
+    // s (upper_bound and lower_bound are twice and half an estimate).
+    double guess(double v) const {
+        if (history.empty()) {
+            const double s = (v * v) * (v * v);
+            return upper ? 0.5 * cdf.upper_bound(s) : 2.0 * cdf.lower_bound(s);
+        }
+        return history.at_with_slopes(v, 0.0);
+    }
 
     // Chebyshev coefficients c[0..m] of the degree-m interpolant through
     // f[i st], i = 0..m, at the Lobatto points x_i = cos(pi i / m).
@@ -204,6 +249,7 @@ struct Builder {
         // Few rods for the nodes they would need, or no convergence at the
         // depth limit: exact piece.
         if ((b - a) * n < 1.5 * expected_nodes || depth > 40) {
+            if (run == kNoRun) run = pieces.size();
             pieces.push_back(p);
             return Status::ok;
         }
@@ -247,7 +293,17 @@ struct Builder {
             p.degree = truncated_degree(f, c, m);
             coefs.insert(coefs.end(), c, c + p.degree + 1);
             pieces.push_back(p);
-            return Status::ok;
+            if (run == kNoRun) return Status::ok;
+            // The exact pieces below: seeded by this piece's lowest nodes.
+            double sv[4], sL[4], sd[4];
+            const int st = D2 / m, k = std::min(4, m + 1);
+            for (int i = 0; i < k; ++i) {
+                const int jn = D2 - (k - 1 - i) * st;  // the farthest first
+                sv[i] = v_at(jn), sL[i] = f[jn], sd[i] = df[jn];
+            }
+            const std::size_t first = run;
+            run = kNoRun;
+            return run_rods(first, pieces.size() - 1, sv, sL, sd, k);
         }
         // Split: geometrically while the piece is wide in ratio, else in half
         // (the guesses restart from the nodes before this piece).
@@ -292,9 +348,15 @@ Status QuantileTable::build(const RodCdf& cdf, bool upper, std::int64_t n, doubl
         cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
         std::sort(kinks.begin(), kinks.end(), [](const Kink& x, const Kink& y) { return x.s < y.s; });
         Builder bld{cdf, upper, static_cast<double>(n), floor, ceil, t.pieces_, t.coefs_, d0, d0 / 2 + 1,
-                    cosines_of(d0), kinks, 0.0, 0.0, 0.0, {}};
+                    cosines_of(d0), kinks, t.exact_, 0.0, 0.0, 0.0, Builder::kNoRun, {}};
         for (std::size_t i = 0; i + 1 < cuts.size(); ++i)
             if (const Status st = bld.fit(cuts[i], cuts[i + 1], 0); st != Status::ok) return st;
+        if (bld.run != Builder::kNoRun)  // exact pieces at the top: no table piece above
+            if (const Status st = bld.run_rods(bld.run, t.pieces_.size(), nullptr, nullptr, nullptr, 0);
+                st != Status::ok)
+                return st;
+        std::sort(t.exact_.begin(), t.exact_.end(),
+                  [](const ExactRod& x, const ExactRod& y) { return x.j < y.j; });
         out = std::move(t);
     } catch (const std::bad_alloc&) {
         return Status::out_of_memory;
@@ -367,6 +429,14 @@ __attribute__((target("avx2"))) void rods_avx2(const double* c, int degree, doub
 #endif
 
 }  // namespace
+
+bool QuantileTable::exact_rod(std::int64_t j, double& L) const {
+    const auto r = std::lower_bound(exact_.begin(), exact_.end(), j,
+                                    [](const ExactRod& x, std::int64_t y) { return x.j < y; });
+    if (r == exact_.end() || r->j != j) return false;
+    L = r->L;
+    return true;
+}
 
 void QuantileTable::eval_many(const Piece& p, double a0, double step, double two_n, double* out,
                               std::int64_t m) const {

@@ -16,7 +16,8 @@
 // (m doubled, the Lobatto nodes nest), unless its coefficients decay too
 // slowly for that to pass; then it is halved. A piece that holds fewer rods
 // than it would need nodes, or that will not converge (a kink, a very
-// narrow component), is marked exact: its rods are solved one by one. Nodes
+// narrow component), is marked exact: its rods are solved one by one, once,
+// with the table (exact_rod). Nodes
 // start from the Hermite polynomial through the nodes before
 // (QuantileGuess) or, for the nodes of a doubled m, the polynomial that just
 // failed the test.
@@ -63,9 +64,19 @@ public:
     // has it; no FMA contraction, so results are the same on every CPU).
     void eval_many(const Piece& p, double a0, double step, double two_n, double* out, std::int64_t m) const;
 
+    // The rods of exact pieces are solved as the table is built, walking
+    // away from the table piece next to them (whose nodes start the
+    // guesses): rod j (s_j = (2j + 1) / (2n)), if it lies in an exact piece.
+    bool exact_rod(std::int64_t j, double& L) const;
+    struct ExactRod {
+        std::int64_t j;
+        double L;
+    };
+
 private:
     std::vector<Piece> pieces_;
     std::vector<double> coefs_;
+    std::vector<ExactRod> exact_;  // ascending j
 };
 
 }  // namespace rcpack

@@ -96,6 +96,8 @@ Status RodGenerator::next(double* out, std::int64_t count) noexcept {
         double L;
         if (mode_ == Mode::mono) {
             L = tables_->mono.quantile(upper, static_cast<double>(2 * j + 1), two_n);
+        } else if (mode_ == Mode::table && tables_->table[upper].exact_rod(j, L)) {
+            // solved with the table
         } else if (const Status st = exact_rod(upper, s, L); st != Status::ok) {
             return st;
         }
@@ -115,17 +117,7 @@ void RodGenerator::finish(double* rods, std::int64_t m) {
         double prev = prev_;
         for (std::int64_t r = 0; r < m; ++r) prev = rods[r] = std::min(rods[r], prev);
     }
-    // The last rods of a table piece start the next exact solves' guesses.
     prev_ = rods[m - 1];
-    if (m > 1) {
-        guess_.forget();
-        const double two_n = 2.0 * static_cast<double>(n_);
-        for (std::int64_t r = std::max<std::int64_t>(0, m - QuantileGuess::kHeld); r < m; ++r) {
-            const std::int64_t i = i_ + r + 1;
-            const std::int64_t j = i <= n_upper_ ? i - 1 : n_ - i;
-            guess_.remember(0.25 * std::log(static_cast<double>(2 * j + 1) / two_n), std::log(rods[r]));
-        }
-    }
     i_ += m;
 }
 

@@ -9,7 +9,8 @@
 //     quadratic): closed form (MonoQuantile), no erfc;
 //   - otherwise, for n >= kTableMinRods and at most kTableMaxKinks kinks of
 //     F: a piecewise Chebyshev table of each half (QuantileTable), exact
-//     solves only where the table is not worth it;
+//     solves only where the table is not worth it (made with the table,
+//     kept with it);
 //   - otherwise: an exact solve per rod (solve_quantile), started from the
 //     polynomial through the previous rods in log-log form (QuantileGuess).
 #pragma once
@@ -47,7 +48,7 @@ public:
 private:
     enum class Mode { mono, table, exact };
     Status exact_rod(bool upper, double s, double& L);
-    void finish(double* rods, std::int64_t m);  // clamp to non-increasing, advance
+    void finish(double* rods, std::int64_t m);  // clamps to non-increasing, advances
 
     const RodCdf* cdf_ = nullptr;
     std::int64_t n_ = 0;

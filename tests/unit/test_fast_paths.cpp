@@ -16,6 +16,8 @@
 #include "distribution.hpp"
 #include "kernel_util.hpp"
 #include "packer.hpp"
+#include "quantile.hpp"
+#include "quantile_table.hpp"
 #include "radix_gaps.hpp"
 #include "rod_cdf.hpp"
 #include "rod_generator.hpp"
@@ -289,6 +291,8 @@ TEST(FastRods, TableMatchesExactSolves) {
         {{{1.0, 0.3, 0.5}, {2.0, 0.0, 0.5}}, 16000},
         {{{1.0, 0.0, 0.5}, {30.0, 0.2, 0.5}, {1000.0, 1.0, 1e-3}}, 30000},
         {{{1.0, 0.1, 1.0}, {1e6, 0.5, 1.0}}, 20000},
+        {{{1.0, 0.5, 1.0}, {3.0, 0.0, 0.5}}, 2000},  // few rods: wide pieces of high degree
+        {{{1.0, 0.3, 1.0}, {3.0, 0.0, 0.5}}, 500},
     };
     for (const Case& c : cases) {
         rcpack::Distribution d;
@@ -304,6 +308,84 @@ TEST(FastRods, TableMatchesExactSolves) {
         }
         EXPECT_LT(worst, 1e-13) << "rod " << at << " of " << c.n << ", first sigma " << c.comps[0].sigma;
         for (std::int64_t i = 1; i < c.n; ++i) ASSERT_LE(fast[i], fast[i - 1]);
+    }
+}
+
+// The rods of exact pieces are solved with the table: every rod the
+// generator assigns to an exact piece (upper half: the first piece with
+// b >= s; lower half: the last with a <= s) is held, each the root a solve
+// of its own from the bracket finds, to rounding; no other rod is held but
+// one on the end a table piece shares with an exact one.
+TEST(FastRods, ExactPiecesSolvedWithTheTable) {
+    const Case cases[] = {
+        {{{1.0, 0.5, 1.0}}, 2000},
+        {{{1.0, 0.5, 1.0}, {3.0, 0.0, 0.5}}, 2000},
+        {{{1.0, 3.0, 1.0}}, 20000},
+        {{{1.0, 0.1, 1.0}, {1e6, 0.5, 1.0}}, 300},
+        {{{1.0, 0.8, 1.0}, {2.0, 0.0, 0.3}, {2.2, 0.0, 0.3}}, 100},
+    };
+    for (const Case& c : cases) {
+        rcpack::Distribution d;
+        for (const auto& comp : c.comps) ASSERT_EQ(d.add(comp), Status::ok);
+        rcpack::RodCdf cdf;
+        ASSERT_EQ(rcpack::RodCdf::build(d, cdf), Status::ok);
+        const double s_min = 0.5 / static_cast<double>(c.n);
+        const double lo = cdf.lower_bound(s_min), hi = cdf.upper_bound(s_min);
+        const std::int64_t n_upper = (c.n + 1) / 2;
+        std::int64_t held = 0;
+        for (const bool upper : {true, false}) {
+            rcpack::QuantileTable t;
+            ASSERT_EQ(rcpack::QuantileTable::build(cdf, upper, c.n, lo, hi, t), Status::ok);
+            const auto& pieces = t.pieces();
+            const std::int64_t rods = upper ? n_upper : c.n - n_upper;
+            for (std::int64_t j = 0; j < rods; ++j) {
+                const double s = static_cast<double>(2 * j + 1) / (2.0 * static_cast<double>(c.n));
+                std::size_t p = 0;
+                if (upper) {
+                    while (p + 1 < pieces.size() && s > pieces[p].b) ++p;
+                } else {
+                    p = pieces.size() - 1;
+                    while (p > 0 && s < pieces[p].a) --p;
+                }
+                double L = 0.0;
+                const bool has = t.exact_rod(j, L);
+                const char* half = upper ? " upper" : " lower";
+                if (pieces[p].coef < 0) ASSERT_TRUE(has) << "rod j = " << j << half << ", n " << c.n;
+                else if (has) ASSERT_TRUE(s == pieces[p].a || s == pieces[p].b) << "rod j = " << j << half;
+                if (!has) continue;
+                ++held;
+                // Two solves of one root differ by the rounding of F over its
+                // slope: up to 12 ulps of L seen in the far upper tail at
+                // sigma 3 (Q = Phic(z) - B there loses bits); a neighbour's
+                // rod would be 1e-5 or more away.
+                double ref = 0.0;
+                ASSERT_EQ(rcpack::solve_quantile(cdf, upper, s, lo, hi, 0.0, ref), Status::ok);
+                const double tol = 64 * 0x1p-52 * (ref + s / cdf.density(ref));
+                EXPECT_LE(std::fabs(L - ref), tol) << "rod j = " << j << half << ", n " << c.n;
+            }
+        }
+        EXPECT_GT(held, 0) << "n " << c.n;  // every case has exact tail pieces
+    }
+}
+
+// A piece that passes with coefficients to spare keeps a lower degree: the
+// widest pieces at few rods converge short of degree 33.
+TEST(FastRods, PassedPiecesDropNegligibleCoefficients) {
+    rcpack::Distribution d;
+    ASSERT_EQ(d.add({1.0, 0.5, 1.0}), Status::ok);
+    rcpack::RodCdf cdf;
+    ASSERT_EQ(rcpack::RodCdf::build(d, cdf), Status::ok);
+    const std::int64_t n = 2000;
+    const double s_min = 0.5 / static_cast<double>(n);
+    for (const bool upper : {true, false}) {
+        rcpack::QuantileTable t;
+        ASSERT_EQ(rcpack::QuantileTable::build(cdf, upper, n, cdf.lower_bound(s_min), cdf.upper_bound(s_min), t),
+                  Status::ok);
+        int below = 0, fitted = 0;
+        for (const auto& p : t.pieces())
+            if (p.coef >= 0) ++fitted, below += p.degree < 17 || (p.degree > 17 && p.degree < 33);
+        EXPECT_GT(fitted, 0);
+        EXPECT_GT(below, 0) << (upper ? "upper" : "lower");
     }
 }
 
