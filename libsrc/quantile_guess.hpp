@@ -35,14 +35,33 @@ public:
     double at_with_slopes(double v, double fallback) const {
         int k = 0;
         while (k < held_ && k < kSloped && sloped_[k]) ++k;
-        if (k < 2) return at(v, fallback);
-        double z[2 * kSloped] = {}, q[2 * kSloped] = {}, coef[2 * kSloped] = {};
+        static_assert(kSloped == 4, "at_with_slopes: one case per k");
+        switch (k) {  // (k fixed at compile time: the loops unroll)
+            case 4: return hermite<4>(v);
+            case 3: return hermite<3>(v);
+            case 2: return hermite<2>(v);
+            default: return at(v, fallback);
+        }
+    }
+
+    // A point with its slope dy/dx.
+    void remember(double v, double L, double slope) { add(v, L, slope, true); }
+    // A point whose slope is not known.
+    void remember(double v, double L) { add(v, L, 0.0, false); }
+    void forget() { held_ = 0; }
+    bool empty() const { return held_ == 0; }
+
+private:
+    // The Hermite polynomial through the newest k sloped points, at v.
+    template <int k>
+    double hermite(double v) const {
+        double z[2 * k], q[2 * k], coef[2 * k];
         for (int i = 0; i < k; ++i) {
             z[2 * i] = z[2 * i + 1] = v_[i];
             q[2 * i] = q[2 * i + 1] = l_[i];
         }
         // The distinct differences of the points, inverted once.
-        double inv[kSloped][kSloped] = {};
+        double inv[k][k] = {};
         for (int a = 0; a < k; ++a)
             for (int b = a + 1; b < k; ++b) inv[b][a] = -(inv[a][b] = 1.0 / (v_[a] - v_[b]));
         // After round j, q[i] is the divided difference over z[i - j .. i]
@@ -58,14 +77,6 @@ public:
         return p;
     }
 
-    // A point with its slope dy/dx.
-    void remember(double v, double L, double slope) { add(v, L, slope, true); }
-    // A point whose slope is not known.
-    void remember(double v, double L) { add(v, L, 0.0, false); }
-    void forget() { held_ = 0; }
-    bool empty() const { return held_ == 0; }
-
-private:
     void add(double v, double L, double slope, bool sloped) {
         if (held_ > 0 && v == v_[0]) return;  // the same point again (a shared end)
         for (int i = kHeld - 1; i > 0; --i)
