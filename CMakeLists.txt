@@ -37,8 +37,10 @@ add_library(rcpack_core STATIC ${RCPACK_KERNEL_SOURCES})
 target_include_directories(rcpack_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/libsrc)
 target_link_libraries(rcpack_core PUBLIC Boost::headers)
 # -fno-math-errno: the kernels never read errno, and sqrt then vectorises
-# (the quantile tables' interpolation variable).
-target_compile_options(rcpack_core PRIVATE -Wall -Wextra -fno-math-errno)
+# (the quantile tables' interpolation variable). -ffp-contract=off: no FMA
+# where a vector path has it (AVX-512), so that rods are the same bits on
+# every CPU.
+target_compile_options(rcpack_core PRIVATE -Wall -Wextra -fno-math-errno -ffp-contract=off)
 
 # ---- The composition optimizer (needs GSL) ------------------------------------
 # Linked into librcpack only when GSL is found; otherwise rcp_optimize_shares

@@ -418,13 +418,20 @@ void rods_generic(const double* c, int degree, double a0, double step, double tw
     clenshaw_rods<V2, 2>(c, degree, a0, step, two_n, k1, k0, out, m);
 }
 
-// AVX2 where the CPU has it, chosen once (not in sanitizer builds).
+// AVX-512 or AVX2 where the CPU has it, chosen once (not in sanitizer
+// builds). The library is built with -ffp-contract=off: AVX-512 has FMA,
+// which would round differently.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(RCPACK_NO_TARGET_CLONES)
-#define RCPACK_AVX2_RODS 1
+#define RCPACK_SIMD_RODS 1
 typedef double V4 __attribute__((vector_size(32)));
 __attribute__((target("avx2"))) void rods_avx2(const double* c, int degree, double a0, double step,
                                                double two_n, double k1, double k0, double* out, std::int64_t m) {
     clenshaw_rods<V4, 4>(c, degree, a0, step, two_n, k1, k0, out, m);
+}
+typedef double V8 __attribute__((vector_size(64)));
+__attribute__((target("avx512f"))) void rods_avx512(const double* c, int degree, double a0, double step,
+                                                   double two_n, double k1, double k0, double* out, std::int64_t m) {
+    clenshaw_rods<V8, 8>(c, degree, a0, step, two_n, k1, k0, out, m);
 }
 #endif
 
@@ -438,12 +445,48 @@ bool QuantileTable::exact_rod(std::int64_t j, double& L) const {
     return true;
 }
 
+namespace {
+
+bool isa_available(QuantileTable::Isa isa) {
+    switch (isa) {
+        case QuantileTable::Isa::generic: return true;
+#ifdef RCPACK_SIMD_RODS
+        case QuantileTable::Isa::avx2: return __builtin_cpu_supports("avx2");
+        case QuantileTable::Isa::avx512: return __builtin_cpu_supports("avx512f");
+#endif
+        default: return false;
+    }
+}
+
+}  // namespace
+
+bool QuantileTable::eval_many_on(Isa isa, const Piece& p, double a0, double step, double two_n, double* out,
+                                 std::int64_t m) const {
+    if (!isa_available(isa)) return false;
+    const double* c = coefs_.data() + p.coef;
+#ifdef RCPACK_SIMD_RODS
+    if (isa == Isa::avx512) {
+        rods_avx512(c, p.degree, a0, step, two_n, p.k1, p.k0, out, m);
+        return true;
+    }
+    if (isa == Isa::avx2) {
+        rods_avx2(c, p.degree, a0, step, two_n, p.k1, p.k0, out, m);
+        return true;
+    }
+#endif
+    rods_generic(c, p.degree, a0, step, two_n, p.k1, p.k0, out, m);
+    return true;
+}
+
 void QuantileTable::eval_many(const Piece& p, double a0, double step, double two_n, double* out,
                               std::int64_t m) const {
     const double* c = coefs_.data() + p.coef;
-#ifdef RCPACK_AVX2_RODS
-    static const bool avx2 = __builtin_cpu_supports("avx2");
-    if (avx2) return rods_avx2(c, p.degree, a0, step, two_n, p.k1, p.k0, out, m);
+#ifdef RCPACK_SIMD_RODS
+    static const Isa best = isa_available(Isa::avx512) ? Isa::avx512
+                            : isa_available(Isa::avx2) ? Isa::avx2
+                                                       : Isa::generic;
+    if (best == Isa::avx512) return rods_avx512(c, p.degree, a0, step, two_n, p.k1, p.k0, out, m);
+    if (best == Isa::avx2) return rods_avx2(c, p.degree, a0, step, two_n, p.k1, p.k0, out, m);
 #endif
     rods_generic(c, p.degree, a0, step, two_n, p.k1, p.k0, out, m);
 }

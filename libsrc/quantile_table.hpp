@@ -60,9 +60,15 @@ public:
 
     // out[r] = L(s_r), s_r = (a0 + 2 r step) / two_n for r < m, on piece p
     // (a0 odd, step = +1 or -1): independent Clenshaw chains, evaluated side
-    // by side so that the compiler can vectorise them (AVX2 where the CPU
-    // has it; no FMA contraction, so results are the same on every CPU).
+    // by side so that the compiler can vectorise them (AVX-512 or AVX2
+    // where the CPU has it; no FMA contraction, so results are the same on
+    // every CPU).
     void eval_many(const Piece& p, double a0, double step, double two_n, double* out, std::int64_t m) const;
+    // The same on a given instruction set (tests: each gives the same rods);
+    // false, writing nothing, where this build or CPU lacks it.
+    enum class Isa { generic, avx2, avx512 };
+    bool eval_many_on(Isa isa, const Piece& p, double a0, double step, double two_n, double* out,
+                      std::int64_t m) const;
 
     // The rods of exact pieces are solved as the table is built, walking
     // away from the table piece next to them (whose nodes start the

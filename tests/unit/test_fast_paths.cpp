@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <iomanip>
 #include <queue>
 #include <random>
@@ -366,6 +367,51 @@ TEST(FastRods, ExactPiecesSolvedWithTheTable) {
         }
         EXPECT_GT(held, 0) << "n " << c.n;  // every case has exact tail pieces
     }
+}
+
+// Table rods are the same bits on every instruction set the CPU offers
+// (no FMA contraction: AVX-512 has FMA, which would round differently), for
+// whole pieces and for counts that leave blocks partly filled.
+TEST(FastRods, EveryInstructionSetGivesTheSameRods) {
+    using Isa = rcpack::QuantileTable::Isa;
+    const Case cases[] = {
+        {{{1.0, 0.5, 1.0}, {3.0, 0.0, 0.5}}, 2000},
+        {{{1.0, 3.0, 1.0}}, 100000},
+        {{{1.0, 1.0, 1.0}}, 2000000},
+    };
+    int compared = 0;
+    for (const Case& c : cases) {
+        rcpack::Distribution d;
+        for (const auto& comp : c.comps) ASSERT_EQ(d.add(comp), Status::ok);
+        rcpack::RodCdf cdf;
+        ASSERT_EQ(rcpack::RodCdf::build(d, cdf), Status::ok);
+        const double s_min = 0.5 / static_cast<double>(c.n), two_n = 2.0 * static_cast<double>(c.n);
+        for (const bool upper : {true, false}) {
+            rcpack::QuantileTable t;
+            ASSERT_EQ(rcpack::QuantileTable::build(cdf, upper, c.n, cdf.lower_bound(s_min), cdf.upper_bound(s_min), t),
+                      Status::ok);
+            for (const auto& p : t.pieces()) {
+                if (p.coef < 0) continue;
+                const double a0 = std::ceil(p.a * c.n - 0.5) * 2 + 1;  // an odd start inside the piece
+                const std::int64_t whole = std::min<std::int64_t>(4096, static_cast<std::int64_t>((p.b - p.a) * c.n));
+                for (const std::int64_t m : {whole, std::int64_t(1), std::int64_t(37)}) {
+                    if (m < 1) continue;
+                    std::vector<double> ref(static_cast<std::size_t>(m)), got(ref.size());
+                    ASSERT_TRUE(t.eval_many_on(Isa::generic, p, a0, 1.0, two_n, ref.data(), m));
+                    for (const Isa isa : {Isa::avx2, Isa::avx512}) {
+                        std::fill(got.begin(), got.end(), -1.0);
+                        if (!t.eval_many_on(isa, p, a0, 1.0, two_n, got.data(), m)) continue;
+                        ++compared;
+                        for (std::int64_t r = 0; r < m; ++r)
+                            ASSERT_EQ(std::memcmp(&ref[r], &got[r], sizeof(double)), 0)
+                                << "rod " << r << " of " << m << ", isa " << static_cast<int>(isa) << ", n " << c.n
+                                << ": " << ref[r] << " against " << got[r];
+                    }
+                }
+            }
+        }
+    }
+    if (compared == 0) GTEST_SKIP() << "this build or CPU has no vector path";
 }
 
 // A piece that passes with coefficients to spare keeps a lower degree: the
