@@ -14,13 +14,14 @@
 // slope is taken from its own piece's side. A piece whose last three
 // coefficients exceed kTol of its smallest rod gets the nodes in between
 // (m doubled, the Lobatto nodes nest), unless its coefficients decay too
-// slowly for that to pass; then it is halved. A piece that holds fewer rods
-// than it would need nodes, or that will not converge (a kink, a very
-// narrow component), is marked exact: its rods are solved one by one, once,
-// with the table (exact_rod). Nodes
-// start from the Hermite polynomial through the nodes before
-// (QuantileGuess) or, for the nodes of a doubled m, the polynomial that just
-// failed the test.
+// slowly for that to pass; then it is halved. A piece that passes keeps
+// the coefficients it needs (trailing ones go while their sum stays within
+// a quarter of kTol). A piece that holds fewer rods than it would need
+// nodes, or that will not converge (a kink, a very narrow component), is
+// marked exact: its rods are solved one by one, once, with the table
+// (exact_rod). Nodes start from the Hermite polynomial through the nodes
+// before (QuantileGuess) or, for the nodes of a doubled m, the polynomial
+// that just failed the test.
 #pragma once
 
 #include <cmath>
