@@ -27,6 +27,11 @@ if(RCPACK_SANITIZE)
   add_compile_definitions(RCPACK_NO_TARGET_CLONES)
 endif()
 
+# No FMA contraction anywhere: AVX-512 has FMA, which rounds differently,
+# and the kernels' inline code is compiled into the C layer and the tests
+# too; rods and phi are then the same bits on every CPU.
+add_compile_options(-ffp-contract=off)
+
 find_package(Boost 1.74 REQUIRED)  # header-only: Boost.Math
 set(RCPACK_TOP ${CMAKE_CURRENT_SOURCE_DIR})
 include(cmake/sources.cmake)
@@ -37,10 +42,8 @@ add_library(rcpack_core STATIC ${RCPACK_KERNEL_SOURCES})
 target_include_directories(rcpack_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/libsrc)
 target_link_libraries(rcpack_core PUBLIC Boost::headers)
 # -fno-math-errno: the kernels never read errno, and sqrt then vectorises
-# (the quantile tables' interpolation variable). -ffp-contract=off: no FMA
-# where a vector path has it (AVX-512), so that rods are the same bits on
-# every CPU.
-target_compile_options(rcpack_core PRIVATE -Wall -Wextra -fno-math-errno -ffp-contract=off)
+# (the quantile tables' interpolation variable).
+target_compile_options(rcpack_core PRIVATE -Wall -Wextra -fno-math-errno)
 
 # ---- The composition optimizer (needs GSL) ------------------------------------
 # Linked into librcpack only when GSL is found; otherwise rcp_optimize_shares

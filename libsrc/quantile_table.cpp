@@ -294,13 +294,15 @@ struct Builder {
             coefs.insert(coefs.end(), c, c + p.degree + 1);
             pieces.push_back(p);
             if (run == kNoRun) return Status::ok;
-            // The exact pieces below: seeded by this piece's lowest nodes.
+            // The exact pieces below: seeded by this piece's lowest nodes
+            // (at a kink, with the slope of their side of it).
             double sv[4], sL[4], sd[4];
             const int st = D2 / m, k = std::min(4, m + 1);
             for (int i = 0; i < k; ++i) {
                 const int jn = D2 - (k - 1 - i) * st;  // the farthest first
                 sv[i] = v_at(jn), sL[i] = f[jn], sd[i] = df[jn];
             }
+            kink_slope(a, va, false, sd[k - 1]);
             const std::size_t first = run;
             run = kNoRun;
             return run_rods(first, pieces.size() - 1, sv, sL, sd, k);
@@ -369,8 +371,8 @@ namespace {
 // Rods r0 .. r0 + 4W - 1 of a piece: x = k1 v + k0 with v = v_of(s),
 // s = (a0 + 2 r step) / two_n, then Clenshaw. Its chain through b1 is
 // latency-bound, so four chains of W lanes run side by side, written out so
-// that they stay in registers. No FMA contraction (neither target has FMA):
-// every CPU gives the same rods.
+// that they stay in registers. No FMA contraction (the build passes
+// -ffp-contract=off; AVX-512 has FMA): every CPU gives the same rods.
 template <class V, int W>
 __attribute__((always_inline)) inline void clenshaw_block(const double* c, int degree, double ar0, double step,
                                                           double inv, double k1, double k0, double* t) {
@@ -485,8 +487,10 @@ void QuantileTable::eval_many(const Piece& p, double a0, double step, double two
     static const Isa best = isa_available(Isa::avx512) ? Isa::avx512
                             : isa_available(Isa::avx2) ? Isa::avx2
                                                        : Isa::generic;
-    if (best == Isa::avx512) return rods_avx512(c, p.degree, a0, step, two_n, p.k1, p.k0, out, m);
-    if (best == Isa::avx2) return rods_avx2(c, p.degree, a0, step, two_n, p.k1, p.k0, out, m);
+    // (Fewer than 16 rods: AVX-512's 32 lanes would cost twice AVX2's 16.
+    // Every path gives the same bits.)
+    if (best == Isa::avx512 && m >= 16) return rods_avx512(c, p.degree, a0, step, two_n, p.k1, p.k0, out, m);
+    if (best != Isa::generic) return rods_avx2(c, p.degree, a0, step, two_n, p.k1, p.k0, out, m);
 #endif
     rods_generic(c, p.degree, a0, step, two_n, p.k1, p.k0, out, m);
 }

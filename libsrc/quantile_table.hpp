@@ -8,8 +8,8 @@
 // (solve_quantile) and brings its slope dL/dv from the density, so a piece
 // interpolates values and slopes (Hermite): m + 1 Lobatto nodes give degree
 // 2m + 1. Pieces start by n (build): few rods, two octaves of s and 9 nodes
-// (degree 17); many rods, narrower pieces and 7 or 5 nodes (a cheaper
-// polynomial per rod). They split at the kinks of F (RodCdf::kinks:
+// (degree up to 17); many rods, narrower pieces and 7 or 5 nodes (a
+// cheaper polynomial per rod). They split at the kinks of F (RodCdf::kinks:
 // monodisperse diameters, class edges, power-law ends), where a node's
 // slope is taken from its own piece's side. A piece whose last three
 // coefficients exceed kTol of its smallest rod gets the nodes in between
@@ -48,7 +48,7 @@ public:
 
     struct Piece {
         double a, b;          // s range
-        double k1, k0;        // x = k1 s + k0 maps [a, b] to [-1, 1]
+        double k1, k0;        // x = k1 v + k0 maps [v_of(a), v_of(b)] to [-1, 1]
         std::int32_t coef;    // offset into coefs_, or -1: solve rods exactly
         std::int32_t degree;  // of the polynomial, <= kMaxDegree
     };
@@ -72,8 +72,9 @@ public:
                       std::int64_t m) const;
 
     // The rods of exact pieces are solved as the table is built, walking
-    // away from the table piece next to them (whose nodes start the
-    // guesses): rod j (s_j = (2j + 1) / (2n)), if it lies in an exact piece.
+    // down in s from the table piece above them (whose nodes start the
+    // guesses; exact pieces at the top start from the bracket): rod j
+    // (s_j = (2j + 1) / (2n)), if it lies in an exact piece.
     bool exact_rod(std::int64_t j, double& L) const;
     struct ExactRod {
         std::int64_t j;

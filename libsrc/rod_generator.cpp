@@ -39,9 +39,11 @@ Status RodGenerator::create(const RodCdf& cdf, std::int64_t n, RodGenerator& out
 }
 
 Status RodGenerator::exact_rod(bool upper, double s, double& L) {
-    // The polynomial through the last rods in ln v -> ln L (the tails are
-    // nearly straight there, and rods of exact pieces are far apart), kept
-    // inside the bracket (floor_, prev_]: the new rod is at most the last.
+    // The polynomial through the last exact solves in ln v -> ln L (the
+    // tails are nearly straight there), kept inside the bracket
+    // (floor_, prev_]: the new rod is at most the last. (In table mode the
+    // tables hold the rods of their exact pieces; a rod they do not hold
+    // would come here, from the previous rod.)
     const double lv = 0.25 * std::log(s);  // ln v
     const double guess = std::min(prev_, std::exp(guess_.at_with_slopes(lv, std::log(0.5 * prev_))));  // (ceil_: twice an estimate)
     double density = 0.0;

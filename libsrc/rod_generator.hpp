@@ -62,7 +62,7 @@ private:
     std::shared_ptr<const Tables> tables_;
     std::size_t piece_ = 0;     // cursor into the current half's pieces
     double prev_ = 0.0;          // the last rod
-    QuantileGuess guess_;        // the last rods (ln v, ln L), for exact solves' guesses
+    QuantileGuess guess_;        // the last exact solves (ln v, ln L), for the next one's guess
     double floor_ = 0.0, ceil_ = 0.0;  // F(floor_) < 1/(2n), Q(ceil_) < 1/(2n)
 };
 

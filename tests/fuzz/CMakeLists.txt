@@ -12,7 +12,8 @@ find_package(GSL REQUIRED)
 get_filename_component(RCPACK_TOP ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
 include(${RCPACK_TOP}/cmake/sources.cmake)
 set(LIB_SOURCES ${RCPACK_KERNEL_SOURCES} ${RCPACK_DESIGN_SOURCES} ${RCPACK_CAPI_SOURCES})
-set(FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g -O1)
+set(FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g -O1
+               -ffp-contract=off)
 
 # fuzz_capi: random call sequences on the C API; fuzz_cli: the command
 # line's argument parser; fuzz_psd: the size-distribution reader.

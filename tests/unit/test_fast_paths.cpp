@@ -392,15 +392,19 @@ TEST(FastRods, EveryInstructionSetGivesTheSameRods) {
                       Status::ok);
             for (const auto& p : t.pieces()) {
                 if (p.coef < 0) continue;
-                const double a0 = std::ceil(p.a * c.n - 0.5) * 2 + 1;  // an odd start inside the piece
                 const std::int64_t whole = std::min<std::int64_t>(4096, static_cast<std::int64_t>((p.b - p.a) * c.n));
+                // Walking up in s from the piece's first rod, as the upper
+                // half does, and down from its last, as the lower half does
+                // (lanes past the end then hold s < 0).
+                for (const double step : {1.0, -1.0})
                 for (const std::int64_t m : {whole, std::int64_t(1), std::int64_t(37)}) {
                     if (m < 1) continue;
+                    const double a0 = step > 0 ? std::ceil(p.a * c.n - 0.5) * 2 + 1 : std::floor(p.b * c.n - 0.5) * 2 + 1;
                     std::vector<double> ref(static_cast<std::size_t>(m)), got(ref.size());
-                    ASSERT_TRUE(t.eval_many_on(Isa::generic, p, a0, 1.0, two_n, ref.data(), m));
+                    ASSERT_TRUE(t.eval_many_on(Isa::generic, p, a0, step, two_n, ref.data(), m));
                     for (const Isa isa : {Isa::avx2, Isa::avx512}) {
                         std::fill(got.begin(), got.end(), -1.0);
-                        if (!t.eval_many_on(isa, p, a0, 1.0, two_n, got.data(), m)) continue;
+                        if (!t.eval_many_on(isa, p, a0, step, two_n, got.data(), m)) continue;
                         ++compared;
                         for (std::int64_t r = 0; r < m; ++r)
                             ASSERT_EQ(std::memcmp(&ref[r], &got[r], sizeof(double)), 0)
@@ -412,6 +416,43 @@ TEST(FastRods, EveryInstructionSetGivesTheSameRods) {
         }
     }
     if (compared == 0) GTEST_SKIP() << "this build or CPU has no vector path";
+}
+
+// A generator's rods do not depend on how its caller splits them into
+// calls: all at once, 1024 at a time, or in random counts of 1 to 50, the
+// same bits. (Before the tables kept their exact rods, the guesses of those
+// solves came from the last rods of the caller's previous call.)
+TEST(FastRods, SameRodsHoweverTheCallsAreSplit) {
+    const Case cases[] = {
+        {{{1.0, 0.5, 1.0}, {3.0, 0.0, 0.5}}, 2000},
+        {{{1.0, 0.0, 0.5}, {30.0, 0.2, 0.5}, {1000.0, 1.0, 1e-3}}, 30000},
+        {{{1.0, 3.0, 1.0}}, 100001},
+        {{{1.0, 0.5, 1.0}, {3.0, 0.0, 0.5}}, 500},
+        {{{1.0, 0.8, 1.0}, {2.0, 0.0, 0.3}, {2.2, 0.0, 0.3}}, 100},
+        {{{1.0, 2.0, 1.0}}, 2001},
+        {{{1.0, 0.8, 1.0}}, 40},  // below the tables: exact solves
+    };
+    std::mt19937_64 rng(7);
+    for (const Case& c : cases) {
+        rcpack::Distribution d;
+        for (const auto& comp : c.comps) ASSERT_EQ(d.add(comp), Status::ok);
+        rcpack::RodCdf cdf;
+        ASSERT_EQ(rcpack::RodCdf::build(d, cdf), Status::ok);
+        const std::vector<double> whole = generate(cdf, c.n, true);
+        for (int split = 0; split < 2; ++split) {
+            rcpack::RodGenerator g;
+            ASSERT_EQ(rcpack::RodGenerator::create(cdf, c.n, g), Status::ok);
+            std::vector<double> got(static_cast<std::size_t>(c.n));
+            for (std::int64_t done = 0; done < c.n;) {
+                std::int64_t m = split == 0 ? 1024 : 1 + static_cast<std::int64_t>(rng() % 50);
+                m = std::min(m, c.n - done);
+                ASSERT_EQ(g.next(got.data() + done, m), Status::ok);
+                done += m;
+            }
+            ASSERT_EQ(std::memcmp(got.data(), whole.data(), got.size() * sizeof(double)), 0)
+                << "n " << c.n << (split == 0 ? ", batches of 1024" : ", random batches");
+        }
+    }
 }
 
 // A piece that passes with coefficients to spare keeps a lower degree: the
