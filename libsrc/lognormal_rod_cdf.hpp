@@ -26,4 +26,9 @@ struct LognormalCdf {
 // L > 0, d0 > 0, sigma > 0, two_sigma2 = 2 sigma^2.
 LognormalCdf lognormal_rod_cdf(double L, double d0, double sigma, double two_sigma2, bool upper);
 
+// F (lower) or Q (upper) alone, the same way in long double (Boost.Math's
+// erfc; about 1e-19 relative): for the quantile solver's last step where F
+// is flat (quantile.hpp).
+long double lognormal_rod_value_ld(double L, long double d0, double sigma, bool upper);
+
 }  // namespace rcpack

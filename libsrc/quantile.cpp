@@ -50,6 +50,22 @@ bool halley_finish(const RodCdf::Eval& e, double g, double target, double x, dou
     return true;
 }
 
+// Where F is flat about the root (s / (L f) large: between components,
+// just above a monodisperse diameter where a much larger component goes on),
+// F's rounding in double, a few ulps of s, moves the root by as many ulps
+// times s / (L f): 1e-13 at 321 in a mixture of sizes 1, 30 and 1000. There
+// one Newton step on F in long double, within F's smooth interval, puts the
+// root back within rounding (the step is about 1e-13 of L: its own error
+// is far below an ulp).
+constexpr double kFlat = 32.0;
+double polished(const RodCdf& cdf, bool upper, double s, double L, double density, const RodCdf::Eval& e) {
+    if (!(density > 0.0) || !(s > kFlat * L * density) || !cdf.has_long_double()) return L;
+    const long double v = cdf.value_ld(L, upper);
+    const long double g = upper ? s - v : v - s;  // increasing in L
+    const double y = static_cast<double>(L - g / density);
+    return y > e.smooth_lo && y < e.smooth_hi && std::isfinite(y) ? y : L;
+}
+
 }  // namespace
 
 Status solve_quantile(const RodCdf& cdf, bool upper, double s, double lo, double hi, double guess,
@@ -68,12 +84,13 @@ Status solve_quantile(const RodCdf& cdf, bool upper, double s, double lo, double
     for (int iter = 0; iter < 200; ++iter) {
         const double dg = e.density;
         if (g == 0.0) {
-            L = x;
+            L = polished(cdf, upper, s, x, e.density, e);
             if (density) *density = e.density;
             return Status::ok;
         }
         if (g < 0.0) lo = x; else hi = x;
         if (double d; halley_finish(e, g, s, x, lo, hi, L, d)) {
+            L = polished(cdf, upper, s, L, d, e);
             if (density) *density = d;
             return Status::ok;
         }
@@ -103,7 +120,7 @@ Status solve_quantile(const RodCdf& cdf, bool upper, double s, double lo, double
             x = mid;
         }
         if (std::fabs(dx) <= tol * x || hi - lo <= 2.0 * tol * lo) {
-            L = x;
+            L = polished(cdf, upper, s, x, e.density, e);
             if (density) *density = e.density;
             return Status::ok;
         }

@@ -6,7 +6,9 @@
 // CDF's d2F/dx2 and d3F/dx3, x = ln L) is below a quarter ulp with no kink
 // of F crossed: from a start within about 1e-5, one evaluation. Converges
 // for any bracket [lo, hi] that contains the root; accurate to about one ulp
-// of L beyond the conditioning of F.
+// of L beyond the conditioning of F. Where F is flat about the root
+// (s / (L dF/dL) > 32), lognormal and monodisperse components get one more
+// Newton step on F in long double, which removes the conditioning.
 //
 // Why not boost::math::tools::newton_raphson_iterate: in Boost 1.74 its
 // bisection fallback is arithmetic (slow over brackets of many decades) and

@@ -38,6 +38,7 @@ Status RodCdf::build(const Distribution& d, RodCdf& out) noexcept {
         if (c.shape) {
             t.mono = false;
             t.sigma = t.two_sigma2 = t.d = 0.0;
+            t.weight_ld = t.d_ld = 0.0L;  // (no long double for shapes: has_long_double)
             t.shape = c.shape.get();
             t.shift = e - c.shape->exp2();
             t.weight = std::log(c.volume) - std::log(std::ldexp(c.shape->d32(), -e));  // log(v/d32)
@@ -50,15 +51,23 @@ Status RodCdf::build(const Distribution& d, RodCdf& out) noexcept {
         t.two_sigma2 = 2.0 * c.sigma * c.sigma;
         t.d = t.mono ? dn : dn * std::exp(-3.5 * c.sigma * c.sigma);
         t.weight = std::log(c.volume) - std::log(dn) + c.sigma * c.sigma;  // log(v/d32)
+        // The same in long double, whose exponent range holds v/d32 of any
+        // doubles: F's inputs rounded to double would move a root where F
+        // is flat as much as F's own rounding.
+        const long double s2 = static_cast<long double>(c.sigma) * c.sigma;
+        t.d_ld = t.mono ? static_cast<long double>(dn) : dn * std::exp(-3.5L * s2);
+        t.weight_ld = c.volume / static_cast<long double>(dn) * std::exp(s2);
         log_wmax = std::max(log_wmax, t.weight);
         terms.push_back(t);
     }
     double wsum = 0.0;
+    long double wsum_ld = 0.0L;
     for (Term& t : terms) {
         t.weight = std::exp(t.weight - log_wmax);
         wsum += t.weight;
+        wsum_ld += t.weight_ld;
     }
-    for (Term& t : terms) t.weight /= wsum;
+    for (Term& t : terms) t.weight /= wsum, t.weight_ld /= wsum_ld;
 
     out.terms_ = std::move(terms);
     out.shapes_ = std::move(shapes);
@@ -99,6 +108,22 @@ RodCdf::Eval RodCdf::eval(double L, bool upper_tail) const {
         }
     }
     return {v, p, d2, d3, lo, hi};
+}
+
+long double RodCdf::value_ld(double L, bool upper_tail) const {
+    long double v = 0.0L;
+    for (const Term& c : terms_) {
+        const long double w = c.weight_ld;
+        if (c.shape) return std::nanl("");  // (has_long_double() is false)
+        if (c.mono) {
+            const long double d = c.d_ld, l = L;
+            if (l < d) v += w * (upper_tail ? ((d - l) / d) * ((d + l) / d) : (l / d) * (l / d));
+            else if (!upper_tail) v += w;
+        } else {
+            v += w * lognormal_rod_value_ld(L, c.d_ld, c.sigma, upper_tail);
+        }
+    }
+    return v;
 }
 
 bool RodCdf::all_mono() const {

@@ -38,6 +38,12 @@ public:
     };
     Eval eval(double L, bool upper_tail) const;
 
+    // F or Q alone in long double, where every component is a lognormal or
+    // monodisperse (has_long_double; other shapes are evaluated in double
+    // only).
+    bool has_long_double() const { return shapes_.empty(); }
+    long double value_ld(double L, bool upper_tail) const;
+
     // True if F is piecewise A + B L^2 (monodisperse components and
     // samples only): then mono_parts() lists (diameter, surface weight) of
     // every monodisperse component and every sample point, and F is Eq. 30
@@ -63,6 +69,7 @@ private:
         double two_sigma2;  // 2 sigma^2: mu2 = D0^2 exp(2 sigma^2)
         const Shape* shape;  // other shapes: L in its units is ldexp(L, shift)
         int shift;
+        long double weight_ld, d_ld;  // weight and d in long double (value_ld)
     };
     std::vector<ShapePtr> shapes_;  // keeps the shapes of terms_ alive
     std::vector<Term> terms_;

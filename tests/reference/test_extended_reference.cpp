@@ -34,6 +34,37 @@ TEST(ExtendedReference, RodsWithin1e13OfExtendedQuantiles) {
     }
 }
 
+// Where F is flat about a rod (just above a monodisperse diameter, with a
+// component 30 times larger going on), its condition s / (L f) reaches
+// 300 and more: the rounding of F in double, a few ulps of s, would move the
+// rod by that many ulps times the condition (1.06e-13 at n = 20000, found by
+// review; 3.0e-14 at most with the solver's long double step). Every rod with a
+// condition above 8 (from the neighbouring rods: f ~ (1/n) / dL) within
+// 1e-13 of the reference.
+TEST(ExtendedReference, RodsWhereFIsFlat) {
+    const std::vector<rcref::Comp> comps = {{1.0, 0.0, 0.5}, {30.0, 0.2, 0.5}, {1000.0, 1.0, 1e-3}};
+    for (const std::int64_t n : {std::int64_t(9999), std::int64_t(20000), std::int64_t(30000), std::int64_t(40001),
+                                 std::int64_t(60000)}) {
+        rcp_dist* d = make(comps);
+        std::vector<double> rods(static_cast<std::size_t>(n));
+        ASSERT_EQ(rcp_rods(d, n, rods.data()), RCP_SUCCESS);
+        rcp_dist_destroy(d);
+        int flat = 0;
+        for (std::int64_t i = 2; i < n; ++i) {
+            const std::size_t k = static_cast<std::size_t>(i - 1);
+            const std::int64_t j = 2 * i - 1 <= n ? i - 1 : n - i;
+            const double s = (2.0 * static_cast<double>(j) + 1.0) / (2.0 * static_cast<double>(n));
+            const double cond = s * static_cast<double>(n) * (rods[k - 1] - rods[k + 1]) / (2.0 * rods[k]);
+            if (!(cond > 8.0)) continue;
+            ++flat;
+            const double ref = rcref::ref_rod(comps, n, i);
+            const double err = std::fabs(rods[k] - ref) / ref;
+            EXPECT_LE(err, 1e-13) << "n=" << n << " rod " << i << ", condition " << cond;
+        }
+        EXPECT_GT(flat, 10) << "n=" << n;  // the case has its flat stretch
+    }
+}
+
 // phi within 1e-12 of the long double reference packer: on our own rods at
 // every case size, and end to end (reference rods) at small n.
 TEST(ExtendedReference, PhiWithin1e12OfLongDoublePacker) {
