@@ -8,7 +8,8 @@
 // for any bracket [lo, hi] that contains the root; accurate to about one ulp
 // of L beyond the conditioning of F. Where F is flat about the root
 // (s / (L dF/dL) > 32), lognormal and monodisperse components get one more
-// Newton step on F in long double, which removes the conditioning.
+// Newton step on F in long double, which takes F's rounding out of the
+// root's error (the rounding of s itself remains).
 //
 // Why not boost::math::tools::newton_raphson_iterate: in Boost 1.74 its
 // bisection fallback is arithmetic (slow over brackets of many decades) and
