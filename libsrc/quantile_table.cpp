@@ -460,39 +460,36 @@ bool isa_available(QuantileTable::Isa isa) {
     }
 }
 
+// The rods of piece p on an instruction set this CPU has.
+void rods_on(QuantileTable::Isa isa, const double* c, const QuantileTable::Piece& p, double a0, double step,
+             double two_n, double* out, std::int64_t m) {
+#ifdef RCPACK_SIMD_RODS
+    if (isa == QuantileTable::Isa::avx512) return rods_avx512(c, p.degree, a0, step, two_n, p.k1, p.k0, out, m);
+    if (isa == QuantileTable::Isa::avx2) return rods_avx2(c, p.degree, a0, step, two_n, p.k1, p.k0, out, m);
+#else
+    (void)isa;
+#endif
+    rods_generic(c, p.degree, a0, step, two_n, p.k1, p.k0, out, m);
+}
+
 }  // namespace
 
 bool QuantileTable::eval_many_on(Isa isa, const Piece& p, double a0, double step, double two_n, double* out,
                                  std::int64_t m) const {
     if (!isa_available(isa)) return false;
-    const double* c = coefs_.data() + p.coef;
-#ifdef RCPACK_SIMD_RODS
-    if (isa == Isa::avx512) {
-        rods_avx512(c, p.degree, a0, step, two_n, p.k1, p.k0, out, m);
-        return true;
-    }
-    if (isa == Isa::avx2) {
-        rods_avx2(c, p.degree, a0, step, two_n, p.k1, p.k0, out, m);
-        return true;
-    }
-#endif
-    rods_generic(c, p.degree, a0, step, two_n, p.k1, p.k0, out, m);
+    rods_on(isa, coefs_.data() + p.coef, p, a0, step, two_n, out, m);
     return true;
 }
 
 void QuantileTable::eval_many(const Piece& p, double a0, double step, double two_n, double* out,
                               std::int64_t m) const {
-    const double* c = coefs_.data() + p.coef;
-#ifdef RCPACK_SIMD_RODS
     static const Isa best = isa_available(Isa::avx512) ? Isa::avx512
                             : isa_available(Isa::avx2) ? Isa::avx2
                                                        : Isa::generic;
     // (Fewer than 16 rods: AVX-512's 32 lanes would cost twice AVX2's 16.
     // Every path gives the same bits.)
-    if (best == Isa::avx512 && m >= 16) return rods_avx512(c, p.degree, a0, step, two_n, p.k1, p.k0, out, m);
-    if (best != Isa::generic) return rods_avx2(c, p.degree, a0, step, two_n, p.k1, p.k0, out, m);
-#endif
-    rods_generic(c, p.degree, a0, step, two_n, p.k1, p.k0, out, m);
+    const Isa isa = best == Isa::avx512 && m < 16 ? Isa::avx2 : best;
+    rods_on(isa, coefs_.data() + p.coef, p, a0, step, two_n, out, m);
 }
 
 }  // namespace rcpack
