@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "normal.hpp"
+#include "special.hpp"
 
 namespace rcpack {
 
@@ -26,32 +27,28 @@ double interval_probability(double z, double t) {
 }
 
 // The same in long double.
+using special::normal_pdf_l;
+using special::normal_q_l;
 long double interval_probability_ld(long double z, long double t) {
-    using boost::math::erfc;
-    auto phic = [](long double u) { return 0.5L * erfc(u * 0.70710678118654752440L, detail::NoThrow()); };
     const long double w = t - z;
-    if (w * (1.0L + std::fmax(std::fabs(z), std::fabs(t))) < 1.0L) {
-        auto phi = [](long double u) { return 0.39894228040143267794L * std::exp(-0.5L * u * u); };
-        return boost::math::quadrature::gauss<long double, 20>::integrate(phi, z, t);
-    }
-    if (t <= 0.0L) return phic(-t) - phic(-z);
-    return (0.5L - phic(-z)) + (0.5L - phic(t));
+    if (w * (1.0L + std::fmax(std::fabs(z), std::fabs(t))) < 1.0L)
+        return boost::math::quadrature::gauss<long double, 20>::integrate(normal_pdf_l, z, t);
+    if (t <= 0.0L) return normal_q_l(-t) - normal_q_l(-z);
+    return (0.5L - normal_q_l(-z)) + (0.5L - normal_q_l(t));
 }
 
 }  // namespace
 
 long double lognormal_rod_value_ld(double L, long double d0, double sigma, bool upper) {
-    using boost::math::erfc;
-    auto phic = [](long double u) { return 0.5L * erfc(u * 0.70710678118654752440L, detail::NoThrow()); };
     const long double Ll = L, d = d0, sg = sigma;
     const long double diff = Ll - d;
     const long double x = std::fabs(diff) <= 0.5L * d ? std::log1p(diff / d) : std::log(Ll / d);
     const long double t = x / sg, z = t - 2.0L * sg, e = 2.0L * x - 2.0L * sg * sg;
-    const long double pct = phic(t);
+    const long double pct = normal_q_l(t);
     const long double B = pct > 0.0L ? std::exp(e) * pct : 0.0L;
-    if (!upper) return phic(-z) + B;
+    if (!upper) return normal_q_l(-z) + B;
     if (e <= 0.0L) return interval_probability_ld(z, t) + pct * -std::expm1(e);
-    const long double q = phic(z) - B;
+    const long double q = normal_q_l(z) - B;
     return q > 0.0L ? q : 0.0L;
 }
 
