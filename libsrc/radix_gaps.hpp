@@ -46,7 +46,7 @@ public:
         levels_ = 0;
         last_ = kInfBits;
         top_ = -1.0;
-        for (Bucket& b : bucket_) b = {kNone, kFull, 0};
+        for (Bucket& b : bucket_) b = {0, 0};
         for (std::uint64_t& d : digits_) d = 0;
     }
 
@@ -59,7 +59,7 @@ public:
     template <class Room>
     void pop(Room&& room) {
         take(room);
-        top_ = bucket_[kEqual].head != kNone ? from_bits(last_)
+        top_ = bucket_[kEqual].next != 0 ? from_bits(last_)
                                               : (levels_ ? from_bits(bucket_[first()].max) : -1.0);
     }
 
@@ -73,48 +73,55 @@ public:
 
 private:
     static constexpr std::size_t kNone = ~std::size_t(0);
-    static constexpr std::uint32_t kFull = kChunk - 1;  // gaps per chunk; also "no chunk yet"
+    static constexpr std::uint32_t kFull = kChunk - 1;  // gaps per chunk
     static constexpr std::uint64_t kInfBits = 0x7ff0000000000000u;
     static constexpr int kEqual = kBuckets - 1;
+    // A bucket's newest chunk c holds its last `fill` gaps (the others are
+    // full), in slots c kChunk + 1 .. c kChunk + fill of the array; `next`
+    // is the slot after them, 0 for an empty bucket. So next % kChunk == 0
+    // says "no room": the newest chunk is full, or there is none.
     struct Bucket {
-        std::size_t head;    // newest chunk, or kNone
-        std::uint32_t fill;  // gaps in the newest chunk (the others are full); kFull if none
-        std::uint64_t max;   // largest key
+        std::size_t next;   // c kChunk + 1 + fill, or 0
+        std::uint64_t max;  // largest key (0 if empty)
     };
+    static std::size_t chunk_of(std::size_t next) { return (next - 1) / kChunk; }
+    static std::uint32_t fill_of(std::size_t next) { return static_cast<std::uint32_t>((next - 1) % kChunk); }
 
     template <class Room>
     void take(Room& room) {
-        if (bucket_[kEqual].head == kNone) {
+        if (bucket_[kEqual].next == 0) {
             const int b = first();
             Bucket& q = bucket_[b];
             // A small bucket gives up its largest gap by a scan, not a
             // spill: the others stay where they are (still in place about
             // the last gap taken, which they do not exceed).
-            if (q.fill <= kScan && link(q.head) == kNone) {
-                double* g = a_ + q.head * kChunk + 1;
+            const std::size_t c = chunk_of(q.next);
+            const std::uint32_t fill = fill_of(q.next);
+            if (fill <= kScan && link(c) == kNone) {
+                double* g = a_ + c * kChunk + 1;
                 const double top = from_bits(q.max);  // (gaps >= 0 order as doubles too)
                 std::uint32_t at = 0;
                 while (g[at] != top) ++at;
-                g[at] = g[--q.fill];
-                if (q.fill == 0) {
-                    release(q.head);
-                    q = {kNone, kFull, 0};
+                const std::uint32_t rest = fill - 1;
+                g[at] = g[rest];
+                if (rest == 0) {
+                    release(c);
+                    q = {0, 0};
                     clear(b);
                 } else {
                     double m = g[0];
-                    for (std::uint32_t r = 1; r < q.fill; ++r) m = m < g[r] ? g[r] : m;
-                    q.max = bits(m);
+                    for (std::uint32_t r = 1; r < rest; ++r) m = m < g[r] ? g[r] : m;
+                    q = {q.next - 1, bits(m)};
                 }
                 return;
             }
             spill(b, room);
         }
-        Bucket& z = bucket_[kEqual];
-        if (--z.fill == 0) {
-            const std::size_t c = z.head;
-            z.head = link(c);
+        Bucket& z = bucket_[kEqual];  // (its gaps are all equal: any may go)
+        if (--z.next % kChunk == 1) {  // its newest chunk is now empty
+            const std::size_t c = z.next / kChunk, older = link(c);
             release(c);
-            z.fill = kFull;  // full, or no chunk
+            z.next = older == kNone ? 0 : (older + 1) * kChunk;  // full, or no chunk
         }
     }
 
@@ -127,21 +134,19 @@ private:
             b = i * kRadix + static_cast<int>((k >> (kBits * i)) & (kRadix - 1));
         }
         Bucket& q = bucket_[b];
-        if (q.fill == kFull) {  // the newest chunk is full, or there is none
+        std::size_t next = q.next;
+        if (next % kChunk == 0) {  // the newest chunk is full, or there is none
             const std::size_t c = acquire(room);
-            set_link(c, q.head);
-            if (q.head == kNone) {
-                q.max = k;
-                if (b != kEqual) {
-                    levels_ |= 1u << (b / kRadix);
-                    digits_[b / kRadix] |= std::uint64_t(1) << (b % kRadix);
-                }
+            set_link(c, next == 0 ? kNone : chunk_of(next));
+            if (next == 0 && b != kEqual) {
+                levels_ |= 1u << (b / kRadix);
+                digits_[b / kRadix] |= std::uint64_t(1) << (b % kRadix);
             }
-            q.head = c;
-            q.fill = 0;
+            next = c * kChunk + 1;
         }
-        a_[std::size_t(q.head) * kChunk + 1 + q.fill++] = v;
-        if (k > q.max) q.max = k;
+        a_[next] = v;
+        q.next = next + 1;
+        q.max = k > q.max ? k : q.max;
     }
 
     // The bucket holding the largest gap when the equal bucket is empty.
@@ -196,9 +201,9 @@ private:
     void spill(int b, Room& room) {
         Bucket& q = bucket_[b];
         last_ = q.max;
-        std::size_t c = q.head;
-        std::uint32_t fill = q.fill;
-        q = {kNone, kFull, 0};
+        std::size_t c = chunk_of(q.next);
+        std::uint32_t fill = fill_of(q.next);
+        q = {0, 0};
         clear(b);
         while (c != kNone) {
             const std::size_t next = link(c);
