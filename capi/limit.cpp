@@ -49,7 +49,7 @@ std::int64_t memory_rods() {
     bytes = std::min({bytes > 0.0 ? bytes : kNoLimit, cgroup_limit("/sys/fs/cgroup/memory.max"),
                       cgroup_limit("/sys/fs/cgroup/memory/memory.limit_in_bytes")});
     if (bytes == kNoLimit) return rcpack::kAutoCapMin;  // nothing known: the old fixed cap
-    const double per_rod = 8.0 * static_cast<double>(rcpack::Packer::workspace_doubles(1 << 20)) / (1 << 20);
+    const double per_rod = 8.0 * static_cast<double>(rcpack::Packer::workspace_doubles(1 << 30)) / (1 << 30);
     return static_cast<std::int64_t>(std::min(0.5 * bytes / per_rod, 0x1p62));
 }
 

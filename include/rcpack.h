@@ -304,7 +304,8 @@ int rcp_pack_positions(int64_t n, const double *rods, double f, double *left_end
  * rcp_phi, plus RCP_ENULL for a NULL work and RCP_EWORKSPACE. */
 
 /* *lwork = the doubles of workspace either call needs for n rods (n/2 + n/8
- * + 18: 5 bytes per rod). RCP_ENULL, RCP_EN_RANGE. */
+ * + 18, and 262400 more from n = 2^20 on: 5 bytes per rod, plus 2.1 MB for
+ * large n). RCP_ENULL, RCP_EN_RANGE. */
 int rcp_workspace_size(int64_t n, int64_t *lwork);
 
 /* rcp_pack with a caller-owned workspace: work must hold lwork doubles. */

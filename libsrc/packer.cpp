@@ -14,10 +14,14 @@ namespace rcpack {
 
 // At most n/2 + 2 gaps are held (see place), in as many entries; n/8 more
 // keeps the FIFO's compactions rare, and from kRadixMinRods rods on also
-// holds the radix heap's links and partly filled chunks, with room to spare.
-std::int64_t Packer::workspace_doubles(std::int64_t n) { return n / 2 + n / 8 + 18; }
-static_assert(RadixGaps::overhead_doubles(Packer::kRadixMinRods / 2 + 2) <= Packer::kRadixMinRods / 8 * 3 / 4,
-              "the radix heap's chunks fit in 3/4 of the workspace's slack (which grows faster with n)");
+// holds the radix heap's links, with room to spare; its heads and partly
+// filled chunks come on top (RadixGaps::kFixedDoubles, 2.1 MB).
+std::int64_t Packer::workspace_doubles(std::int64_t n) {
+    return n / 2 + n / 8 + 18 + (n >= kRadixMinRods ? RadixGaps::kFixedDoubles : 0);
+}
+static_assert(RadixGaps::overhead_doubles(Packer::kRadixMinRods / 2 + 2) - RadixGaps::kFixedDoubles <=
+                  Packer::kRadixMinRods / 8 * 3 / 4,
+              "the radix heap's links fit in 3/4 of the workspace's slack (which grows faster with n)");
 
 Status Packer::init(double f, std::int64_t n, double* work) noexcept {
     f_ = f;

@@ -31,8 +31,8 @@ namespace rcpack {
 class Packer {
 public:
     // From this many rods on, remainders go to the radix heap.
-    // (Below, the binary heap is mostly in cache, and the radix heap's
-    // partly filled chunks would not fit in the workspace's slack.)
+    // (Below, the binary heap is mostly in cache, and the radix heap's fixed
+    // part, RadixGaps::kFixedDoubles, would outweigh the gaps.)
     static constexpr std::int64_t kRadixMinRods = std::int64_t(1) << 20;
 
     // Doubles of workspace needed for n rods.

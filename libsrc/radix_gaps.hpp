@@ -17,7 +17,9 @@
 // Buckets are linked chunks of kChunk doubles (a link, then kChunk - 1 gaps)
 // in the packer's array, from the bottom up, freed chunks reused; the caller
 // supplies room when a chunk must be added. At most
-// ceil(h / (kChunk - 1)) + kBuckets chunks hold h gaps.
+// ceil(h / (kChunk - 1)) + kBuckets chunks hold h gaps. The buckets' heads
+// (16 bytes each, 33 KB) are in the object: measured faster than in the
+// array.
 #pragma once
 
 #include <cstddef>
@@ -29,25 +31,28 @@ namespace rcpack {
 class RadixGaps {
 public:
     static constexpr std::size_t kChunk = 128;
-    static constexpr int kBits = 6, kRadix = 1 << kBits;      // digits of 6 bits
+    static constexpr int kBits = 8, kRadix = 1 << kBits;      // digits of 8 bits
     static constexpr int kDigits = (63 + kBits - 1) / kBits;  // keys < 2^63
     static constexpr int kBuckets = kDigits * kRadix + 1;     // and the equal one
-    static constexpr std::uint32_t kScan = 32;  // a bucket this small is scanned, not spilled
+    static constexpr std::uint32_t kScan = 16;  // a bucket this small is scanned, not spilled
 
-    // Doubles the chunks can need beyond their gaps, for h <= n gaps.
-    static constexpr std::int64_t overhead_doubles(std::int64_t n) {
-        return n / static_cast<std::int64_t>(kChunk - 1) + 1 + (kBuckets + 1) * static_cast<std::int64_t>(kChunk);
+    // Doubles of the array used whatever the gaps: a partly filled chunk
+    // per bucket.
+    static constexpr std::int64_t kFixedDoubles = static_cast<std::int64_t>((kBuckets + 1) * kChunk);
+    // Doubles the radix heap can need beyond its gaps, for h gaps.
+    static constexpr std::int64_t overhead_doubles(std::int64_t h) {
+        return h / static_cast<std::int64_t>(kChunk - 1) + 1 + kFixedDoubles;
     }
 
     void init(double* a) {
         a_ = a;
+        for (Bucket& b : bucket_) b = {0, 0};
         end_ = 0;
         free_ = kNone;
         levels_ = 0;
+        for (std::uint64_t& w : words_) w = 0;
         last_ = kInfBits;
         top_ = -1.0;
-        for (Bucket& b : bucket_) b = {0, 0};
-        for (std::uint64_t& d : digits_) d = 0;
     }
 
     std::size_t end() const { return end_; }  // doubles used from the bottom
@@ -76,6 +81,9 @@ private:
     static constexpr std::uint32_t kFull = kChunk - 1;  // gaps per chunk
     static constexpr std::uint64_t kInfBits = 0x7ff0000000000000u;
     static constexpr int kEqual = kBuckets - 1;
+    static constexpr int kWords = kRadix / 64;  // of a level's bit set of nonempty buckets
+    static_assert(kRadix % 64 == 0 && kDigits * kWords <= 64, "one bit per word in levels_");
+
     // A bucket's newest chunk c holds its last `fill` gaps (the others are
     // full), in slots c kChunk + 1 .. c kChunk + fill of the array; `next`
     // is the slot after them, 0 for an empty bucket. So next % kChunk == 0
@@ -139,8 +147,8 @@ private:
             const std::size_t c = acquire(room);
             set_link(c, next == 0 ? kNone : chunk_of(next));
             if (next == 0 && b != kEqual) {
-                levels_ |= 1u << (b / kRadix);
-                digits_[b / kRadix] |= std::uint64_t(1) << (b % kRadix);
+                levels_ |= std::uint64_t(1) << (b / 64);
+                words_[b / 64] |= std::uint64_t(1) << (b % 64);
             }
             next = c * kChunk + 1;
         }
@@ -149,17 +157,20 @@ private:
         q.max = k > q.max ? k : q.max;
     }
 
-    // The bucket holding the largest gap when the equal bucket is empty.
+    // The bucket holding the largest gap when the equal bucket is empty:
+    // in the lowest level with a nonempty bucket, its highest word and bit.
     int first() const {
-        const int i = __builtin_ctz(levels_);
-        return i * kRadix + (63 - __builtin_clzll(digits_[i]));
+        const int low = __builtin_ctzll(levels_) / kWords * kWords;  // the level's first word
+        const std::uint64_t level = (levels_ >> low) & ((std::uint64_t(1) << kWords) - 1);
+        const int w = low + 63 - __builtin_clzll(level);
+        return w * 64 + (63 - __builtin_clzll(words_[w]));
     }
 
     // Marks bucket b (not the equal one) empty.
     void clear(int b) {
-        const int i = b / kRadix;
-        digits_[i] &= ~(std::uint64_t(1) << (b % kRadix));
-        if (digits_[i] == 0) levels_ &= ~(1u << i);
+        const int w = b / 64;
+        words_[w] &= ~(std::uint64_t(1) << (b % 64));
+        if (words_[w] == 0) levels_ &= ~(std::uint64_t(1) << w);
     }
 
     static std::uint64_t bits(double v) {
@@ -218,8 +229,8 @@ private:
     double* a_ = nullptr;
     std::size_t end_ = 0;
     std::size_t free_ = kNone;
-    std::uint32_t levels_ = 0;            // digit levels with a nonempty bucket
-    std::uint64_t digits_[kDigits] = {};  // per level, its nonempty buckets
+    std::uint64_t levels_ = 0;                      // words_ that are not 0
+    std::uint64_t words_[kDigits * kWords] = {};  // bucket b nonempty: bit b % 64 of word b / 64
     std::uint64_t last_ = kInfBits;
     double top_ = -1.0;
     Bucket bucket_[kBuckets];

@@ -469,7 +469,8 @@ module rcpack
   private :: rcp_pack_positions_int
 
   ! lwork = the doubles of workspace either call needs for n rods (n/2 + n/8
-  ! + 18: 5 bytes per rod). RCP_ENULL, RCP_EN_RANGE.
+  ! + 18, and 262400 more from n = 2^20 on: 5 bytes per rod, plus 2.1 MB for
+  ! large n). RCP_ENULL, RCP_EN_RANGE.
   interface rcp_workspace_size
     function rcp_workspace_size_c64(n, lwork) bind(C, name="rcp_workspace_size") result(res)
       import :: c_int, c_int64_t

@@ -117,11 +117,14 @@ TEST(Workspace, SizeQuery) {
     EXPECT_EQ(rcp_workspace_size(-1, &l), RCP_EN_RANGE);
     EXPECT_EQ(rcp_workspace_size(RCPACK_MAX_RODS + 1, &l), RCP_EN_RANGE);
     EXPECT_EQ(l, 7);  // untouched on error
-    for (std::int64_t n : {std::int64_t(1), std::int64_t(2), std::int64_t(16000), std::int64_t(100000000),
-                           RCPACK_MAX_RODS}) {
+    // The documented formula: n/2 + n/8 + 18, and 262400 more (the radix
+    // heap's partly filled chunks) from 2^20 rods on.
+    for (std::int64_t n : {std::int64_t(1), std::int64_t(2), std::int64_t(16000), (std::int64_t(1) << 20) - 1,
+                           std::int64_t(1) << 20, std::int64_t(100000000), RCPACK_MAX_RODS}) {
         ASSERT_EQ(rcp_workspace_size(n, &l), RCP_SUCCESS);
-        EXPECT_EQ(l, n / 2 + n / 8 + 18) << n;
-        EXPECT_LE(double(l) * sizeof(double), 5.0 * double(n) + 144.0) << "bytes per rod, n = " << n;
+        const std::int64_t radix = n >= (std::int64_t(1) << 20) ? 262400 : 0;
+        EXPECT_EQ(l, n / 2 + n / 8 + 18 + radix) << n;
+        EXPECT_LE(double(l) * sizeof(double), 5.0 * double(n) + 144.0 + 8.0 * double(radix)) << "bytes per rod, n = " << n;
     }
     EXPECT_STRNE(rcp_strerror(RCP_EWORKSPACE), rcp_strerror(-12345));
 }
