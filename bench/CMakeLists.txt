@@ -22,6 +22,12 @@ target_compile_definitions(scaling PRIVATE RCPACK_SCALING_TABLE="${PROJECT_SOURC
 add_executable(embedding embedding.cpp)
 target_link_libraries(embedding PRIVATE rcpack paper_method)
 
+# The packer of several builds side by side in one process (dlopen).
+if(UNIX)
+  add_executable(ab_pack ab_pack.cpp)
+  target_link_libraries(ab_pack PRIVATE ${CMAKE_DL_LIBS})
+endif()
+
 # Numerics report: rods of the stiff cases against the extended-precision reference.
 if(RCPACK_EXTENDED_TESTS)
   add_executable(stiff stiff.cpp)
