@@ -14,8 +14,8 @@ namespace rcpack {
 
 // At most n/2 + 2 gaps are held (see place), in as many entries; n/8 more
 // keeps the FIFO's compactions rare, and from kRadixMinRods rods on also
-// holds the radix heap's links, with room to spare; its heads and partly
-// filled chunks come on top (RadixGaps::kFixedDoubles, 2.1 MB).
+// holds the radix heap's links, with room to spare; its partly filled
+// chunks, one per bucket, come on top (RadixGaps::kFixedDoubles, 2.1 MB).
 std::int64_t Packer::workspace_doubles(std::int64_t n) {
     return n / 2 + n / 8 + 18 + (n >= kRadixMinRods ? RadixGaps::kFixedDoubles : 0);
 }
