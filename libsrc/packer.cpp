@@ -12,16 +12,12 @@
 
 namespace rcpack {
 
-// At most n/2 + 2 gaps are held (see place), in as many entries; n/8 more
-// keeps the FIFO's compactions rare, and from kRadixMinRods rods on also
-// holds the radix heap's links, with room to spare; its partly filled
-// chunks, one per bucket, come on top (RadixGaps::kFixedDoubles, 2.1 MB).
-std::int64_t Packer::workspace_doubles(std::int64_t n) {
-    return n / 2 + n / 8 + 18 + (n >= kRadixMinRods ? RadixGaps::kFixedDoubles : 0);
-}
-static_assert(RadixGaps::overhead_doubles(Packer::kRadixMinRods / 2 + 2) - RadixGaps::kFixedDoubles <=
-                  Packer::kRadixMinRods / 8 * 3 / 4,
-              "the radix heap's links fit in 3/4 of the workspace's slack (which grows faster with n)");
+// Where the radix heap starts, its chunks leave a quarter of the FIFO's
+// slack n/8 (which grows faster with n than the chunks' links).
+static_assert(Packer::workspace_doubles(Packer::kRadixMinRods) - (Packer::kRadixMinRods / 2 + 2) -
+                      RadixGaps::overhead_doubles(Packer::kRadixMinRods / 2 + 2) >=
+                  Packer::kRadixMinRods / 8 / 4,
+              "the radix heap's chunks fit in the workspace with room for the FIFO");
 
 Status Packer::init(double f, std::int64_t n, double* work) noexcept {
     f_ = f;

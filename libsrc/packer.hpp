@@ -3,7 +3,8 @@
 // f times the shorter neighbour. Knows rods and f, nothing of distributions;
 // stores gap sizes only (phi does not depend on positions).
 //
-// Gap structure (linear time in practice, one array of about 0.63 n doubles):
+// Gap structure (linear time in practice, one array of about 0.63 n doubles,
+// and 2.1 MB more from kRadixMinRods rods on):
 //   - every rod L makes one or two "side" gaps f L; rods arrive in
 //     non-increasing order, so side gaps form a sorted FIFO. A pair of equal
 //     side gaps (a widening) is one entry, marked by its sign bit.
@@ -31,12 +32,17 @@ namespace rcpack {
 class Packer {
 public:
     // From this many rods on, remainders go to the radix heap.
-    // (Below, the binary heap is mostly in cache, and the radix heap's fixed
-    // part, RadixGaps::kFixedDoubles, would outweigh the gaps.)
+    // (Below, the binary heap is mostly in cache.)
     static constexpr std::int64_t kRadixMinRods = std::int64_t(1) << 20;
 
-    // Doubles of workspace needed for n rods.
-    static std::int64_t workspace_doubles(std::int64_t n);
+    // Doubles of workspace needed for n rods. At most n/2 + 2 gaps are held
+    // (see place), in as many entries; n/8 more keeps the FIFO's compactions
+    // rare, and from kRadixMinRods rods on also holds the radix heap's
+    // links; its partly filled chunks come on top (RadixGaps::kFixedDoubles,
+    // 2.1 MB).
+    static constexpr std::int64_t workspace_doubles(std::int64_t n) {
+        return n / 2 + n / 8 + 18 + (n >= kRadixMinRods ? RadixGaps::kFixedDoubles : 0);
+    }
 
     // Uses caller memory (at least workspace_doubles(n) doubles, suitably
     // aligned), or allocates it if work is null (out_of_memory on failure).

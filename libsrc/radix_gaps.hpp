@@ -17,7 +17,8 @@
 // Buckets are linked chunks of kChunk doubles (a link, then kChunk - 1 gaps)
 // in the packer's array, from the bottom up, freed chunks reused; the caller
 // supplies room when a chunk must be added. At most
-// ceil(h / (kChunk - 1)) + kBuckets chunks hold h gaps. The buckets' heads
+// ceil(h / (kChunk - 1)) + kBuckets chunks hold h gaps, one more while a
+// bucket is spilled. The buckets' heads
 // (16 bytes each, 33 KB) are in the object: measured faster than in the
 // array.
 #pragma once
@@ -37,7 +38,7 @@ public:
     static constexpr std::uint32_t kScan = 16;  // a bucket this small is scanned, not spilled
 
     // Doubles of the array used whatever the gaps: a partly filled chunk
-    // per bucket.
+    // per bucket, and one more for a bucket being spilled.
     static constexpr std::int64_t kFixedDoubles = static_cast<std::int64_t>((kBuckets + 1) * kChunk);
     // Doubles the radix heap can need beyond its gaps, for h gaps.
     static constexpr std::int64_t overhead_doubles(std::int64_t h) {
@@ -90,7 +91,7 @@ private:
     // says "no room": the newest chunk is full, or there is none.
     struct Bucket {
         std::size_t next;   // c kChunk + 1 + fill, or 0
-        std::uint64_t max;  // largest key (0 if empty)
+        std::uint64_t max;  // largest key (0 if empty; not kept for the equal bucket)
     };
     static std::size_t chunk_of(std::size_t next) { return (next - 1) / kChunk; }
     static std::uint32_t fill_of(std::size_t next) { return static_cast<std::uint32_t>((next - 1) % kChunk); }
