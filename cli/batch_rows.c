@@ -243,10 +243,14 @@ static int row_id_line(const char *row, enum batch_format format, char **id, lon
     const cJSON *l = root ? cJSON_GetObjectItemCaseSensitive(root, "line") : NULL;
     const cJSON *st = root ? cJSON_GetObjectItemCaseSensitive(root, "status") : NULL;
     *ok_row = cJSON_IsString(st) && !strcmp(st->valuestring, "ok");
-    const int ok = (cJSON_IsString(i) || cJSON_IsNull(i)) && cJSON_IsNumber(l);
+    /* A line number is a whole number >= 0; anything else (say 1e23, out of
+       the range of long long: found by fuzzing) is not a row of ours. */
+    const double v = cJSON_IsNumber(l) ? l->valuedouble : -1.0;
+    const int ok = (cJSON_IsString(i) || cJSON_IsNull(i)) && v >= 0.0 && v <= 9007199254740992.0 &&
+                   (double)(long long)v == v;
     if (ok) {
         *id = strdup(cJSON_IsString(i) ? i->valuestring : "");
-        *line = (long long)l->valuedouble;
+        *line = (long long)v;
     }
     cJSON_Delete(root);
     return ok && *id;

@@ -457,6 +457,23 @@ class Bad(unittest.TestCase):
         with open(forged, "wb") as f:
             f.write(text.replace(b"job-0001,2,", b"job-0009,2,"))
         self.assert_refused([jobs, "-o", forged, "--resume"], "row 2 is not job 2", untouched=forged)
+        # a JSON Lines output whose line number is not a whole number in range
+        jout = path("prev.jsonl")
+        p = run(["batch", jobs, "-o", jout, "--output-format", "jsonl"])
+        self.assertEqual(p.returncode, 0, p.stderr)
+        with open(jout, "rb") as f:
+            jtext = f.read()
+        rows = jtext.split(b"\n")
+        self.assertIn(b'"line":', rows[1])
+        for bad in (b"155555555555555555555555", b"-3", b"2.5"):
+            head, rest = rows[1].split(b'"line":', 1)
+            tail = rest[rest.index(b","):]
+            bad_row = head + b'"line":' + bad + tail
+            forged_j = write("forged_line.jsonl", "")
+            with open(forged_j, "wb") as f:
+                f.write(b"\n".join([rows[0], bad_row] + rows[2:]))
+            self.assert_refused([jobs, "-o", forged_j, "--resume", "--output-format", "jsonl"],
+                                "row 1 cannot be read", untouched=forged_j)
         q = run(["batch", jobs, "-o", out, "--overwrite"])
         self.assertEqual(q.returncode, 0, q.stderr)
         self.assertEqual(read("prev.csv"), text)
