@@ -38,16 +38,26 @@ static_assert(RCP_UNIT_NONE == static_cast<int>(SizeUnit::none), "unit map");
 static_assert(RCP_UNIT_NM == static_cast<int>(SizeUnit::nm), "unit map");
 static_assert(RCP_UNIT_UM == static_cast<int>(SizeUnit::um), "unit map");
 static_assert(RCP_UNIT_MM == static_cast<int>(SizeUnit::mm), "unit map");
-static_assert(RCP_UNIT_MM + 1 == rcpack::kSizeUnitCount, "unit map");
+static_assert(RCP_UNIT_PHI == static_cast<int>(SizeUnit::phi), "unit map");
+static_assert(RCP_UNIT_PHI + 1 == rcpack::kSizeUnitCount, "unit map");
+static_assert(RCP_TEXT_UTF8 == static_cast<int>(rcpack::TextEncoding::utf8), "encoding map");
+static_assert(RCP_TEXT_UTF16LE == static_cast<int>(rcpack::TextEncoding::utf16le), "encoding map");
+static_assert(RCP_TEXT_UTF16BE == static_cast<int>(rcpack::TextEncoding::utf16be), "encoding map");
 
-// The size of the first version of rcp_psd_info: what a caller must provide.
-// Later versions only append fields, so this number never changes.
+// The sizes of the versions of rcp_psd_info: a caller provides at least
+// the first. Later versions only append fields, so these never change.
 constexpr std::int64_t kInfoSizeV1 = offsetof(rcp_psd_info, message) + RCPACK_PSD_MESSAGE_SIZE;
-static_assert(kInfoSizeV1 == 328, "rcp_psd_info version 1 layout");
+constexpr std::int64_t kInfoSizeV2 = offsetof(rcp_psd_info, value_name) + RCPACK_PSD_NAME_SIZE;
+static_assert(kInfoSizeV1 == RCPACK_PSD_INFO_SIZE_V1 && kInfoSizeV1 == 328, "rcp_psd_info version 1 layout");
+static_assert(kInfoSizeV2 == RCPACK_PSD_INFO_SIZE_V2 && sizeof(rcp_psd_info) == kInfoSizeV2,
+              "rcp_psd_info version 2 layout");
+constexpr std::int64_t kOptionsSizeV1 = offsetof(rcp_psd_options, column_name) + sizeof(const char*);
+static_assert(kOptionsSizeV1 == RCPACK_PSD_OPTIONS_SIZE_V1 && sizeof(rcp_psd_options) == kOptionsSizeV1,
+              "rcp_psd_options version 1 layout");
 
 bool info_ok(const rcp_psd_info* info) { return !info || info->struct_size >= kInfoSizeV1; }
 
-// Writes the version-1 fields of info (never past them).
+// Writes the fields of info that its struct_size holds (never past them).
 void report(rcp_psd_info* info, int status, const PsdData* data, const PsdDiagnostic& diag) {
     if (!info) return;
     info->kind = data ? static_cast<int>(data->kind) : 0;
@@ -64,22 +74,89 @@ void report(rcp_psd_info* info, int status, const PsdData* data, const PsdDiagno
     if (msg.size() >= RCPACK_PSD_MESSAGE_SIZE) msg = msg.substr(0, RCPACK_PSD_MESSAGE_SIZE - 4) + "...";
     std::memset(info->message, 0, RCPACK_PSD_MESSAGE_SIZE);
     std::memcpy(info->message, msg.data(), msg.size());
+    if (info->struct_size < kInfoSizeV2) return;
+    info->lines_after = data ? data->lines_after : 0;
+    info->value_column = data ? data->value_column : 0;
+    info->value_columns = data ? data->value_columns : static_cast<int>(diag.candidates.size());
+    info->horizontal = data && data->horizontal;
+    info->encoding = data ? static_cast<int>(data->encoding) : 0;
+    info->decimal_mark = data ? data->decimal_mark : 0;
+    info->thousands_mark = data ? data->thousands_mark : 0;
+    std::memset(info->value_name, 0, RCPACK_PSD_NAME_SIZE);
+    if (data) {
+        std::size_t n = std::min<std::size_t>(data->value_name.size(), RCPACK_PSD_NAME_SIZE - 1);
+        while (n > 0 && n < data->value_name.size() && (static_cast<unsigned char>(data->value_name[n]) & 0xC0) == 0x80)
+            --n;  // not inside a UTF-8 character
+        std::memcpy(info->value_name, data->value_name.data(), n);
+    }
 }
 
-int add_text(rcp_dist* d, const char* text, std::size_t len, int format, int unit, double volume,
+// The options as the kernel takes them; false (and the message) if invalid.
+bool options_of(const rcp_psd_options* opt, rcpack::PsdOptions& o, PsdDiagnostic& diag) {
+    if (!opt) return true;
+    if (opt->struct_size < kOptionsSizeV1) {
+        diag.message = "rcp_psd_options: struct_size is smaller than version 1 of the struct";
+        return false;
+    }
+    if (opt->format < 0 || opt->format >= rcpack::kPsdKindCount || opt->unit < 0 || opt->unit >= rcpack::kSizeUnitCount) {
+        diag.message = "format or unit out of range";
+        return false;
+    }
+    if (opt->column < 0 || (opt->column > 0 && opt->column_name)) {
+        diag.message = opt->column < 0 ? "the column must be >= 1 (0: decided by the text)"
+                                       : "give the column by its number or by its name, not both";
+        return false;
+    }
+    if (!(opt->decimal_mark == 0 || opt->decimal_mark == '.' || opt->decimal_mark == ',')) {
+        diag.message = "the decimal mark must be '.', ',' or 0 (decided by the text)";
+        return false;
+    }
+    o.format = static_cast<PsdKind>(opt->format);
+    o.assumed = static_cast<SizeUnit>(opt->unit);
+    o.column = opt->column;
+    o.column_name = opt->column_name;
+    o.decimal_mark = static_cast<char>(opt->decimal_mark);
+    return true;
+}
+
+// The whole file at path; RCP_SUCCESS or RCP_EIO (why says why) or RCP_ENOMEM.
+int read_file(const char* path, std::vector<char>& text, std::string& why) {
+    return rcpack_capi::guarded([&] {
+        std::FILE* f = std::fopen(path, "rb");
+        if (!f) {
+            why = std::string("cannot open: ") + std::strerror(errno);
+            return Status::io_error;
+        }
+        char buf[1 << 16];
+        std::size_t got;
+        try {
+            while ((got = std::fread(buf, 1, sizeof buf, f)) > 0) text.insert(text.end(), buf, buf + got);
+        } catch (...) {
+            std::fclose(f);
+            throw;
+        }
+        const int e = errno;
+        const bool failed = std::ferror(f);
+        std::fclose(f);
+        if (failed) {
+            why = std::string("cannot read: ") + std::strerror(e);
+            return Status::io_error;
+        }
+        return Status::ok;
+    });
+}
+
+int add_text(rcp_dist* d, const char* text, std::size_t len, const rcpack::PsdOptions& opt, double volume,
              rcp_psd_info* info) {
     PsdDiagnostic diag;
-    if (format < 0 || format >= rcpack::kPsdKindCount || unit < 0 || unit >= rcpack::kSizeUnitCount ||
-        !std::isfinite(volume) || !(volume >= 0.0)) {
-        diag.message = !std::isfinite(volume) || !(volume >= 0.0) ? "the volume must be finite and >= 0"
-                                                                  : "format or unit out of range";
+    if (!std::isfinite(volume) || !(volume >= 0.0)) {
+        diag.message = "the volume must be finite and >= 0";
         report(info, RCP_EINVAL, nullptr, diag);
         return RCP_EINVAL;
     }
     PsdData data;
     int s = rcpack_capi::guarded([&] {
-        return rcpack::parse_psd_text(text, len, static_cast<PsdKind>(format), static_cast<SizeUnit>(unit), data,
-                                      diag);
+        return rcpack::parse_psd_text(text, len, opt, data, diag);
     });
     if (s == RCP_SUCCESS) {
         s = rcpack_capi::guarded([&] {
@@ -104,6 +181,87 @@ int add_text(rcp_dist* d, const char* text, std::size_t len, int format, int uni
     return s;
 }
 
+
+// Options from the arguments of the functions without an options struct.
+bool legacy_options(int format, int unit, rcpack::PsdOptions& o) {
+    if (format < 0 || format >= rcpack::kPsdKindCount || unit < 0 || unit >= rcpack::kSizeUnitCount) return false;
+    o.format = static_cast<PsdKind>(format);
+    o.assumed = static_cast<SizeUnit>(unit);
+    return true;
+}
+
+int add_psd(rcp_dist* d, const char* text, int64_t len, const rcpack::PsdOptions& o, double volume,
+            rcp_psd_info* info) {
+    if (!d || !text) {
+        report(info, RCP_ENULL, nullptr, PsdDiagnostic{0, 0, rcp_strerror(RCP_ENULL), {}});
+        return RCP_ENULL;
+    }
+    if (len < 0) {
+        report(info, RCP_EINVAL, nullptr, PsdDiagnostic{0, 0, "the length must be >= 0", {}});
+        return RCP_EINVAL;
+    }
+    return add_text(d, text, static_cast<std::size_t>(len), o, volume, info);
+}
+
+int add_psd_file(rcp_dist* d, const char* path, const rcpack::PsdOptions& o, double volume, rcp_psd_info* info) {
+    if (!d || !path) {
+        report(info, RCP_ENULL, nullptr, PsdDiagnostic{0, 0, rcp_strerror(RCP_ENULL), {}});
+        return RCP_ENULL;
+    }
+    std::vector<char> text;
+    std::string why;
+    const int s = read_file(path, text, why);
+    if (s != RCP_SUCCESS) {
+        report(info, s, nullptr, PsdDiagnostic{0, 0, s == RCP_EIO ? why : rcp_strerror(s), {}});
+        return s;
+    }
+    return add_text(d, text.data() ? text.data() : "", text.size(), o, volume, info);
+}
+
+int columns_of(const char* text, std::size_t len, rcpack::PsdOptions o, int* columns, int capacity, int* count,
+               rcp_psd_info* info) {
+    o.list_columns = true;
+    o.column = 0;
+    o.column_name = nullptr;
+    PsdData data;
+    PsdDiagnostic diag;
+    int s = rcpack_capi::guarded([&] { return rcpack::parse_psd_text(text, len, o, data, diag); });
+    if (s != RCP_SUCCESS) {
+        report(info, s, nullptr, diag);
+        return s;
+    }
+    *count = static_cast<int>(data.candidates.size());
+    for (int k = 0; k < *count && k < capacity; ++k) columns[k] = data.candidates[static_cast<std::size_t>(k)];
+    data.kind = PsdKind::automatic;
+    data.value_columns = *count;
+    report(info, RCP_SUCCESS, &data, diag);
+    return RCP_SUCCESS;
+}
+
+int check_columns_args(const rcp_psd_options* opt, int* columns, int capacity, int* count, rcpack::PsdOptions& o,
+                       rcp_psd_info* info) {
+    PsdDiagnostic diag;
+    if (!count || (capacity > 0 && !columns)) {
+        report(info, RCP_ENULL, nullptr, PsdDiagnostic{0, 0, rcp_strerror(RCP_ENULL), {}});
+        return RCP_ENULL;
+    }
+    if (capacity < 0) {
+        report(info, RCP_EINVAL, nullptr, PsdDiagnostic{0, 0, "the capacity must be >= 0", {}});
+        return RCP_EINVAL;
+    }
+    rcp_psd_options copy;
+    if (opt) {
+        copy = *opt;
+        copy.column = 0;
+        copy.column_name = nullptr;
+    }
+    if (!options_of(opt ? &copy : nullptr, o, diag)) {
+        report(info, RCP_EINVAL, nullptr, diag);
+        return RCP_EINVAL;
+    }
+    return RCP_SUCCESS;
+}
+
 }  // namespace
 
 extern "C" {
@@ -111,54 +269,84 @@ extern "C" {
 int rcp_dist_add_psd(rcp_dist* d, const char* text, int64_t len, int format, int unit, double volume,
                      rcp_psd_info* info) {
     if (!info_ok(info)) return RCP_EINVAL;
-    if (!d || !text) {
-        report(info, RCP_ENULL, nullptr, PsdDiagnostic{0, 0, rcp_strerror(RCP_ENULL)});
-        return RCP_ENULL;
-    }
-    if (len < 0) {
-        report(info, RCP_EINVAL, nullptr, PsdDiagnostic{0, 0, "the length must be >= 0"});
+    rcpack::PsdOptions o;
+    if (d && text && len >= 0 && std::isfinite(volume) && volume >= 0.0 && !legacy_options(format, unit, o)) {
+        report(info, RCP_EINVAL, nullptr, PsdDiagnostic{0, 0, "format or unit out of range", {}});
         return RCP_EINVAL;
     }
-    return add_text(d, text, static_cast<std::size_t>(len), format, unit, volume, info);
+    return add_psd(d, text, len, o, volume, info);
 }
 
 int rcp_dist_add_psd_file(rcp_dist* d, const char* path, int format, int unit, double volume,
                           rcp_psd_info* info) {
     if (!info_ok(info)) return RCP_EINVAL;
-    if (!d || !path) {
-        report(info, RCP_ENULL, nullptr, PsdDiagnostic{0, 0, rcp_strerror(RCP_ENULL)});
+    rcpack::PsdOptions o;
+    if (d && path && std::isfinite(volume) && volume >= 0.0 && !legacy_options(format, unit, o)) {
+        report(info, RCP_EINVAL, nullptr, PsdDiagnostic{0, 0, "format or unit out of range", {}});
+        return RCP_EINVAL;
+    }
+    return add_psd_file(d, path, o, volume, info);
+}
+
+int rcp_dist_add_psd_opt(rcp_dist* d, const char* text, int64_t len, const rcp_psd_options* opt, double volume,
+                         rcp_psd_info* info) {
+    if (!info_ok(info)) return RCP_EINVAL;
+    rcpack::PsdOptions o;
+    PsdDiagnostic diag;
+    if (d && text && len >= 0 && !options_of(opt, o, diag)) {
+        report(info, RCP_EINVAL, nullptr, diag);
+        return RCP_EINVAL;
+    }
+    return add_psd(d, text, len, o, volume, info);
+}
+
+int rcp_dist_add_psd_file_opt(rcp_dist* d, const char* path, const rcp_psd_options* opt, double volume,
+                              rcp_psd_info* info) {
+    if (!info_ok(info)) return RCP_EINVAL;
+    rcpack::PsdOptions o;
+    PsdDiagnostic diag;
+    if (d && path && !options_of(opt, o, diag)) {
+        report(info, RCP_EINVAL, nullptr, diag);
+        return RCP_EINVAL;
+    }
+    return add_psd_file(d, path, o, volume, info);
+}
+
+int rcp_psd_columns(const char* text, int64_t len, const rcp_psd_options* opt, int* columns, int capacity,
+                    int* count, rcp_psd_info* info) {
+    if (!info_ok(info)) return RCP_EINVAL;
+    if (!text) {
+        report(info, RCP_ENULL, nullptr, PsdDiagnostic{0, 0, rcp_strerror(RCP_ENULL), {}});
         return RCP_ENULL;
     }
+    if (len < 0) {
+        report(info, RCP_EINVAL, nullptr, PsdDiagnostic{0, 0, "the length must be >= 0", {}});
+        return RCP_EINVAL;
+    }
+    rcpack::PsdOptions o;
+    const int s = check_columns_args(opt, columns, capacity, count, o, info);
+    if (s != RCP_SUCCESS) return s;
+    return columns_of(text, static_cast<std::size_t>(len), o, columns, capacity, count, info);
+}
+
+int rcp_psd_file_columns(const char* path, const rcp_psd_options* opt, int* columns, int capacity, int* count,
+                         rcp_psd_info* info) {
+    if (!info_ok(info)) return RCP_EINVAL;
+    if (!path) {
+        report(info, RCP_ENULL, nullptr, PsdDiagnostic{0, 0, rcp_strerror(RCP_ENULL), {}});
+        return RCP_ENULL;
+    }
+    rcpack::PsdOptions o;
+    int s = check_columns_args(opt, columns, capacity, count, o, info);
+    if (s != RCP_SUCCESS) return s;
     std::vector<char> text;
     std::string why;
-    const int s = rcpack_capi::guarded([&] {
-        std::FILE* f = std::fopen(path, "rb");
-        if (!f) {
-            why = std::string("cannot open: ") + std::strerror(errno);
-            return Status::io_error;
-        }
-        char buf[1 << 16];
-        std::size_t got;
-        try {
-            while ((got = std::fread(buf, 1, sizeof buf, f)) > 0) text.insert(text.end(), buf, buf + got);
-        } catch (...) {
-            std::fclose(f);
-            throw;
-        }
-        const int e = errno;
-        const bool failed = std::ferror(f);
-        std::fclose(f);
-        if (failed) {
-            why = std::string("cannot read: ") + std::strerror(e);
-            return Status::io_error;
-        }
-        return Status::ok;
-    });
+    s = read_file(path, text, why);
     if (s != RCP_SUCCESS) {
-        report(info, s, nullptr, PsdDiagnostic{0, 0, s == RCP_EIO ? why : rcp_strerror(s)});
+        report(info, s, nullptr, PsdDiagnostic{0, 0, s == RCP_EIO ? why : rcp_strerror(s), {}});
         return s;
     }
-    return add_text(d, text.data() ? text.data() : "", text.size(), format, unit, volume, info);
+    return columns_of(text.data() ? text.data() : "", text.size(), o, columns, capacity, count, info);
 }
 
 const char* rcp_psd_kind_name(int kind) { return rcpack::psd_kind_name(kind); }

@@ -84,6 +84,10 @@ enum {
 #define RCPACK_POWER_EXPONENT_MAX 10.0        /* largest |q| of a power law */
 #define RCPACK_GAUSSIAN_MEAN_OVER_SD_MAX 1e6  /* largest mean / sd of a truncated Gaussian */
 #define RCPACK_PSD_MESSAGE_SIZE 256           /* bytes of rcp_psd_info.message */
+#define RCPACK_PSD_NAME_SIZE 64               /* bytes of rcp_psd_info.value_name */
+#define RCPACK_PSD_INFO_SIZE_V1 328           /* rcp_psd_info up to message */
+#define RCPACK_PSD_INFO_SIZE_V2 424           /* rcp_psd_info up to value_name */
+#define RCPACK_PSD_OPTIONS_SIZE_V1 32         /* rcp_psd_options up to column_name */
 #define RCPACK_N_AUTO ((int64_t)0)            /* n_max: the library chooses (section 5) */
 #define RCPACK_OPT_MAX_COMPONENTS 64          /* most components rcp_optimize_shares takes */
 
@@ -198,8 +202,15 @@ enum {
 /* Units of size: the unit argument (the unit when the header states none;
  * RCP_UNIT_NONE: take sizes as they are) and rcp_psd_info.unit. Sizes with
  * a known unit are converted to micrometres, so that files in different
- * units mix correctly with each other and with components in micrometres. */
-enum { RCP_UNIT_NONE = 0, RCP_UNIT_NM = 1, RCP_UNIT_UM = 2, RCP_UNIT_MM = 3 };
+ * units mix correctly with each other and with components in micrometres.
+ * RCP_UNIT_PHI is the sedimentologists' phi scale, phi = -log2(D / 1 mm):
+ * a column headed "phi" (or the Greek letter) holds it; D = 1000 * 2^-phi um. */
+enum { RCP_UNIT_NONE = 0, RCP_UNIT_NM = 1, RCP_UNIT_UM = 2, RCP_UNIT_MM = 3, RCP_UNIT_PHI = 4 };
+
+/* The text encoding read (rcp_psd_info.encoding): UTF-8 or a single-byte
+ * code page (Latin-1 / Windows-1252: only ASCII and the micro sign matter),
+ * or UTF-16 with a byte-order mark, decoded before reading. */
+enum { RCP_TEXT_UTF8 = 0, RCP_TEXT_UTF16LE = 1, RCP_TEXT_UTF16BE = 2 };
 
 /* What the reader found. The caller sets struct_size = sizeof(rcp_psd_info)
  * (fields may be added at the end in later versions; the library writes
@@ -221,7 +232,35 @@ typedef struct rcp_psd_info {
                             cumulative column's span, or the sample's total weight */
     double full_scale;   /* 100 (percent) or 1 (fractions); 0 for a sample */
     char message[RCPACK_PSD_MESSAGE_SIZE];
+    /* Version 2 (struct_size >= RCPACK_PSD_INFO_SIZE_V2); on success only,
+     * except value_columns, which a refusal for several candidate columns
+     * also sets. */
+    int64_t lines_after; /* content lines after the table left out (a statistics block) */
+    int value_column;    /* the column read as values, 1-based (a horizontal table: its
+                            row's place in the table, the size row being 1); 0: none */
+    int value_columns;   /* how many columns could hold the values (> 1: one was chosen) */
+    int horizontal;      /* 1: sizes across a row and values across the next */
+    int encoding;        /* RCP_TEXT_* */
+    int decimal_mark;    /* '.' or ',': how the numbers' fractions were written (0: none had one) */
+    int thousands_mark;  /* ',' or '.': the thousands separator met, else 0 */
+    char value_name[RCPACK_PSD_NAME_SIZE]; /* the value column's header as written (cut), or "" */
 } rcp_psd_info;
+
+/* Options of the reader. A zeroed struct with struct_size set (or a NULL
+ * pointer) is the default: detect the format, no unit assumed, refuse a
+ * text with several candidate value columns, decimal mark from the text.
+ * Versioned like rcp_psd_info (struct_size >= RCPACK_PSD_OPTIONS_SIZE_V1). */
+typedef struct rcp_psd_options {
+    int64_t struct_size;     /* in: sizeof(rcp_psd_options) */
+    int format;              /* RCP_PSD_* (RCP_PSD_AUTO: detect) */
+    int unit;                /* RCP_UNIT_*: the unit when the header states none */
+    int column;              /* the value column, 1-based as rcp_psd_info.value_column;
+                                0: decided by the text (refused if several could be) */
+    int decimal_mark;        /* 0: decided by the text; '.' or ',': how fractions are
+                                written (the other mark is then a thousands separator) */
+    const char *column_name; /* NULL, or the value column by its header as written
+                                (exact bytes, blanks at the ends ignored); column must be 0 */
+} rcp_psd_options;
 
 /* Reads the size distribution in text[0..len-1] (bytes; need not be
  * NUL-terminated) and adds it to d as one component of occluded volume
@@ -243,9 +282,33 @@ int rcp_dist_add_psd(rcp_dist *d, const char *text, int64_t len, int format, int
 int rcp_dist_add_psd_file(rcp_dist *d, const char *path, int format, int unit, double volume,
                           rcp_psd_info *info);
 
+/* rcp_dist_add_psd and rcp_dist_add_psd_file with options (opt may be
+ * NULL: the defaults). Also RCP_EINVAL for an option out of range, a
+ * struct_size too small, or both column and column_name given;
+ * RCP_EAMBIGUOUS, with value_columns set and the candidates named in the
+ * message, for several candidate value columns and no column chosen;
+ * RCP_EFORMAT for a chosen column that the table does not have or that
+ * holds sizes. */
+int rcp_dist_add_psd_opt(rcp_dist *d, const char *text, int64_t len, const rcp_psd_options *opt, double volume,
+                         rcp_psd_info *info);
+int rcp_dist_add_psd_file_opt(rcp_dist *d, const char *path, const rcp_psd_options *opt, double volume,
+                              rcp_psd_info *info);
+
+/* The columns that could hold the values of the text (the samples of a
+ * file with several), 1-based as rcp_psd_options.column takes them, in
+ * column order: *count of them, the first min(*count, capacity) written to
+ * columns (capacity 0 and columns NULL: a size query). opt's column and
+ * column_name are ignored. RCP_SUCCESS when the table is read up to the
+ * choice of its value column (a text with one candidate gives 1); else the
+ * reader's refusal, in info. No distribution is changed. */
+int rcp_psd_columns(const char *text, int64_t len, const rcp_psd_options *opt, int *columns, int capacity,
+                    int *count, rcp_psd_info *info);
+int rcp_psd_file_columns(const char *path, const rcp_psd_options *opt, int *columns, int capacity, int *count,
+                         rcp_psd_info *info);
+
 /* The name of a format ("auto", "classes", "lower-edges", "upper-edges",
- * "undersize", "oversize", "sample") or unit ("none", "nm", "um", "mm");
- * NULL for a value out of range. */
+ * "undersize", "oversize", "sample") or unit ("none", "nm", "um", "mm",
+ * "phi"); NULL for a value out of range. */
 const char *rcp_psd_kind_name(int kind);
 const char *rcp_unit_name(int unit);
 

@@ -42,8 +42,12 @@ constexpr int kPsdKindCount = 7;
 
 // Units of size (values fixed: the C API's RCP_UNIT_*). Sizes with a known
 // unit are returned in micrometres.
-enum class SizeUnit : int { none = 0, nm = 1, um = 2, mm = 3 };
-constexpr int kSizeUnitCount = 4;
+// phi: the sedimentologists' phi scale, phi = -log2(D / 1 mm).
+enum class SizeUnit : int { none = 0, nm = 1, um = 2, mm = 3, phi = 4 };
+constexpr int kSizeUnitCount = 5;
+
+// Encodings of the text (values fixed: the C API's RCP_TEXT_*).
+enum class TextEncoding : int { utf8 = 0, utf16le = 1, utf16be = 2 };
 
 // Share values within this of their full scale (100 or 1) count as summing
 // to it; also the tolerance of a cumulative column's end points. The same
@@ -63,6 +67,25 @@ struct PsdData {
     double size_min = 0.0, size_max = 0.0;  // in micrometres if unit is known
     double value_sum = 0.0;    // before normalisation, in the file's scale
     double full_scale = 0.0;   // 100 (percent) or 1 (fractions); sample: 0
+    std::int64_t lines_after = 0;  // content lines after the table, left out
+    int value_column = 0;          // 1-based (a horizontal table: the row's place); 0: none
+    int value_columns = 0;         // columns that could hold the values
+    bool horizontal = false;       // sizes across a row, values across the next
+    TextEncoding encoding = TextEncoding::utf8;
+    char decimal_mark = 0;         // '.' or ',' if a number had a fraction
+    char thousands_mark = 0;       // ',' or '.' if a number had a thousands separator
+    std::string value_name;        // the value column's header as written
+    std::vector<int> candidates;   // list mode: the columns that could hold the values
+};
+
+// What the caller decides that the text may not.
+struct PsdOptions {
+    PsdKind format = PsdKind::automatic;  // automatic: detect
+    SizeUnit assumed = SizeUnit::none;    // the unit when the header states none
+    int column = 0;                       // the value column, 1-based; 0: decided by the text
+    const char* column_name = nullptr;    // or by its header as written
+    char decimal_mark = 0;                // 0: decided by the text; '.' or ','
+    bool list_columns = false;            // stop once the value column's candidates are known
 };
 
 // Where and why a text was refused: 1-based line and column (field), 0
@@ -72,6 +95,7 @@ struct PsdDiagnostic {
     std::int64_t line = 0;
     int column = 0;
     std::string message;
+    std::vector<int> candidates;  // a refusal for several value columns: them, 1-based
 };
 
 // Parses text[0..len). format: PsdKind::automatic to detect, else the kind
@@ -83,6 +107,14 @@ struct PsdDiagnostic {
 // sum to their full scale); out_of_memory. out is filled only on ok; diag
 // always (empty message on ok).
 Status parse_psd_text(const char* text, std::size_t len, PsdKind format, SizeUnit assumed, PsdData& out,
+                      PsdDiagnostic& diag) noexcept;
+
+// The same with every option. With options.list_columns, out holds only
+// candidates (and the reading's layout fields): the columns that could
+// hold the values, 1-based, in column order (empty for a diameter sample
+// without weights); options.column and column_name are then ignored.
+// Statuses as above, and invalid_value for an option out of range.
+Status parse_psd_text(const char* text, std::size_t len, const PsdOptions& options, PsdData& out,
                       PsdDiagnostic& diag) noexcept;
 
 // Names used in messages and by the command line's --psd-format and

@@ -297,15 +297,16 @@ TEST(PsdText, RefusalsNameLineAndColumn) {
         {"1,2,50\n2,4,nan\n", RCP_EFORMAT, 2, 3, "'nan' is not a number"},
         {"1,2,50\n2,4,1e999\n", RCP_EFORMAT, 2, 3, "is not a number"},
         {"1,2,50\n2,4,0x32\n", RCP_EFORMAT, 2, 3, "is not a number"},
-        {"a;b\n1;1.234,5\n", RCP_EFORMAT, 2, 2, "is not a number"},
+        {"a\tb\n1\t1.234,5\n", RCP_EFORMAT, 2, 2, "is not a number"},
         {"# only comments\n\n", RCP_EFORMAT, 0, 0, "no data rows"},
         {"", RCP_EFORMAT, 0, 0, "no data rows"},
         {"header\n", RCP_EFORMAT, 1, 0, "no numeric rows"},
-        {"1,2,50\n2,4,50\nTotal,100\n", RCP_EFORMAT, 3, 1, "'Total' is not a number"},
+        {"1,2,50\n2,4,50\n3,4,n/a\n", RCP_EFORMAT, 3, 3, "'n/a' is not a number"},
         {"1,2,50\n\0\n", RCP_EFORMAT, 2, 0, "NUL"},
         {"Size,Volume density (%)\n1,20\n2,80\n", RCP_EAMBIGUOUS, 1, 2, "density"},
         {"Size,Number (%)\n1,20\n2,80\n", RCP_EAMBIGUOUS, 1, 2, "by number"},
-        {"Size,Passing,Undersize\n1,0,0\n2,100,100\n", RCP_EAMBIGUOUS, 1, 3, "name the same thing"},
+        {"Size,Passing,Undersize\n1,0,0\n2,100,100\n", RCP_EAMBIGUOUS, 1, 0, "columns 2 ('Passing') and 3 ('Undersize') could each hold"},
+        {"Lower,Lower,Volume %\n1,2,50\n2,4,50\n", RCP_EAMBIGUOUS, 1, 2, "name the same thing"},
         {"a b c d\n1 2 3 4\n", RCP_EAMBIGUOUS, 1, 0, "--psd-format"},
         {"12,5\n13,5\n", RCP_EAMBIGUOUS, 1, 0, "--psd-format"},
         {"a,b,c\n1,2,50\n2,1,50\n", RCP_EAMBIGUOUS, 1, 0, "--psd-format"},
@@ -342,7 +343,7 @@ TEST(PsdText, ArgumentChecksAndTheDistributionUnchanged) {
     EXPECT_EQ(rcp_dist_add_psd(d.get(), kPlain, -1, 0, 0, 1.0, &info), RCP_EINVAL);
     EXPECT_EQ(rcp_dist_add_psd(d.get(), kPlain, n, 7, 0, 1.0, &info), RCP_EINVAL);
     EXPECT_EQ(rcp_dist_add_psd(d.get(), kPlain, n, -1, 0, 1.0, &info), RCP_EINVAL);
-    EXPECT_EQ(rcp_dist_add_psd(d.get(), kPlain, n, 0, 4, 1.0, &info), RCP_EINVAL);
+    EXPECT_EQ(rcp_dist_add_psd(d.get(), kPlain, n, 0, RCP_UNIT_PHI + 1, 1.0, &info), RCP_EINVAL);
     EXPECT_EQ(rcp_dist_add_psd(d.get(), kPlain, n, 0, 0, -1.0, &info), RCP_EINVAL);
     EXPECT_EQ(rcp_dist_add_psd(d.get(), kPlain, n, 0, 0, NAN, &info), RCP_EINVAL);
     EXPECT_EQ(rcp_dist_add_psd_file(d.get(), nullptr, 0, 0, 1.0, &info), RCP_ENULL);
