@@ -318,6 +318,14 @@ bool parse_cell(const Field& f, bool points_group, Cell& c) {
     return c.numeric();
 }
 
+// A label (of a statistics line, or of a horizontal table's row): a text
+// that does not start as a number does, so that a broken data row ("8,n/a")
+// is never taken for one.
+bool is_label(const Field& f) {
+    const string_view t = trim(f.text);
+    return !t.empty() && !is_digit(t[0]) && t[0] != '+' && t[0] != '-' && t[0] != '.' && t[0] != ',';
+}
+
 struct Row {
     std::int64_t line;
     std::vector<Field> fields;
@@ -329,7 +337,7 @@ struct Row {
     bool numeric() const { return first_bad < 0 && !fields.empty(); }
     // A row labelled in its first field: a text there, numbers after it.
     bool labelled() const {
-        return first_bad == 0 && !fields[0].text.empty() && n_numbers == static_cast<int>(fields.size()) - 1;
+        return first_bad == 0 && is_label(fields[0]) && n_numbers == static_cast<int>(fields.size()) - 1;
     }
 };
 
@@ -406,7 +414,7 @@ Layout read_layout(const std::vector<Line>& lines, Sep sep) {
             bool labelled = true;
             for (std::size_t i = end; i < L.rows.size(); ++i) {
                 const Row& r = L.rows[i];
-                labelled = labelled && r.first_bad == 0 && !r.fields[0].text.empty();
+                labelled = labelled && r.first_bad == 0 && is_label(r.fields[0]);
             }
             if (labelled) {
                 L.lines_after = static_cast<std::int64_t>(L.rows.size() - end);
@@ -1153,7 +1161,7 @@ Horizontal find_horizontal(const std::vector<Line>& lines, Sep sep) {
     }
     if (h.value_rows.empty()) return h;
     for (std::size_t k = j; k < h.rows.size(); ++k)  // after the table: labelled lines only
-        if (!(h.rows[k].first_bad == 0 && !h.rows[k].fields[0].text.empty())) return h;
+        if (!(h.rows[k].first_bad == 0 && is_label(h.rows[k].fields[0]))) return h;
     h.size_row = i;
     h.numbers = n;
     for (std::size_t v : h.value_rows) h.numbers += h.rows[v].fields.size() - 1;

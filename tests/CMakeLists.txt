@@ -51,7 +51,7 @@ rcpack_api_test(rcpack_tests api/test_reference_values.cpp api/test_packer.cpp a
 rcpack_api_test(rcpack_positions_tests api/test_positions.cpp)
 # Distributions: every component kind; size-distribution files on the export
 # corpus of tests/data/psd, and the manual's table of refusals.
-rcpack_api_test(rcpack_psd_tests api/test_psd_api.cpp api/test_psd_text.cpp)
+rcpack_api_test(rcpack_psd_tests api/test_psd_api.cpp api/test_psd_text.cpp api/test_psd_exports.cpp)
 target_compile_definitions(rcpack_psd_tests PRIVATE RCPACK_TEST_DATA_DIR="${TESTS}/data")
 add_test(NAME psd_doc_messages
   COMMAND Python3::Interpreter ${TESTS}/api/check_psd_doc.py $<TARGET_FILE:rcpack_psd_tests>
@@ -110,7 +110,7 @@ add_test(NAME fortran_module_up_to_date
     --output ${PROJECT_SOURCE_DIR}/capi/fortran/rcpack.f90 --check)
 add_test(NAME fortran_generator
   COMMAND Python3::Interpreter ${TESTS}/bindings/test_gen_fortran.py ${CMAKE_CURRENT_BINARY_DIR}/gen_fortran_work)
-set(fortran_programs core:test_rcpack openmp:test_openmp:-fopenmp)
+set(fortran_programs core:test_rcpack openmp:test_openmp:-fopenmp psd:test_psd_columns)
 if(RCPACK_HAVE_GSL)
   list(APPEND fortran_programs design:test_design)
 endif()
@@ -128,6 +128,7 @@ foreach(part ${fortran_programs})
       ${PROJECT_SOURCE_DIR}/capi/fortran/rcpack.f90 ${TESTS}/bindings/fortran/${source}.f90
       $<TARGET_FILE_DIR:rcpack> ${CMAKE_CURRENT_BINARY_DIR}/fortran_${name} ${flags})
 endforeach()
+set_tests_properties(fortran_program_psd PROPERTIES ENVIRONMENT RCPACK_DATA=${TESTS}/data)
 # Julia (not installable here): RCPack.jl's ccall signatures, constants and
 # structs match rcpack.h, and the library called through ctypes with exactly
 # those signatures (dlopen by path, no header) gives the reference values.

@@ -11,41 +11,11 @@
 #include <cstring>
 #include <string>
 
+#include "psd_test_util.hpp"
 #include "rcpack.h"
 #include "test_util.hpp"
 
 namespace {
-
-std::string data_path(const std::string& name) { return std::string(RCPACK_TEST_DATA_DIR) + "/psd/" + name; }
-
-rcp_psd_info new_info() {
-    rcp_psd_info info;
-    std::memset(&info, 0x5a, sizeof info);
-    info.struct_size = sizeof info;
-    return info;
-}
-
-struct Read {
-    int status;
-    rcp_psd_info info;
-    double phi;  // phi at N = 16000 of the component alone (-1 if refused)
-};
-
-Read read_file(const std::string& path, int format = RCP_PSD_AUTO, int unit = RCP_UNIT_NONE) {
-    DistPtr d = make_dist({});
-    Read r{0, new_info(), -1.0};
-    r.status = rcp_dist_add_psd_file(d.get(), path.c_str(), format, unit, 1.0, &r.info);
-    if (r.status == RCP_SUCCESS) r.phi = phi_of(d.get(), 16000);
-    return r;
-}
-
-Read read_text(const std::string& text, int format = RCP_PSD_AUTO, int unit = RCP_UNIT_NONE) {
-    DistPtr d = make_dist({});
-    Read r{0, new_info(), -1.0};
-    r.status = rcp_dist_add_psd(d.get(), text.data(), static_cast<int64_t>(text.size()), format, unit, 1.0, &r.info);
-    if (r.status == RCP_SUCCESS) r.phi = phi_of(d.get(), 16000);
-    return r;
-}
 
 // ---- The corpus: styled exports against their plain twins --------------------
 
@@ -117,6 +87,13 @@ const Bad kBad[] = {
     {"bad_mesh.csv", RCP_EFORMAT, 1, "mesh numbers are not sizes"},
     {"bad_units_disagree.csv", RCP_EFORMAT, 1, "is in um but column 1 ('Lower (mm)') in mm"},
     {"bad_classes_overlap.csv", RCP_EFORMAT, 23, "contiguous"},
+    {"bad_thousands_undecided.csv", RCP_EAMBIGUOUS, 2, "is 1000 with ',' a thousands separator or 1 with ','"},
+    {"bad_mixed_decimal_marks.csv", RCP_EFORMAT, 6, "one file must write its numbers one way"},
+    {"bad_utf16_no_bom.txt", RCP_EFORMAT, 1, "UTF-16 without a byte-order mark"},
+    {"bad_utf16_odd_length.txt", RCP_EFORMAT, 4, "odd number of bytes"},
+    {"bad_stats_between_rows.csv", RCP_EFORMAT, 23, "'D50 (um)' is not a number"},
+    {"bad_cumulative_ends_98.csv", RCP_ESHARES, 12, "reaches 98"},
+    {"bad_horizontal_edges_undecided.csv", RCP_EAMBIGUOUS, 1, "lower or the upper edge"},
 };
 
 TEST(PsdCorpus, BadVariantsAreRefusedNamingTheLine) {
