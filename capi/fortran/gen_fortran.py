@@ -15,7 +15,9 @@ Python 3 standard library only. What it understands is the header's style:
   * `enum { NAME = value, ... };`: c_int parameters;
   * `typedef struct X X;`: an opaque handle, passed as type(c_ptr);
   * `typedef struct X { fields } X;` with fields of type int, int64_t,
-    double or char[N]: a `type, bind(C) :: X`, passed as type(X) (X * is
+    double or char[N], or a pointer to one of those or void (`const char
+    *name`: type(c_ptr), which the caller sets with c_loc or leaves
+    c_null_ptr): a `type, bind(C) :: X`, passed as type(X) (X * is
     intent(inout), const X * intent(in));
   * function declarations returning int, int64_t, double, void or
     const char * (or a handle pointer), with parameters of type double,
@@ -26,9 +28,10 @@ Interfaces (bind(C), the C names):
   * scalars by value; X * and void * as type(c_ptr), value; X ** as
     type(c_ptr), intent(out);
   * const T * is an input array, assumed size: `rods(*)`, intent(in);
-  * a non-const T * is an output ARRAY if its name is in ARRAY_PARAMS below
-    or the function's comment says "<name> must hold" (as the header does for
-    rcp_rods's rods and rcp_pack_positions's left_ends); otherwise it is ONE
+  * a non-const T * is an output ARRAY if its name (or "function.name") is in
+    ARRAY_PARAMS below (rcp_psd_columns's columns) or the function's comment
+    says "<name> must hold" (as the header does for rcp_rods's rods and
+    rcp_pack_positions's left_ends); otherwise it is ONE
     output value. Both intent(inout): the library leaves outputs unchanged on
     an error status;
   * const char * results are type(c_ptr); for each such function a helper
@@ -50,8 +53,11 @@ DEFAULT_HEADER = os.path.join(ROOT, "include", "rcpack.h")
 DEFAULT_OUTPUT = os.path.join(HERE, "rcpack.f90")
 
 # Non-const pointer parameters known to be arrays (in addition to the
-# "<name> must hold" rule) or known to be single values.
-ARRAY_PARAMS = set()
+# "<name> must hold" rule) or known to be single values: a parameter name
+# (any function) or "function.parameter". rcp_psd_columns writes "the first
+# min(*count, capacity)" to columns: an array the header does not word as
+# "must hold".
+ARRAY_PARAMS = {"rcp_psd_columns.columns", "rcp_psd_file_columns.columns"}
 SCALAR_PARAMS = set()
 
 SCALAR_TYPES = {"int": "c_int", "int64_t": "c_int64_t", "double": "c_double"}
@@ -449,9 +455,14 @@ def parse_declaration(decl, doc, h, known, add_constant, raw=""):
             f = f.strip()
             if not f:
                 continue
+            pm = re.match(r"^(?:const\s+)?(int|int64_t|double|char|void)\s*\*\s*([A-Za-z_]\w*)$", f)
+            if pm:  # a pointer field (const char *name): type(c_ptr), set with c_loc
+                fields.append(("type(c_ptr)", pm.group(2), None))
+                continue
             fm = re.match(r"^(int|int64_t|double|char)\s+([A-Za-z_]\w*)\s*(?:\[\s*([A-Za-z_]\w*|\d+)\s*\])?$", f)
             if not fm or (fm.group(1) == "char") != (fm.group(3) is not None):
-                raise HeaderError("struct %s: field '%s' is not int, int64_t, double or char[N]" % (sm.group(1), f))
+                raise HeaderError("struct %s: field '%s' is not int, int64_t, double, char[N] or a pointer"
+                                  % (sm.group(1), f))
             if fm.group(3) is not None and not fm.group(3).isdigit() and fm.group(3) not in known:
                 raise HeaderError("struct %s: unknown size '%s'" % (sm.group(1), fm.group(3)))
             ftype = "character(kind=c_char)" if fm.group(1) == "char" else FORTRAN_TYPE[SCALAR_TYPES[fm.group(1)]]
@@ -487,9 +498,9 @@ def parse_declaration(decl, doc, h, known, add_constant, raw=""):
 
 
 def is_array_out(fn, p):
-    if p.name in SCALAR_PARAMS:
+    if p.name in SCALAR_PARAMS or fn.name + "." + p.name in SCALAR_PARAMS:
         return False
-    if p.name in ARRAY_PARAMS:
+    if p.name in ARRAY_PARAMS or fn.name + "." + p.name in ARRAY_PARAMS:
         return True
     return re.search(r"\b%s\s+must\s+hold\b" % re.escape(p.name), fn.doc) is not None
 

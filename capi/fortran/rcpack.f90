@@ -86,6 +86,10 @@ module rcpack
   real(c_double), parameter :: RCPACK_POWER_EXPONENT_MAX = 10.0_c_double
   real(c_double), parameter :: RCPACK_GAUSSIAN_MEAN_OVER_SD_MAX = 1000000.0_c_double
   integer(c_int), parameter :: RCPACK_PSD_MESSAGE_SIZE = 256
+  integer(c_int), parameter :: RCPACK_PSD_NAME_SIZE = 64
+  integer(c_int), parameter :: RCPACK_PSD_INFO_SIZE_V1 = 328
+  integer(c_int), parameter :: RCPACK_PSD_INFO_SIZE_V2 = 424
+  integer(c_int), parameter :: RCPACK_PSD_OPTIONS_SIZE_V1 = 32
   integer(c_int64_t), parameter :: RCPACK_N_AUTO = 0_c_int64_t
   integer(c_int), parameter :: RCPACK_OPT_MAX_COMPONENTS = 64
   ! Kinds of size-distribution table: the format argument (RCP_PSD_AUTO:
@@ -105,10 +109,19 @@ module rcpack
   ! RCP_UNIT_NONE: take sizes as they are) and rcp_psd_info.unit. Sizes with
   ! a known unit are converted to micrometres, so that files in different
   ! units mix correctly with each other and with components in micrometres.
+  ! RCP_UNIT_PHI is the sedimentologists' phi scale, phi = -log2(D / 1 mm):
+  ! a column headed "phi" (or the Greek letter) holds it; D = 1000 * 2^-phi um.
   integer(c_int), parameter :: RCP_UNIT_NONE = 0
   integer(c_int), parameter :: RCP_UNIT_NM = 1
   integer(c_int), parameter :: RCP_UNIT_UM = 2
   integer(c_int), parameter :: RCP_UNIT_MM = 3
+  integer(c_int), parameter :: RCP_UNIT_PHI = 4
+  ! The text encoding read (rcp_psd_info.encoding): UTF-8 or a single-byte
+  ! code page (Latin-1 / Windows-1252: only ASCII and the micro sign matter),
+  ! or UTF-16 with a byte-order mark, decoded before reading.
+  integer(c_int), parameter :: RCP_TEXT_UTF8 = 0
+  integer(c_int), parameter :: RCP_TEXT_UTF16LE = 1
+  integer(c_int), parameter :: RCP_TEXT_UTF16BE = 2
 
   ! ---- Structures (bind(C): the layout of the C struct)
   ! What the reader found. The caller sets struct_size = sizeof(rcp_psd_info)
@@ -130,7 +143,27 @@ module rcpack
     real(c_double) :: value_sum
     real(c_double) :: full_scale
     character(kind=c_char) :: message(RCPACK_PSD_MESSAGE_SIZE)
+    integer(c_int64_t) :: lines_after
+    integer(c_int) :: value_column
+    integer(c_int) :: value_columns
+    integer(c_int) :: horizontal
+    integer(c_int) :: encoding
+    integer(c_int) :: decimal_mark
+    integer(c_int) :: thousands_mark
+    character(kind=c_char) :: value_name(RCPACK_PSD_NAME_SIZE)
   end type rcp_psd_info
+  ! Options of the reader. A zeroed struct with struct_size set (or a NULL
+  ! pointer) is the default: detect the format, no unit assumed, refuse a
+  ! text with several candidate value columns, decimal mark from the text.
+  ! Versioned like rcp_psd_info (struct_size >= RCPACK_PSD_OPTIONS_SIZE_V1).
+  type, bind(C) :: rcp_psd_options
+    integer(c_int64_t) :: struct_size
+    integer(c_int) :: format
+    integer(c_int) :: unit
+    integer(c_int) :: column
+    integer(c_int) :: decimal_mark
+    type(c_ptr) :: column_name
+  end type rcp_psd_options
 
   ! ---- Functions
   interface
@@ -270,9 +303,75 @@ module rcpack
       integer(c_int) :: res
     end function rcp_dist_add_psd_file
 
+    ! rcp_dist_add_psd and rcp_dist_add_psd_file with options (opt may be
+    ! NULL: the defaults). Also RCP_EINVAL for an option out of range, a
+    ! struct_size too small, or both column and column_name given;
+    ! RCP_EAMBIGUOUS, with value_columns set and the candidates named in the
+    ! message, for several candidate value columns and no column chosen;
+    ! RCP_EFORMAT for a chosen column that the table does not have or that
+    ! holds sizes.
+    function rcp_dist_add_psd_opt(d, text, len, opt, volume, info) bind(C, &
+        name="rcp_dist_add_psd_opt") result(res)
+      import :: c_char, c_double, c_int, c_int64_t, c_ptr, rcp_psd_info, rcp_psd_options
+      implicit none
+      type(c_ptr), value :: d
+      character(kind=c_char), intent(in) :: text(*)
+      integer(c_int64_t), value :: len
+      type(rcp_psd_options), intent(in) :: opt
+      real(c_double), value :: volume
+      type(rcp_psd_info), intent(inout) :: info
+      integer(c_int) :: res
+    end function rcp_dist_add_psd_opt
+
+    function rcp_dist_add_psd_file_opt(d, path, opt, volume, info) bind(C, &
+        name="rcp_dist_add_psd_file_opt") result(res)
+      import :: c_char, c_double, c_int, c_ptr, rcp_psd_info, rcp_psd_options
+      implicit none
+      type(c_ptr), value :: d
+      character(kind=c_char), intent(in) :: path(*)
+      type(rcp_psd_options), intent(in) :: opt
+      real(c_double), value :: volume
+      type(rcp_psd_info), intent(inout) :: info
+      integer(c_int) :: res
+    end function rcp_dist_add_psd_file_opt
+
+    ! The columns that could hold the values of the text (the samples of a
+    ! file with several), 1-based as rcp_psd_options.column takes them, in
+    ! column order: *count of them, the first min(*count, capacity) written to
+    ! columns (capacity 0 and columns NULL: a size query). opt's column and
+    ! column_name are ignored. RCP_SUCCESS when the table is read up to the
+    ! choice of its value column (a text with one candidate gives 1); else the
+    ! reader's refusal, in info. No distribution is changed.
+    function rcp_psd_columns(text, len, opt, columns, capacity, count, info) bind(C, &
+        name="rcp_psd_columns") result(res)
+      import :: c_char, c_int, c_int64_t, rcp_psd_info, rcp_psd_options
+      implicit none
+      character(kind=c_char), intent(in) :: text(*)
+      integer(c_int64_t), value :: len
+      type(rcp_psd_options), intent(in) :: opt
+      integer(c_int), intent(inout) :: columns(*)
+      integer(c_int), value :: capacity
+      integer(c_int), intent(inout) :: count
+      type(rcp_psd_info), intent(inout) :: info
+      integer(c_int) :: res
+    end function rcp_psd_columns
+
+    function rcp_psd_file_columns(path, opt, columns, capacity, count, info) bind(C, &
+        name="rcp_psd_file_columns") result(res)
+      import :: c_char, c_int, rcp_psd_info, rcp_psd_options
+      implicit none
+      character(kind=c_char), intent(in) :: path(*)
+      type(rcp_psd_options), intent(in) :: opt
+      integer(c_int), intent(inout) :: columns(*)
+      integer(c_int), value :: capacity
+      integer(c_int), intent(inout) :: count
+      type(rcp_psd_info), intent(inout) :: info
+      integer(c_int) :: res
+    end function rcp_psd_file_columns
+
     ! The name of a format ("auto", "classes", "lower-edges", "upper-edges",
-    ! "undersize", "oversize", "sample") or unit ("none", "nm", "um", "mm");
-    ! NULL for a value out of range.
+    ! "undersize", "oversize", "sample") or unit ("none", "nm", "um", "mm",
+    ! "phi"); NULL for a value out of range.
     function rcp_psd_kind_name(kind) bind(C, name="rcp_psd_kind_name") result(res)
       import :: c_int, c_ptr
       implicit none

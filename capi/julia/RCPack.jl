@@ -289,7 +289,7 @@ end
 phi_lognormal_fit(sigma::Real) = ccall((:rcp_phi_lognormal_fit, librcpack), Cdouble, (Cdouble,), sigma)
 
 # ---- Size-distribution files ----
-export read_psd!, PsdReadError
+export read_psd!, read_psd_text!, psd_columns, psd_text_columns, PsdReadError
 
 const RCP_EFORMAT = Cint(-18)
 const RCP_EAMBIGUOUS = Cint(-19)
@@ -305,9 +305,17 @@ const RCP_UNIT_NONE = Cint(0)
 const RCP_UNIT_NM = Cint(1)
 const RCP_UNIT_UM = Cint(2)
 const RCP_UNIT_MM = Cint(3)
+const RCP_UNIT_PHI = Cint(4)
+const RCP_TEXT_UTF8 = Cint(0)
+const RCP_TEXT_UTF16LE = Cint(1)
+const RCP_TEXT_UTF16BE = Cint(2)
 const RCPACK_PSD_MESSAGE_SIZE = Cint(256)
+const RCPACK_PSD_NAME_SIZE = Cint(64)
+const RCPACK_PSD_INFO_SIZE_V1 = Cint(328)
+const RCPACK_PSD_INFO_SIZE_V2 = Cint(424)
+const RCPACK_PSD_OPTIONS_SIZE_V1 = Cint(32)
 
-# The C struct rcp_psd_info, field for field (isbits: passed by Ref).
+# The C struct rcp_psd_info (version 2), field for field (passed by Ref).
 mutable struct rcp_psd_info
     struct_size::Int64
     kind::Cint
@@ -321,47 +329,161 @@ mutable struct rcp_psd_info
     value_sum::Cdouble
     full_scale::Cdouble
     message::NTuple{256,UInt8}
+    lines_after::Int64
+    value_column::Cint
+    value_columns::Cint
+    horizontal::Cint
+    encoding::Cint
+    decimal_mark::Cint
+    thousands_mark::Cint
+    value_name::NTuple{64,UInt8}
 end
-rcp_psd_info() = rcp_psd_info(Int64(328), 0, 0, 0, 0, 0, 0, 0.0, 0.0, 0.0, 0.0, ntuple(_ -> 0x00, 256))
+rcp_psd_info() = rcp_psd_info(Int64(RCPACK_PSD_INFO_SIZE_V2), 0, 0, 0, 0, 0, 0, 0.0, 0.0, 0.0, 0.0,
+                              ntuple(_ -> 0x00, 256), 0, 0, 0, 0, 0, 0, 0, ntuple(_ -> 0x00, 64))
+
+# The C struct rcp_psd_options, field for field (isbits: passed by Ref).
+struct rcp_psd_options
+    struct_size::Int64
+    format::Cint
+    unit::Cint
+    column::Cint
+    decimal_mark::Cint
+    column_name::Ptr{UInt8}
+end
 
 """A size-distribution file refused by the reader: the status, the line and
-column of the file (0 where none applies) and the library's message."""
+column of the file (0 where none applies), the library's message (for
+RCP_EAMBIGUOUS over the value column: naming the candidates) and how many
+columns could hold the values (set for that refusal, else 0)."""
 struct PsdReadError <: Exception
     status::Cint
     line::Int64
     column::Cint
     message::String
+    value_columns::Cint
 end
 
-psd_message(info::rcp_psd_info) = String(UInt8[c for c in info.message if c != 0x00])
+Base.showerror(io::IO, e::PsdReadError) =
+    print(io, "rcpack: size-distribution reader: ", e.message, " (status ", e.status, ")")
+
+# A char[N] field: its bytes up to the first NUL.
+function c_chars(t::NTuple{N,UInt8}) where {N}
+    n = something(findfirst(==(0x00), t), N + 1) - 1
+    return String(UInt8[t[i] for i in 1:n])
+end
+psd_message(info::rcp_psd_info) = c_chars(info.message)
+psd_mark(c::Integer) = c == 0 ? nothing : Char(c)
+const TEXT_ENCODINGS = ("utf-8", "utf-16le", "utf-16be")
+
+# The C options for the keywords: column an Integer (1-based) or the
+# column's header as written (a String); decimal nothing, '.' or ','.
+# Calls f(Ref(options)) with the header's bytes kept alive.
+function with_psd_options(f, format::Integer, unit::Integer, column, decimal)
+    number, name = Cint(0), UInt8[]
+    if column isa Integer
+        column >= 1 || throw(ArgumentError("column must be >= 1 (1-based), got $column"))
+        number = Cint(column)
+    elseif column isa AbstractString
+        s = String(column)
+        occursin('\0', s) && throw(ArgumentError("column name contains a NUL character"))
+        name = [Vector{UInt8}(codeunits(s)); 0x00]
+    elseif column !== nothing
+        throw(ArgumentError("column must be nothing, an Integer or an AbstractString"))
+    end
+    mark = decimal === nothing ? Cint(0) :
+           decimal in ('.', ',') ? Cint(decimal) : throw(ArgumentError("decimal must be nothing, '.' or ','"))
+    return GC.@preserve name begin  # the block's value: f's (no return inside the preserved block)
+        opt = rcp_psd_options(Int64(RCPACK_PSD_OPTIONS_SIZE_V1), Cint(format), Cint(unit), number, mark,
+                              isempty(name) ? Ptr{UInt8}(C_NULL) : pointer(name))
+        f(Ref(opt))
+    end
+end
 
 # Calls f(info) (a ccall of the reader), throws PsdReadError on a refusal,
 # else returns what was read.
 function psd_call(f)
     info = rcp_psd_info()
     s = f(info)
-    s == RCP_SUCCESS || throw(PsdReadError(s, info.line, info.column, psd_message(info)))
+    s == RCP_SUCCESS || throw(PsdReadError(s, info.line, info.column, psd_message(info), info.value_columns))
     kind = unsafe_string(ccall((:rcp_psd_kind_name, librcpack), Cstring, (Cint,), info.kind))
     u = unsafe_string(ccall((:rcp_unit_name, librcpack), Cstring, (Cint,), info.unit))
+    enc = 0 <= info.encoding < length(TEXT_ENCODINGS) ? TEXT_ENCODINGS[info.encoding + 1] : string(info.encoding)
     return (kind=kind, rows=info.rows, unit=u, size_min=info.size_min, size_max=info.size_max,
-            value_sum=info.value_sum, full_scale=info.full_scale)
+            value_sum=info.value_sum, full_scale=info.full_scale, lines_after=info.lines_after,
+            value_column=Int(info.value_column), value_columns=Int(info.value_columns),
+            value_name=c_chars(info.value_name), horizontal=info.horizontal != 0, encoding=enc,
+            decimal_mark=psd_mark(info.decimal_mark), thousands_mark=psd_mark(info.thousands_mark))
 end
 
 """Reads the size distribution in the file at `path` (the export of a laser-
 diffraction, sieve or image-analysis program) with the library's reader and
 adds it to `d` as one component of `volume`. `format` and `unit` decide what
-the file does not (RCP_PSD_*, RCP_UNIT_*). Returns what was read (kind, rows,
-size range in micrometres, unit, sum of values before normalisation); throws
-PsdReadError naming the line and column of a refused file."""
-read_psd!(d::Dist, path::AbstractString; volume::Real=1.0, format::Integer=RCP_PSD_AUTO,
-          unit::Integer=RCP_UNIT_NONE) =
-    psd_call(info -> ccall((:rcp_dist_add_psd_file, librcpack), Cint, (Ptr{Cvoid}, Cstring, Cint, Cint, Cdouble, Ref{rcp_psd_info}), d, path, Cint(format), Cint(unit), volume, info))
+the file does not (RCP_PSD_*, RCP_UNIT_*); `column` chooses the value column
+of a file with several samples (1-based, or its header as written, e.g.
+"Sample B (%)"; see `psd_columns`), `decimal` ('.' or ',') how its numbers'
+fractions are written. Returns what was read (kind, rows, size range in
+micrometres, unit, sum of values before normalisation, the value column's
+number and header, how many columns could have held values, ...); throws
+PsdReadError naming the line and column of a refused file, or the candidate
+columns where several could hold the values and none was chosen."""
+function read_psd!(d::Dist, path::AbstractString; volume::Real=1.0, format::Integer=RCP_PSD_AUTO,
+                   unit::Integer=RCP_UNIT_NONE, column::Union{Nothing,Integer,AbstractString}=nothing,
+                   decimal::Union{Nothing,AbstractChar}=nothing)
+    if column === nothing && decimal === nothing  # the defaults: the version-1 entry point
+        return psd_call(info -> ccall((:rcp_dist_add_psd_file, librcpack), Cint, (Ptr{Cvoid}, Cstring, Cint, Cint, Cdouble, Ref{rcp_psd_info}), d, path, Cint(format), Cint(unit), volume, info))
+    end
+    return with_psd_options(format, unit, column, decimal) do opt
+        psd_call(info -> ccall((:rcp_dist_add_psd_file_opt, librcpack), Cint, (Ptr{Cvoid}, Cstring, Ref{rcp_psd_options}, Cdouble, Ref{rcp_psd_info}), d, path, opt, volume, info))
+    end
+end
 
 """As read_psd!, for the text of a file already in memory."""
 function read_psd_text!(d::Dist, text::AbstractString; volume::Real=1.0, format::Integer=RCP_PSD_AUTO,
-                        unit::Integer=RCP_UNIT_NONE)
+                        unit::Integer=RCP_UNIT_NONE, column::Union{Nothing,Integer,AbstractString}=nothing,
+                        decimal::Union{Nothing,AbstractChar}=nothing)
     bytes = Vector{UInt8}(codeunits(text))
-    return psd_call(info -> ccall((:rcp_dist_add_psd, librcpack), Cint, (Ptr{Cvoid}, Ptr{UInt8}, Int64, Cint, Cint, Cdouble, Ref{rcp_psd_info}), d, bytes, Int64(length(bytes)), Cint(format), Cint(unit), volume, info))
+    if column === nothing && decimal === nothing
+        return psd_call(info -> ccall((:rcp_dist_add_psd, librcpack), Cint, (Ptr{Cvoid}, Ptr{UInt8}, Int64, Cint, Cint, Cdouble, Ref{rcp_psd_info}), d, bytes, Int64(length(bytes)), Cint(format), Cint(unit), volume, info))
+    end
+    return with_psd_options(format, unit, column, decimal) do opt
+        psd_call(info -> ccall((:rcp_dist_add_psd_opt, librcpack), Cint, (Ptr{Cvoid}, Ptr{UInt8}, Int64, Ref{rcp_psd_options}, Cdouble, Ref{rcp_psd_info}), d, bytes, Int64(length(bytes)), opt, volume, info))
+    end
+end
+
+# The candidate value columns through f(opt, columns, capacity, count, info):
+# a first call with room for 16, a second with room for all if more.
+function psd_columns_call(f, format, unit, decimal)
+    return with_psd_options(format, unit, nothing, decimal) do opt
+        capacity = 16
+        while true
+            columns = Vector{Cint}(undef, capacity)
+            count = Ref{Cint}(0)
+            info = rcp_psd_info()
+            s = f(opt, columns, Cint(capacity), count, info)
+            s == RCP_SUCCESS || throw(PsdReadError(s, info.line, info.column, psd_message(info), info.value_columns))
+            count[] <= capacity && return Int.(columns[1:count[]])
+            capacity = Int(count[])
+        end
+    end
+end
+
+"""The columns of the file at `path` that could hold its values (the samples
+of a file with several), 1-based in column order, as `read_psd!`'s `column`
+takes them; one entry for a file with a single candidate. Throws
+PsdReadError where the reader refuses the table before that choice."""
+psd_columns(path::AbstractString; format::Integer=RCP_PSD_AUTO, unit::Integer=RCP_UNIT_NONE,
+            decimal::Union{Nothing,AbstractChar}=nothing) =
+    psd_columns_call(format, unit, decimal) do opt, columns, capacity, count, info
+        ccall((:rcp_psd_file_columns, librcpack), Cint, (Cstring, Ref{rcp_psd_options}, Ptr{Cint}, Cint, Ref{Cint}, Ref{rcp_psd_info}), path, opt, columns, capacity, count, info)
+    end
+
+"""As psd_columns, for the text of a file already in memory."""
+function psd_text_columns(text::AbstractString; format::Integer=RCP_PSD_AUTO, unit::Integer=RCP_UNIT_NONE,
+                          decimal::Union{Nothing,AbstractChar}=nothing)
+    bytes = Vector{UInt8}(codeunits(text))
+    return psd_columns_call(format, unit, decimal) do opt, columns, capacity, count, info
+        ccall((:rcp_psd_columns, librcpack), Cint, (Ptr{UInt8}, Int64, Ref{rcp_psd_options}, Ptr{Cint}, Cint, Ref{Cint}, Ref{rcp_psd_info}), bytes, Int64(length(bytes)), opt, columns, capacity, count, info)
+    end
 end
 
 """The library's message for a status."""

@@ -14,6 +14,9 @@ include/rcpack.h.
 
     >>> m = rcpack.read_psd("powder.csv")           # a laser-diffraction export
     >>> rcpack.kd_viscosity(0.55, m.phi_converged()[0])
+    >>> rcpack.psd_columns("samples.csv")           # a file with several samples
+    [3, 4]
+    >>> b = rcpack.read_psd("samples.csv", column="Sample B (%)")  # or column=4
 
 Every refused call raises rcpack.Error (a ValueError) with the library's
 status code (.status, negative) and message, and changes nothing.
@@ -27,9 +30,9 @@ import os
 
 import numpy as np
 
-__all__ = ["Distribution", "Error", "NotConverged", "PsdInfo", "pack", "pack_positions", "optimize_shares",
-           "kd_viscosity", "read_psd", "phi_lognormal_fit", "strerror", "version", "GAP_FRACTION",
-           "MAX_RODS", "N_AUTO", "FORMATS", "UNITS"]
+__all__ = ["Distribution", "Error", "NotConverged", "PsdInfo", "PsdOptions", "pack", "pack_positions",
+           "optimize_shares", "kd_viscosity", "read_psd", "psd_columns", "psd_text_columns", "phi_lognormal_fit",
+           "strerror", "version", "GAP_FRACTION", "MAX_RODS", "N_AUTO", "FORMATS", "UNITS", "DECIMAL_MARKS"]
 
 
 def _load():
@@ -63,18 +66,53 @@ N_AUTO = 0              #: n_max for phi_converged: the library chooses the cap
 SUCCESS, ENOTCONV = 0, -12
 #: The formats of a size-distribution file (RCP_PSD_*), by name.
 FORMATS = {"auto": 0, "classes": 1, "lower-edges": 2, "upper-edges": 3, "undersize": 4, "oversize": 5, "sample": 6}
-#: The units of size (RCP_UNIT_*), by name.
-UNITS = {None: 0, "none": 0, "nm": 1, "um": 2, "mm": 3}
+#: The units of size (RCP_UNIT_*), by name ("phi": the phi scale, -log2(D / 1 mm)).
+UNITS = {None: 0, "none": 0, "nm": 1, "um": 2, "mm": 3, "phi": 4}
+#: The decimal marks the reader can be told (None: decided by the text).
+DECIMAL_MARKS = {None: 0, ".": ord("."), ",": ord(",")}
+#: The text encodings the reader reports (RCP_TEXT_*).
+ENCODINGS = {0: "utf-8", 1: "utf-16le", 2: "utf-16be"}
+PSD_MESSAGE_SIZE, PSD_NAME_SIZE = 256, 64        # RCPACK_PSD_MESSAGE_SIZE, RCPACK_PSD_NAME_SIZE
+PSD_INFO_SIZE_V1, PSD_INFO_SIZE_V2 = 328, 424    # RCPACK_PSD_INFO_SIZE_V1, _V2
+PSD_OPTIONS_SIZE_V1 = 32                         # RCPACK_PSD_OPTIONS_SIZE_V1
 
 _c_int, _c_i64, _c_dbl, _c_p = ctypes.c_int, ctypes.c_int64, ctypes.c_double, ctypes.c_void_p
 _P_dbl, _P_i64, _P_int = ctypes.POINTER(_c_dbl), ctypes.POINTER(_c_i64), ctypes.POINTER(_c_int)
 
 
 class PsdInfo(ctypes.Structure):
-    """What the size-distribution reader found (the C struct rcp_psd_info)."""
+    """What the size-distribution reader found (the C struct rcp_psd_info,
+    version 2): the fields as in include/rcpack.h (value_name and message
+    bytes), and format, unit_name, column_name, decimal, thousands and
+    encoding_name as Python strings."""
     _fields_ = [("struct_size", _c_i64), ("kind", _c_int), ("unit", _c_int), ("rows", _c_i64), ("line", _c_i64),
                 ("column", _c_int), ("reserved", _c_int), ("size_min", _c_dbl), ("size_max", _c_dbl),
-                ("value_sum", _c_dbl), ("full_scale", _c_dbl), ("message", ctypes.c_char * 256)]
+                ("value_sum", _c_dbl), ("full_scale", _c_dbl), ("message", ctypes.c_char * PSD_MESSAGE_SIZE),
+                # version 2
+                ("lines_after", _c_i64), ("value_column", _c_int), ("value_columns", _c_int),
+                ("horizontal", _c_int), ("encoding", _c_int), ("decimal_mark", _c_int), ("thousands_mark", _c_int),
+                ("value_name", ctypes.c_char * PSD_NAME_SIZE)]
+
+    @property
+    def column_name(self):
+        """The value column's header as written ('' where it had none): what
+        read_psd's column= takes to choose it again."""
+        return self.value_name.decode(errors="replace")
+
+    @property
+    def decimal(self):
+        """'.' or ',': how the numbers' fractions were written (None: none had one)."""
+        return chr(self.decimal_mark) if self.decimal_mark else None
+
+    @property
+    def thousands(self):
+        """',' or '.': the thousands separator met, else None."""
+        return chr(self.thousands_mark) if self.thousands_mark else None
+
+    @property
+    def encoding_name(self):
+        """The text encoding read: 'utf-8' (or a single-byte code page), 'utf-16le', 'utf-16be'."""
+        return ENCODINGS.get(self.encoding, str(self.encoding))
 
     @property
     def format(self):
@@ -87,9 +125,28 @@ class PsdInfo(ctypes.Structure):
         return _lib.rcp_unit_name(self.unit).decode()
 
     def __repr__(self):
-        return ("PsdInfo(format=%r, rows=%d, unit=%r, size_min=%g, size_max=%g, value_sum=%g, full_scale=%g)"
+        chosen = ""  # the value column, where one of several was read
+        if self.value_columns > 1 and self.value_column > 0:
+            chosen = ", column=%d, column_name=%r" % (self.value_column, self.column_name)
+        return ("PsdInfo(format=%r, rows=%d, unit=%r, size_min=%g, size_max=%g, value_sum=%g, full_scale=%g%s)"
                 % (self.format, self.rows, self.unit_name, self.size_min, self.size_max, self.value_sum,
-                   self.full_scale))
+                   self.full_scale, chosen))
+
+
+class PsdOptions(ctypes.Structure):
+    """Options of the size-distribution reader (the C struct rcp_psd_options)."""
+    _fields_ = [("struct_size", _c_i64), ("format", _c_int), ("unit", _c_int), ("column", _c_int),
+                ("decimal_mark", _c_int), ("column_name", ctypes.c_char_p)]
+
+
+# The mirrors must have the header's sizes (a field added to one and not the
+# other would shift everything after it).
+if ctypes.sizeof(PsdInfo) != PSD_INFO_SIZE_V2 or PsdInfo.lines_after.offset != PSD_INFO_SIZE_V1 \
+        or ctypes.sizeof(PsdOptions) != PSD_OPTIONS_SIZE_V1:
+    raise ImportError("rcpack: the ctypes mirrors of rcp_psd_info (%d bytes) and rcp_psd_options (%d) do not have "
+                      "the header's sizes (%d, %d)" % (ctypes.sizeof(PsdInfo), ctypes.sizeof(PsdOptions),
+                                                       PSD_INFO_SIZE_V2, PSD_OPTIONS_SIZE_V1))
+_P_info, _P_opt = ctypes.POINTER(PsdInfo), ctypes.POINTER(PsdOptions)
 
 
 _SIGNATURES = {
@@ -105,6 +162,10 @@ _SIGNATURES = {
     "rcp_component_rods": (_c_int, [_c_p, _c_i64, _P_i64]),
     "rcp_dist_add_psd": (_c_int, [_c_p, ctypes.c_char_p, _c_i64, _c_int, _c_int, _c_dbl, ctypes.POINTER(PsdInfo)]),
     "rcp_dist_add_psd_file": (_c_int, [_c_p, ctypes.c_char_p, _c_int, _c_int, _c_dbl, ctypes.POINTER(PsdInfo)]),
+    "rcp_dist_add_psd_opt": (_c_int, [_c_p, ctypes.c_char_p, _c_i64, _P_opt, _c_dbl, _P_info]),
+    "rcp_dist_add_psd_file_opt": (_c_int, [_c_p, ctypes.c_char_p, _P_opt, _c_dbl, _P_info]),
+    "rcp_psd_columns": (_c_int, [ctypes.c_char_p, _c_i64, _P_opt, _P_int, _c_int, _P_int, _P_info]),
+    "rcp_psd_file_columns": (_c_int, [ctypes.c_char_p, _P_opt, _P_int, _c_int, _P_int, _P_info]),
     "rcp_psd_kind_name": (ctypes.c_char_p, [_c_int]),
     "rcp_unit_name": (ctypes.c_char_p, [_c_int]),
     "rcp_rods": (_c_int, [_c_p, _c_i64, _P_dbl]),
@@ -127,10 +188,12 @@ for _name, (_res, _args) in _SIGNATURES.items():
 class Error(ValueError):
     """A call the library refused: .status (negative, an RCP_E* code of
     include/rcpack.h), .function and the library's message. Nothing was
-    changed by the call."""
+    changed by the call. A refused size-distribution file also gives .info,
+    the reader's PsdInfo (line, column; value_columns where several columns
+    could hold the values and none was chosen, the message naming them)."""
 
-    def __init__(self, function, status, message=None):
-        self.function, self.status = function, status
+    def __init__(self, function, status, message=None, info=None):
+        self.function, self.status, self.info = function, status, info
         self.message = message or strerror(status)
         super().__init__("%s: %s (status %d)" % (function, self.message, status))
 
@@ -239,30 +302,32 @@ class Distribution:
         return self._add("rcp_dist_add_gaussian", _lib.rcp_dist_add_gaussian(self._h, mean, sd, volume))
 
     def _add_psd(self, function, call):
-        info = PsdInfo()
-        info.struct_size = ctypes.sizeof(PsdInfo)
-        s = call(ctypes.byref(info))
-        if s != SUCCESS:
-            raise Error(function, s, info.message.decode(errors="replace") or None)
+        info = _psd_call(function, call)
         self.psd_info.append(info)
-        return self._add(function, s)
+        return self._add(function, SUCCESS)
 
-    def add_psd_file(self, path, volume=1.0, format="auto", unit=None):
+    def add_psd_file(self, path, volume=1.0, format="auto", unit=None, column=None, decimal=None):
         """A measured size distribution from the file at path (the export of a
         laser-diffraction, sieve or image-analysis program), read by the
         library's reader; format and unit decide what the file does not (see
-        FORMATS, UNITS). What was read: self.psd_info[-1]."""
-        fmt, u = _format_unit(format, unit)
+        FORMATS, UNITS). column chooses the value column of a file with
+        several samples: its number (1-based, as psd_columns lists them) or
+        its header as written (str or bytes, e.g. "Sample B (%)"); without
+        it such a file is refused, the error naming the candidates. decimal
+        ('.' or ',') says how the numbers' fractions are written (None: the
+        text decides). What was read: self.psd_info[-1]."""
+        opt = _options(format, unit, column, decimal)
         p = os.fsencode(path)
-        return self._add_psd("rcp_dist_add_psd_file",
-                             lambda info: _lib.rcp_dist_add_psd_file(self._h, p, fmt, u, volume, info))
+        return self._add_psd("rcp_dist_add_psd_file_opt",
+                             lambda info: _lib.rcp_dist_add_psd_file_opt(self._h, p, ctypes.byref(opt), volume, info))
 
-    def add_psd_text(self, text, volume=1.0, format="auto", unit=None):
+    def add_psd_text(self, text, volume=1.0, format="auto", unit=None, column=None, decimal=None):
         """As add_psd_file, for the file's text (str or bytes) in memory."""
-        fmt, u = _format_unit(format, unit)
+        opt = _options(format, unit, column, decimal)
         b = text.encode() if isinstance(text, str) else bytes(text)
-        return self._add_psd("rcp_dist_add_psd",
-                             lambda info: _lib.rcp_dist_add_psd(self._h, b, len(b), fmt, u, volume, info))
+        return self._add_psd("rcp_dist_add_psd_opt",
+                             lambda info: _lib.rcp_dist_add_psd_opt(self._h, b, len(b), ctypes.byref(opt), volume,
+                                                                    info))
 
     def phi(self, n):
         """phi_RP with n rods (f = GAP_FRACTION), as the paper reports it.
@@ -303,19 +368,81 @@ class Distribution:
         return out[: self._components]
 
 
-def _format_unit(format, unit):
+def _options(format, unit, column=None, decimal=None):
+    """The PsdOptions of the keyword arguments (checked)."""
     if format not in FORMATS:
         raise ValueError("format %r: expected one of %s" % (format, ", ".join(FORMATS)))
     if unit not in UNITS:
-        raise ValueError("unit %r: expected one of nm, um, mm or None" % (unit,))
-    return FORMATS[format], UNITS[unit]
+        raise ValueError("unit %r: expected one of nm, um, mm, phi or None" % (unit,))
+    if decimal not in DECIMAL_MARKS:
+        raise ValueError("decimal %r: expected '.', ',' or None" % (decimal,))
+    opt = PsdOptions(struct_size=ctypes.sizeof(PsdOptions), format=FORMATS[format], unit=UNITS[unit],
+                     decimal_mark=DECIMAL_MARKS[decimal])
+    if isinstance(column, (str, bytes)):
+        name = column.encode() if isinstance(column, str) else column
+        if b"\0" in name or not name.strip():
+            raise ValueError("column %r: expected a column's header (not empty, no NUL)" % (column,))
+        opt.column_name = name  # ctypes keeps the bytes alive with opt
+    elif isinstance(column, (int, np.integer)) and not isinstance(column, bool):
+        if not 1 <= column < 2**31:
+            raise ValueError("column %r: expected a column number from 1 (as psd_columns lists them)" % (column,))
+        opt.column = int(column)
+    elif column is not None:
+        raise TypeError("column: expected an int (1-based), a str (the column's header) or None, got %r"
+                        % (column,))
+    return opt
 
 
-def read_psd(path, volume=1.0, format="auto", unit=None):
+def _psd_call(function, call):
+    """call(pointer to a fresh PsdInfo) -> status; raises Error with the
+    reader's message and info on a refusal, else returns the PsdInfo."""
+    info = PsdInfo()
+    info.struct_size = ctypes.sizeof(PsdInfo)
+    s = call(ctypes.byref(info))
+    if s != SUCCESS:
+        raise Error(function, s, info.message.decode(errors="replace") or None, info)
+    return info
+
+
+def read_psd(path, volume=1.0, format="auto", unit=None, column=None, decimal=None):
     """A Distribution of the one measured size distribution in the file at
     path, read by the library's reader (the same one the command line uses).
-    What was read: the result's psd_info[0]."""
-    return Distribution().add_psd_file(path, volume, format, unit)
+    column (a number from psd_columns, or the column's header as written)
+    chooses the sample of a file with several; decimal ('.' or ',') the
+    decimal mark where the text does not decide it. What was read: the
+    result's psd_info[0]."""
+    return Distribution().add_psd_file(path, volume, format, unit, column, decimal)
+
+
+def _columns(function, call):
+    capacity = 16
+    while True:
+        out, count = (_c_int * capacity)(), _c_int(0)
+        _psd_call(function, lambda info: call(out, capacity, ctypes.byref(count), info))
+        if count.value <= capacity:
+            return list(out[:count.value])
+        capacity = count.value
+
+
+def psd_columns(path, format="auto", unit=None, decimal=None):
+    """The columns of the file at path that could hold its values (the samples
+    of a file with several), 1-based in column order: what read_psd's column=
+    takes. One entry for a file with a single candidate. Raises Error where
+    the reader refuses the table before that choice."""
+    opt = _options(format, unit, None, decimal)
+    p = os.fsencode(path)
+    return _columns("rcp_psd_file_columns",
+                    lambda out, cap, count, info: _lib.rcp_psd_file_columns(p, ctypes.byref(opt), out, cap, count,
+                                                                            info))
+
+
+def psd_text_columns(text, format="auto", unit=None, decimal=None):
+    """As psd_columns, for a file's text (str or bytes) in memory."""
+    opt = _options(format, unit, None, decimal)
+    b = text.encode() if isinstance(text, str) else bytes(text)
+    return _columns("rcp_psd_columns",
+                    lambda out, cap, count, info: _lib.rcp_psd_columns(b, len(b), ctypes.byref(opt), out, cap, count,
+                                                                       info))
 
 
 def pack(rods, f=GAP_FRACTION):

@@ -7,7 +7,10 @@ The ccall signatures and constants are read from capi/julia/RCPack.jl and
   1. checked against include/rcpack.h (every function wrapped, each argument
      and result type the Julia equivalent of the C type, every constant equal);
   2. turned into ctypes prototypes, with which the library is called and real
-     values are checked.
+     values are checked; the Julia structs (rcp_psd_info, rcp_psd_options)
+     become ctypes structures laid out from their Julia fields, so that their
+     sizes are checked against RCPACK_PSD_*_SIZE_* and the calls pass what
+     RCPack.jl passes (tests/data/psd/two_samples.csv for the value column).
 
 Usage: test_ctypes.py LIBRARY   (python3 stdlib only)
 """
@@ -26,6 +29,8 @@ sys.path.insert(0, os.path.join(ROOT, "capi", "fortran"))
 import gen_fortran  # noqa: E402  (its header parser)
 
 LIBRARY = None
+INFO_SIZE_DEFAULT = OPTIONS_SIZE_DEFAULT = None  # set by read_julia()
+PSD_DATA = os.path.join(ROOT, "tests", "data", "psd")
 
 # Julia type -> ctypes type.
 CTYPES = {
@@ -39,15 +44,20 @@ CTYPES = {
 }
 
 
-class PsdInfo(ctypes.Structure):
-    """rcp_psd_info as the header lays it out."""
-    _fields_ = [("struct_size", ctypes.c_int64), ("kind", ctypes.c_int), ("unit", ctypes.c_int),
-                ("rows", ctypes.c_int64), ("line", ctypes.c_int64), ("column", ctypes.c_int),
-                ("reserved", ctypes.c_int), ("size_min", ctypes.c_double), ("size_max", ctypes.c_double),
-                ("value_sum", ctypes.c_double), ("full_scale", ctypes.c_double), ("message", ctypes.c_char * 256)]
+# Julia field type -> ctypes type, for the structs of RCPack.jl.
+FIELD_CTYPES = {"Int64": ctypes.c_int64, "Cint": ctypes.c_int, "Cdouble": ctypes.c_double,
+                "Ptr{UInt8}": ctypes.c_char_p, "Cstring": ctypes.c_char_p, "Ptr{Cvoid}": ctypes.c_void_p}
 
 
-CTYPES["Ref{rcp_psd_info}"] = ctypes.POINTER(PsdInfo)
+def ctypes_struct(name, fields):
+    """A ctypes.Structure laid out from a Julia struct's fields (as Julia lays
+    out an isbits struct: the C rules), so that the calls below pass what
+    RCPack.jl would pass."""
+    out = []
+    for field, jtype in fields:
+        m = re.match(r"^NTuple\{(\d+),UInt8\}$", jtype)
+        out.append((field, ctypes.c_char * int(m.group(1)) if m else FIELD_CTYPES[jtype]))
+    return type(name, (ctypes.Structure,), {"_fields_": out})
 # Julia spelling of each header field type of a struct.
 FIELD_TYPES = {"int": "Cint", "int64_t": "Int64", "double": "Cdouble"}
 SCALARS = {"int": "Cint", "int64_t": "Int64", "double": "Cdouble"}
@@ -89,6 +99,9 @@ def read_julia_structs(text):
 def read_julia():
     with open(JULIA, encoding="utf-8") as fh:
         text = fh.read()
+    for name, fields in read_julia_structs(text).items():
+        if name.startswith("rcp_"):
+            CTYPES["Ref{%s}" % name] = CTYPES["Ptr{%s}" % name] = ctypes.POINTER(ctypes_struct(name, fields))
     calls = {}
     for m in re.finditer(r"ccall\(\(:(\w+),\s*librcpack\),\s*([\w{}]+),\s*\(([^()]*)\)", text):
         name, ret = m.group(1), m.group(2)
@@ -97,6 +110,12 @@ def read_julia():
         if name in calls and calls[name] != sig:
             raise AssertionError("%s: two different ccall signatures in RCPack.jl" % name)
         calls[name] = sig
+    # The struct sizes RCPack.jl passes (constant names, checked in test_struct_layouts).
+    global INFO_SIZE_DEFAULT, OPTIONS_SIZE_DEFAULT
+    m = re.search(r"^rcp_psd_info\(\) = rcp_psd_info\(Int64\((\w+)\)", text, re.M)
+    INFO_SIZE_DEFAULT = m.group(1) if m else None
+    m = re.search(r"rcp_psd_options\(Int64\((\w+)\)", text)
+    OPTIONS_SIZE_DEFAULT = m.group(1) if m else None
     consts = {}
     for m in re.finditer(r"^const (\w+) = (Cint|Int64|Cdouble)\(([^)]*)\)", text, re.M):
         consts[m.group(1)] = (m.group(2), float(m.group(3)) if m.group(2) == "Cdouble" else int(m.group(3)))
@@ -133,11 +152,14 @@ class JuliaMatchesHeader(unittest.TestCase):
                 for ftype, field, dim in fields:
                     if dim:
                         size = int(dim) if dim.isdigit() else int(next(c.value for c in self.h.constants if c.name == dim))
-                        want.append((field, "NTuple{%d,UInt8}" % size))
+                        want.append((field, {"NTuple{%d,UInt8}" % size}))
                     else:
-                        want.append((field, {"integer(c_int)": "Cint", "integer(c_int64_t)": "Int64",
-                                             "real(c_double)": "Cdouble"}[ftype]))
-                self.assertEqual(structs[name], want)
+                        want.append((field, {"integer(c_int)": {"Cint"}, "integer(c_int64_t)": {"Int64"},
+                                             "real(c_double)": {"Cdouble"},
+                                             "type(c_ptr)": {"Ptr{UInt8}", "Cstring", "Ptr{Cvoid}"}}[ftype]))
+                self.assertEqual([f for f, _ in structs[name]], [f for f, _ in want], name + " field names")
+                for (field, jtype), (_, ok) in zip(structs[name], want):
+                    self.assertIn(jtype, ok, "%s.%s" % (name, field))
 
     def test_constants(self):
         for c in self.h.constants:
@@ -242,11 +264,112 @@ class LibraryThroughJuliaSignatures(unittest.TestCase):
         self.assertEqual(len(messages), len(codes))
         self.assertEqual(self.lib.rcp_strerror(0), b"success")
 
+    def struct(self, name):
+        return CTYPES["Ref{%s}" % name]._type_
+
+    def info(self):
+        info = self.struct("rcp_psd_info")()
+        info.struct_size = self.const(INFO_SIZE_DEFAULT)
+        return info
+
+    def test_struct_layouts(self):
+        # The Julia structs, laid out by the C rules, have the header's sizes,
+        # and the Julia constructors fill in those sizes.
+        info, opt = self.struct("rcp_psd_info"), self.struct("rcp_psd_options")
+        self.assertEqual(ctypes.sizeof(info), self.const("RCPACK_PSD_INFO_SIZE_V2"))
+        self.assertEqual(ctypes.sizeof(info), 424)
+        self.assertEqual(info.lines_after.offset, self.const("RCPACK_PSD_INFO_SIZE_V1"))
+        self.assertEqual(info.value_name.size, self.const("RCPACK_PSD_NAME_SIZE"))
+        self.assertEqual(ctypes.sizeof(opt), self.const("RCPACK_PSD_OPTIONS_SIZE_V1"))
+        self.assertEqual(ctypes.sizeof(opt), 32)
+        self.assertEqual(INFO_SIZE_DEFAULT, "RCPACK_PSD_INFO_SIZE_V2")
+        self.assertEqual(OPTIONS_SIZE_DEFAULT, "RCPACK_PSD_OPTIONS_SIZE_V1")
+
+    def options(self, column=0, column_name=None, decimal_mark=0):
+        opt = self.struct("rcp_psd_options")()
+        opt.struct_size = self.const(OPTIONS_SIZE_DEFAULT)
+        opt.column, opt.column_name, opt.decimal_mark = column, column_name, decimal_mark
+        return opt
+
+    def file_phi(self, path, opt=None):
+        d = self.dist()
+        info = self.info()
+        if opt is None:
+            s = self.lib.rcp_dist_add_psd_file(d, path, 0, 0, 1.0, ctypes.byref(info))
+        else:
+            s = self.lib.rcp_dist_add_psd_file_opt(d, path, ctypes.byref(opt), 1.0, ctypes.byref(info))
+        self.assertEqual(s, 0, info.message)
+        return self.phi(d, 16000), info
+
+    def test_value_column_options(self):
+        two = os.path.join(PSD_DATA, "two_samples.csv").encode()
+        columns, count = (ctypes.c_int * 8)(), ctypes.c_int(-1)
+        info = self.info()
+        self.assertEqual(self.lib.rcp_psd_file_columns(two, ctypes.byref(self.options()), columns, 8,
+                                                       ctypes.byref(count), ctypes.byref(info)), 0, info.message)
+        self.assertEqual(list(columns[:count.value]), [3, 4])
+        count.value = -1  # a size query: capacity 0, columns NULL
+        self.assertEqual(self.lib.rcp_psd_file_columns(two, ctypes.byref(self.options()), None, 0,
+                                                       ctypes.byref(count), ctypes.byref(info)), 0)
+        self.assertEqual(count.value, 2)
+        with open(two, "rb") as fh:
+            text = fh.read()
+        count.value = -1
+        self.assertEqual(self.lib.rcp_psd_columns(text, len(text), ctypes.byref(self.options()), columns, 8,
+                                                  ctypes.byref(count), ctypes.byref(info)), 0)
+        self.assertEqual(list(columns[:count.value]), [3, 4])
+        # No column chosen: refused, the candidates counted and named.
+        d = self.dist()
+        info = self.info()
+        self.assertEqual(self.lib.rcp_dist_add_psd_file_opt(d, two, None, 1.0, ctypes.byref(info)),
+                         self.const("RCP_EAMBIGUOUS"))
+        self.assertEqual(info.value_columns, 2)
+        self.assertIn(b"Sample A (%)", info.message)
+        # By number, by header, and from memory: the one-sample twins' phi.
+        a, _ = self.file_phi(os.path.join(PSD_DATA, "plain_powder.csv").encode())
+        b, _ = self.file_phi(os.path.join(PSD_DATA, "plain_powder_q.csv").encode())
+        got, info = self.file_phi(two, self.options(column=4))
+        self.assertAlmostEqual(got, b, delta=1e-12)
+        self.assertEqual((info.value_column, info.value_columns, info.value_name), (4, 2, b"Sample B (%)"))
+        got, info = self.file_phi(two, self.options(column_name=b"Sample A (%)"))
+        self.assertAlmostEqual(got, a, delta=1e-12)
+        self.assertEqual(info.value_column, 3)
+        d = self.dist()
+        self.assertEqual(self.lib.rcp_dist_add_psd_opt(d, text, len(text), ctypes.byref(self.options(column=3)), 1.0,
+                                                       ctypes.byref(info)), 0)
+        self.assertAlmostEqual(self.phi(d, 16000), a, delta=1e-12)
+        # Both column and column_name: EINVAL.
+        self.assertEqual(self.lib.rcp_dist_add_psd_opt(d, text, len(text),
+                                                       ctypes.byref(self.options(3, b"Sample A (%)")), 1.0,
+                                                       ctypes.byref(info)), self.const("RCP_EINVAL"))
+
+    def test_decimal_mark_option_and_version_1_info(self):
+        text = "Size (um);Passing (%)\n1,500;0\n2,000;40\n4,000;100\n".encode()  # 1500 or 1.5?
+        d = self.dist()
+        info = self.info()
+        self.assertEqual(self.lib.rcp_dist_add_psd_opt(d, text, len(text), None, 1.0, ctypes.byref(info)),
+                         self.const("RCP_EAMBIGUOUS"))
+        self.assertEqual(self.lib.rcp_dist_add_psd_opt(d, text, len(text), ctypes.byref(self.options(decimal_mark=44)),
+                                                       1.0, ctypes.byref(info)), 0, info.message)
+        self.assertEqual((info.decimal_mark, info.value_column, info.encoding), (ord(","), 2, self.const("RCP_TEXT_UTF8")))
+        self.assertEqual((info.size_min, info.size_max), (1.5, 4.0))
+        self.assertEqual(self.lib.rcp_dist_add_psd_opt(d, text, len(text), ctypes.byref(self.options(decimal_mark=46)),
+                                                       1.0, ctypes.byref(info)), 0, info.message)
+        self.assertEqual((info.thousands_mark, info.size_min, info.size_max), (ord(","), 1500.0, 4000.0))
+        self.assertEqual(self.lib.rcp_dist_add_psd_opt(d, text, len(text), ctypes.byref(self.options(decimal_mark=7)),
+                                                       1.0, ctypes.byref(info)), self.const("RCP_EINVAL"))
+        # A version-1 caller: the library writes nothing past RCPACK_PSD_INFO_SIZE_V1.
+        info = self.info()
+        info.struct_size = self.const("RCPACK_PSD_INFO_SIZE_V1")
+        info.value_column = info.decimal_mark = -7
+        plain = "Size (mm);Passing (%)\n0,001;0\n0,002;40\n0,004;100\n".encode()
+        self.assertEqual(self.lib.rcp_dist_add_psd(d, plain, len(plain), 0, 0, 1.0, ctypes.byref(info)), 0)
+        self.assertEqual((info.rows, info.value_column, info.decimal_mark), (3, -7, -7))
+
     def test_size_distribution_text(self):
         d = self.dist((1.0, 0.5, 0.0))
-        info = PsdInfo()
-        info.struct_size = ctypes.sizeof(PsdInfo)
-        self.assertEqual(info.struct_size, 328)
+        info = self.info()
+        self.assertEqual(info.struct_size, 424)
         text = "Size (mm);Passing (%)\n0,001;0\n0,002;40\n0,004;100\n".encode()
         self.assertEqual(self.lib.rcp_dist_add_psd(d, text, len(text), self.const("RCP_PSD_AUTO"),
                                                    self.const("RCP_UNIT_NONE"), 1.0, ctypes.byref(info)), 0)

@@ -69,6 +69,9 @@ class Rejects(unittest.TestCase):
         "unsupported return type": "float f(void);",
         "#elif": "#if defined(X)\n#elif defined(Y)\n#endif",
         "struct definition": "struct s { int a; };",
+        "float pointer field": "typedef struct s { float *p; } s;",
+        "pointer to pointer field": "typedef struct s { const char **p; } s;",
+        "struct pointer field": "typedef struct t t;\ntypedef struct s { t *p; } s;",
     }
 
     def test_untranslatable_declarations_are_errors(self):
@@ -87,6 +90,8 @@ class RcpackHeader(unittest.TestCase):
         with open(os.path.join(ROOT, "include", "rcpack.h"), encoding="utf-8") as fh:
             self.h = gen.parse_header(fh.read())
         self.fns = {f.name: f for f in self.h.functions}
+        gen.STRUCTS.clear()  # as generate() sets it: the header's struct names
+        gen.STRUCTS.update(name for name, _, _ in self.h.structs)
 
     def decl(self, fn, param):
         f = self.fns[fn]
@@ -101,6 +106,16 @@ class RcpackHeader(unittest.TestCase):
         self.assertEqual(self.decl("rcp_pack", "n"), "integer(c_int64_t), value :: n")
         self.assertEqual(self.decl("rcp_rods", "rods"), "real(c_double), intent(inout) :: rods(*)")
         self.assertEqual(self.decl("rcp_version", "major"), "integer(c_int), intent(inout) :: major")
+        # rcp_psd_columns: columns an array (ARRAY_PARAMS), count one value, opt a const struct.
+        for fn in ("rcp_psd_columns", "rcp_psd_file_columns"):
+            self.assertEqual(self.decl(fn, "columns"), "integer(c_int), intent(inout) :: columns(*)")
+            self.assertEqual(self.decl(fn, "count"), "integer(c_int), intent(inout) :: count")
+            self.assertEqual(self.decl(fn, "opt"), "type(rcp_psd_options), intent(in) :: opt")
+
+    def test_struct_pointer_field(self):
+        fields = {name: f for name, f, _ in self.h.structs}
+        self.assertIn(("type(c_ptr)", "column_name", None), fields["rcp_psd_options"])
+        self.assertEqual(fields["rcp_psd_info"][-1], ("character(kind=c_char)", "value_name", "RCPACK_PSD_NAME_SIZE"))
 
     def test_constants(self):
         c = {k.name: k for k in self.h.constants}

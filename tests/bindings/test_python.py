@@ -6,6 +6,7 @@ gives RCPACK_CLI (the command line, for C results to compare with),
 RCPACK_LIBRARY (the library under test), RCPACK_BUILD (the build tree, for
 cmake --install) and RCPACK_DATA (tests/data).
 """
+import ctypes
 import json
 import math
 import os
@@ -22,6 +23,7 @@ import rcpack
 CLI = os.environ.get("RCPACK_CLI")
 DATA = os.environ.get("RCPACK_DATA", "")
 BUILD = os.environ.get("RCPACK_BUILD")
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 
 def c_phi(args):
@@ -109,6 +111,101 @@ class Files(unittest.TestCase):
         self.assertEqual(e.exception.status, -20)
         with self.assertRaises(ValueError):
             rcpack.read_psd("x.csv", format="bins")
+
+
+def header_psd_structs():
+    """The #define values and the struct fields of include/rcpack.h (through
+    the Fortran generator's parser: python3 stdlib)."""
+    sys.path.insert(0, os.path.join(ROOT, "capi", "fortran"))
+    try:
+        import gen_fortran
+    finally:
+        sys.path.pop(0)
+    with open(os.path.join(ROOT, "include", "rcpack.h"), encoding="utf-8") as fh:
+        h = gen_fortran.parse_header(fh.read())
+    return {c.name: c.value for c in h.constants}, {name: [f[1] for f in fields] for name, fields, _ in h.structs}
+
+
+class ValueColumns(unittest.TestCase):
+    """Files with several samples: psd_columns, read_psd(column=...), decimal=."""
+
+    def setUp(self):
+        self.two = os.path.join(DATA, "psd", "two_samples.csv")
+        self.twin_a = os.path.join(DATA, "psd", "plain_powder.csv")    # column 3's values alone
+        self.twin_b = os.path.join(DATA, "psd", "plain_powder_q.csv")  # column 4's
+
+    def test_ctypes_mirrors_are_the_header_structs(self):
+        consts, structs = header_psd_structs()
+        self.assertEqual(ctypes.sizeof(rcpack.PsdInfo), consts["RCPACK_PSD_INFO_SIZE_V2"])
+        self.assertEqual(rcpack.PsdInfo.lines_after.offset, consts["RCPACK_PSD_INFO_SIZE_V1"])
+        self.assertEqual(rcpack.PsdInfo.value_name.size, consts["RCPACK_PSD_NAME_SIZE"])
+        self.assertEqual(ctypes.sizeof(rcpack.PsdOptions), consts["RCPACK_PSD_OPTIONS_SIZE_V1"])
+        self.assertEqual([f[0] for f in rcpack.PsdInfo._fields_], structs["rcp_psd_info"])
+        self.assertEqual([f[0] for f in rcpack.PsdOptions._fields_], structs["rcp_psd_options"])
+        self.assertEqual(rcpack.UNITS["phi"], consts["RCP_UNIT_PHI"])
+
+    def test_refused_without_a_column_naming_the_candidates(self):
+        with self.assertRaises(rcpack.Error) as e:
+            rcpack.read_psd(self.two)
+        self.assertEqual(e.exception.status, -19)  # RCP_EAMBIGUOUS
+        self.assertIn("Sample A (%)", str(e.exception))
+        self.assertIn("Sample B (%)", str(e.exception))
+        self.assertEqual(e.exception.info.value_columns, 2)
+
+    def test_psd_columns(self):
+        self.assertEqual(rcpack.psd_columns(self.two), [3, 4])
+        with open(self.two, "rb") as fh:
+            self.assertEqual(rcpack.psd_text_columns(fh.read()), [3, 4])
+        self.assertEqual(len(rcpack.psd_columns(self.twin_a)), 1)
+        with self.assertRaises(rcpack.Error) as e:
+            rcpack.psd_columns(os.path.join(DATA, "psd", "does-not-exist.csv"))
+        self.assertEqual(e.exception.status, -20)
+
+    def test_a_column_by_number_or_header_reads_that_sample(self):
+        a = rcpack.read_psd(self.twin_a).phi(16000)
+        b = rcpack.read_psd(self.twin_b).phi(16000)
+        self.assertNotAlmostEqual(a, b, delta=1e-6)  # two different samples
+        for column, want in ((3, a), ("Sample A (%)", a), (b"Sample A (%)", a), (4, b), ("Sample B (%)", b)):
+            with self.subTest(column=column):
+                d = rcpack.read_psd(self.two, column=column)
+                self.assertAlmostEqual(d.phi(16000), want, delta=1e-12)
+                info = d.psd_info[0]
+                n = column if isinstance(column, int) else 3 if "A" in str(column) else 4
+                self.assertEqual((info.value_column, info.value_columns), (n, 2))
+                self.assertEqual(info.column_name, "Sample %s (%%)" % "AB"[n - 3])
+                self.assertIn("column=%d" % n, repr(info))
+        with open(self.two, encoding="utf-8") as fh:
+            t = rcpack.Distribution().add_psd_text(fh.read(), column=4)
+        self.assertAlmostEqual(t.phi(16000), b, delta=1e-12)
+
+    def test_bad_columns_and_decimal_marks(self):
+        for column in (5, 1):  # not in the table; the size column
+            with self.subTest(column=column):
+                with self.assertRaises(rcpack.Error) as e:
+                    rcpack.read_psd(self.two, column=column)
+                self.assertEqual(e.exception.status, -18)  # RCP_EFORMAT
+        with self.assertRaises(rcpack.Error):
+            rcpack.read_psd(self.two, column="Sample C (%)")
+        for bad, exc in ((0, ValueError), (-1, ValueError), ("", ValueError), (True, TypeError), (3.0, TypeError)):
+            with self.subTest(column=bad):
+                with self.assertRaises(exc):
+                    rcpack.read_psd(self.two, column=bad)
+        for bad in (";", "'", 44):
+            with self.assertRaises(ValueError):
+                rcpack.read_psd(self.twin_a, decimal=bad)
+
+    def test_decimal_mark(self):
+        text = "Size (um);Passing (%)\n1,500;0\n2,000;40\n4,000;100\n"  # 1500 or 1.5: the text cannot say
+        with self.assertRaises(rcpack.Error) as e:
+            rcpack.Distribution().add_psd_text(text)
+        self.assertEqual(e.exception.status, -19)
+        comma = rcpack.Distribution().add_psd_text(text, decimal=",").psd_info[0]
+        self.assertEqual((comma.decimal, comma.thousands, comma.size_min, comma.size_max), (",", None, 1.5, 4.0))
+        point = rcpack.Distribution().add_psd_text(text, decimal=".").psd_info[0]
+        self.assertEqual((point.decimal, point.thousands, point.size_min, point.size_max), (None, ",", 1500.0, 4000.0))
+        self.assertEqual((point.encoding_name, point.value_column, point.value_columns, point.column_name),
+                         ("utf-8", 2, 1, "Passing (%)"))
+        self.assertNotIn("column=", repr(point))  # one candidate: nothing was chosen
 
 
 class Errors(unittest.TestCase):

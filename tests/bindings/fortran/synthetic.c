@@ -78,3 +78,9 @@ double syn_maybe(const double *x, double *y) {
     if (y) *y = v;
     return v;
 }
+
+int syn_opt_len(const syn_options *opt, int *length) {
+    *length = (opt->label ? (int)strlen(opt->label) : -1) + opt->which;
+    if (opt->target) *opt->target = 2.5;
+    return (int)sizeof *opt;
+}

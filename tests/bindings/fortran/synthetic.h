@@ -73,6 +73,19 @@ int syn_rec_fill(syn_record *r, int seed);
 /* *total = r->id + r->flag + r->value (const struct pointer: intent(in)). */
 int syn_rec_total(const syn_record *r, double *total);
 
+/* A struct with pointer fields (type(c_ptr) in Fortran, set with c_loc). */
+typedef struct syn_options {
+    int64_t struct_size;
+    int which;
+    int pad;
+    const char *label;
+    double *target;
+} syn_options;
+
+/* *length = strlen(opt->label) (-1 if label is NULL) + opt->which, and
+ * *opt->target = 2.5 where target is not NULL; returns sizeof *opt. */
+int syn_opt_len(const syn_options *opt, int *length);
+
 /* *y = x[0] + x[1], or -1 if x is NULL; x may be NULL, and y (if not NULL)
  * receives the result, which is also returned. */
 double syn_maybe(const double *x, double *y);

@@ -11,6 +11,9 @@ program test_synthetic
   integer :: failures
   type(syn_record) :: rec
   real(c_double) :: total
+  type(syn_options) :: opt
+  character(kind=c_char, len=6), target :: label
+  real(c_double), target :: tgt
 
   failures = 0
   call check(SYN_INT == 7 .and. SYN_NEG == -5 .and. SYN_DERIVED == 15, 'int constants')
@@ -43,10 +46,6 @@ program test_synthetic
   call check(syn_void_ptr(c_loc(buf), 9_c_int64_t) == 0 .and. buf(1) == 9, 'void * argument')
   call syn_destroy(o)
 
-  if (failures /= 0) then
-    print '(i0, a)', failures, ' check(s) failed'
-    error stop 1
-  end if
   call check(syn_rec_fill(rec, 6) == int(c_sizeof(rec), c_int), 'struct size as in C')
   call check(rec%id == 6_c_int64_t .and. rec%flag == -6 .and. rec%value == 3.0_c_double, 'struct fields')
   call check(rec%name(1) == 'r' .and. rec%name(3) == 'c' .and. rec%name(4) == c_null_char, 'struct char field')
@@ -55,6 +54,19 @@ program test_synthetic
   call check(syn_maybe([1.0_c_double, 2.0_c_double], total) == 3.0_c_double .and. total == 3.0_c_double, &
              'optional arguments given')
   call check(syn_maybe() == -1.0_c_double, 'optional arguments left out: NULL')
+  label = 'abcd' // c_null_char
+  tgt = 0.0_c_double
+  opt = syn_options(0_c_int64_t, 10_c_int, 0_c_int, c_loc(label), c_loc(tgt))
+  call check(syn_opt_len(opt, length) == int(c_sizeof(opt), c_int) .and. c_sizeof(opt) == 32_c_size_t, &
+             'struct with pointer fields: size as in C')
+  call check(length == 14 .and. tgt == 2.5_c_double, 'pointer fields reach C')
+  opt%label = c_null_ptr
+  opt%target = c_null_ptr
+  call check(syn_opt_len(opt, length) == 32 .and. length == 9, 'NULL pointer fields')
+  if (failures /= 0) then
+    print '(i0, a)', failures, ' check(s) failed'
+    error stop 1
+  end if
   print '(a)', 'synthetic: all checks passed'
 
 contains
