@@ -926,11 +926,15 @@ PsdKind decide(const Layout& L, const Table& t, const std::vector<ColumnWords>& 
     };
     // The value column: the one left, several refused as candidates.
     auto value_left = [&](std::initializer_list<int> used, const char* what) {
-        std::vector<int> left;
+        std::vector<int> left, values;  // the columns left; those of them not named as sizes
         for (int c = 0; c < ncols; ++c)
-            if (std::find(used.begin(), used.end(), c) == used.end()) left.push_back(c);
-        if (left.size() > 1) refuse_candidates(t, left, what);
-        return left.empty() ? -1 : left[0];
+            if (std::find(used.begin(), used.end(), c) == used.end()) {
+                left.push_back(c);
+                if (!size_role(w[c].role)) values.push_back(c);
+            }
+        if (values.size() > 1) refuse_candidates(t, values, what);
+        if (values.size() == 1) return values[0];
+        return left.size() == 1 ? left[0] : -1;
     };
     auto need = [&](int c, const char* what) {
         if (c < 0)
@@ -1365,18 +1369,23 @@ void interpret(Layout& L, const PsdOptions& opt, PsdData& out, PsdDiagnostic& di
                         if (c != c_value && words[c].role == words[c_value].role) cand.push_back(c);
                 std::sort(cand.begin(), cand.end());
             }
-        } catch (const Refusal& r) {
+        } catch (const Refusal&) {
+            // Refused for several candidates (listed), or for another reason:
+            // final unless a column is chosen, which may decide it.
             for (int no : first.candidates)
                 for (int c = 0; c < static_cast<int>(L.ncols); ++c)
-                    if (L.col_no[c] == no && !size_role(words[c].role)) {
+                    if (L.col_no[c] == no) {
                         cand.push_back(c);
                         break;
                     }
-            if (cand.empty() && ((opt.column == 0 && !opt.column_name) || opt.list_columns)) {
-                diag = first;
-                throw;
+            if ((opt.column == 0 && !opt.column_name) || opt.list_columns) {
+                if (!(opt.list_columns && cand.size() > 1)) {
+                    diag = first;
+                    throw;
+                }
             }
             kind = PsdKind::automatic;
+            c_size = c_size2 = c_value = -1;
         }
     }
     if (opt.list_columns) {
@@ -1424,6 +1433,7 @@ void interpret(Layout& L, const PsdOptions& opt, PsdData& out, PsdDiagnostic& di
     std::vector<double>& sizes = kind == PsdKind::sample ? out.diameters : out.edges;
     if (f != 1.0)
         for (double& x : sizes) x *= f;
+    if (sizes.empty()) refuse(diag, Status::internal_error, 0, 0, "no sizes were read (please report this file)");
     out.size_min = *std::min_element(sizes.begin(), sizes.end());
     out.size_max = *std::max_element(sizes.begin(), sizes.end());
     if (!std::isfinite(out.size_max) || !(out.size_min > 0.0))
