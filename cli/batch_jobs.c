@@ -6,6 +6,7 @@
 #include "batch_jobs.h"
 
 #include <ctype.h>
+#include <limits.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -143,8 +144,53 @@ static const char *const lognormal_keys[] = {"kind", "d43", "sigma", "volume", N
 static const char *const mono_keys[] = {"kind", "d", "volume", NULL};
 static const char *const optimize_lognormal_keys[] = {"kind", "d43", "sigma", NULL};
 static const char *const optimize_mono_keys[] = {"kind", "d", NULL};
-static const char *const psd_keys[] = {"kind", "path", "volume", "format", "unit", NULL};
+static const char *const psd_keys[] = {"kind", "path", "volume", "format", "unit", "column", "decimal", "columns",
+                                       NULL};
 
+
+/* A psd component's "column" (a header as a string, or an index from 1),
+ * "decimal" ("point" or "comma") and "columns" ("each": one job per
+ * candidate value column, expanded by batch_expand_columns). */
+static int parse_psd_column(const cJSON *c, struct cli_component *out, const char *where, struct batch_job *job) {
+    const cJSON *column = cJSON_GetObjectItemCaseSensitive(c, "column");
+    const cJSON *columns = cJSON_GetObjectItemCaseSensitive(c, "columns");
+    const cJSON *decimal = cJSON_GetObjectItemCaseSensitive(c, "decimal");
+    if (column && columns) {
+        job_fail(job, "%s\"column\" and \"columns\": give one (\"column\" reads one value column, \"columns\": "
+                      "\"each\" makes a job of each)", where);
+        return 0;
+    }
+    if (columns) {
+        if (!cJSON_IsString(columns) || strcmp(columns->valuestring, "each") != 0) {
+            job_fail(job, "%s\"columns\" must be \"each\" (a job for each candidate value column of the file)", where);
+            return 0;
+        }
+        out->psd_each = 1;
+    }
+    if (column) {
+        const double v = cJSON_IsNumber(column) ? column->valuedouble : 0.0;
+        if (cJSON_IsString(column) && column->valuestring[0]) {
+            if (!(out->psd_column_name = strdup(column->valuestring))) {
+                job_fail(job, "out of memory");
+                return 0;
+            }
+        } else if (cJSON_IsNumber(column) && v == floor(v) && v >= 1.0 && v <= (double)INT_MAX) {
+            out->psd_column = (int)v;
+        } else {
+            job_fail(job, "%s\"column\" must be the value column's header as written (a string) or its index "
+                          "from 1 (a whole number)", where);
+            return 0;
+        }
+    }
+    if (decimal) {
+        out->psd_decimal = cJSON_IsString(decimal) ? cli_psd_decimal_value(decimal->valuestring) : 0;
+        if (!out->psd_decimal) {
+            job_fail(job, "%s\"decimal\" must be \"point\" or \"comma\"", where);
+            return 0;
+        }
+    }
+    return 1;
+}
 
 static void parse_json_component(const cJSON *c, int index, const struct batch_defaults *d, struct batch_job *job) {
     const int optimize = job->opt.action == CLI_OPTIMIZE;
@@ -197,13 +243,15 @@ static void parse_json_component(const cJSON *c, int index, const struct batch_d
             if (!v) continue;
             const int value = cJSON_IsString(v) ? cli_psd_name_value(v->valuestring, f == 0) : -1;
             if (value < 0) {
-                job_fail(job, "%s\"%s\" must be %s", where, key,
-                         f == 0 ? "one of auto, classes, lower-edges, upper-edges, undersize, oversize, sample"
-                                : "one of nm, um, mm, none");
+                char units[CLI_UNIT_NAMES_SIZE];
+                cli_psd_unit_names(units);
+                job_fail(job, "%s\"%s\" must be %s%s", where, key, f == 0 ? "one of " : "",
+                         f == 0 ? "auto, classes, lower-edges, upper-edges, undersize, oversize or sample" : units);
                 return;
             }
             *(f == 0 ? &out->psd_format : &out->psd_unit) = value;
         }
+        if (!parse_psd_column(c, out, where, job)) return;
         out->psd_path = psd_path_of(path->valuestring, d);
         if (!out->psd_path) job_fail(job, "out of memory");
     } else {
@@ -262,6 +310,14 @@ static void parse_json_job(char *text, const struct batch_defaults *d, struct ba
         } else {
             int i = 0;
             for (const cJSON *c = comps->child; c && !job->error; c = c->next) parse_json_component(c, i++, d, job);
+            int each = -1;
+            for (size_t k = 0; k < job->opt.n_components && !job->error; ++k) {
+                if (!job->opt.components[k].psd_each) continue;
+                if (each >= 0)
+                    job_fail(job, "components[%zu]: \"columns\": \"each\" again (components[%d] has it): at most one "
+                                  "component of a job expands into its columns", k, each);
+                each = (int)k;
+            }
         }
         double n = 0.0, tol = 0.0;
         const int have_n = cJSON_GetObjectItemCaseSensitive(root, "n") != NULL;
@@ -553,6 +609,158 @@ out:
     free(given);
 }
 
+/* ---- "columns": "each" ---- */
+
+static int check_unique_ids(struct batch_input *in, char err[BATCH_ERROR_SIZE]);
+
+int batch_job_expands(const struct batch_job *job, size_t *component) {
+    if (job->error) return 0;
+    for (size_t k = 0; k < job->opt.n_components; ++k)
+        if (job->opt.components[k].psd_each) {
+            *component = k;
+            return 1;
+        }
+    return 0;
+}
+
+/* A copy of a phi job's options (components and their strings; a job that
+ * expands is never an optimize job, so has no bounds). 0 if out of memory. */
+static int copy_options(const struct cli_options *from, struct cli_options *to) {
+    *to = *from;
+    to->lower = to->upper = to->phis = NULL;
+    to->n_phis = 0;
+    to->components = malloc((from->n_components ? from->n_components : 1) * sizeof *to->components);
+    if (!to->components) {
+        to->n_components = 0;
+        return 0;
+    }
+    for (size_t k = 0; k < from->n_components; ++k) {
+        struct cli_component *c = &to->components[k];
+        *c = from->components[k];
+        c->psd_path = NULL;
+        c->psd_column_name = NULL;
+    }
+    int ok = 1;
+    for (size_t k = 0; k < from->n_components; ++k) {
+        const struct cli_component *f = &from->components[k];
+        struct cli_component *c = &to->components[k];
+        if (f->psd_path && !(c->psd_path = strdup(f->psd_path))) ok = 0;
+        if (f->psd_column_name && !(c->psd_column_name = strdup(f->psd_column_name))) ok = 0;
+    }
+    return ok;
+}
+
+int batch_expand_columns(struct batch_input *in, const char *plan, size_t len, char err[BATCH_ERROR_SIZE]) {
+    err[0] = '\0';
+    /* First pass: how many jobs, and that the plan has a line per job to expand. */
+    size_t total = 0, pos = 0, expanding = 0;
+    for (size_t i = 0; i < in->n_jobs; ++i) {
+        size_t comp;
+        if (!batch_job_expands(&in->jobs[i], &comp)) {
+            ++total;
+            continue;
+        }
+        ++expanding;
+        const char *nl = pos < len ? memchr(plan + pos, '\n', len - pos) : NULL;
+        if (!nl) {
+            set_err(err, "the columns of line %lld's \"columns\": \"each\" are not known (internal)",
+                    (long long)in->jobs[i].line);
+            return 2;
+        }
+        const char *p = plan + pos;
+        if (!strncmp(p, "ok ", 3)) {
+            size_t k = 0;
+            for (const char *q = p + 2; q < nl; ++q) k += *q == ' ';
+            total += k;
+        } else if (!strncmp(p, "bad ", 4)) {
+            ++total;
+        } else {
+            set_err(err, "a line of the columns plan is neither ok nor bad (internal)");
+            return 2;
+        }
+        pos = (size_t)(nl - plan) + 1;
+    }
+    if (pos != len) {
+        set_err(err, "the columns plan has more lines than there are jobs to expand (internal)");
+        return 2;
+    }
+    if (expanding == 0) return 0;
+    struct batch_job *jobs = calloc(total ? total : 1, sizeof *jobs);
+    if (!jobs) {
+        set_err(err, "out of memory expanding \"columns\": \"each\" into %zu jobs", total);
+        return 2;
+    }
+    size_t n = 0;
+    int ok = 1;
+    pos = 0;
+    for (size_t i = 0; i < in->n_jobs && ok; ++i) {
+        struct batch_job *job = &in->jobs[i];
+        size_t comp;
+        if (!batch_job_expands(job, &comp)) {
+            jobs[n++] = *job; /* moved */
+            memset(job, 0, sizeof *job);
+            continue;
+        }
+        const char *p = plan + pos, *nl = memchr(plan + pos, '\n', len - pos);
+        pos = (size_t)(nl - plan) + 1;
+        if (p[0] == 'b') { /* the file could not be read: one bad_job row */
+            jobs[n] = *job;
+            memset(job, 0, sizeof *job);
+            jobs[n].error = malloc((size_t)(nl - (p + 4)) + 1);
+            if (!jobs[n].error) {
+                ok = 0;
+                ++n;
+                break;
+            }
+            memcpy(jobs[n].error, p + 4, (size_t)(nl - (p + 4)));
+            jobs[n].error[nl - (p + 4)] = '\0';
+            jobs[n].each_error = 1;
+            ++n;
+            continue;
+        }
+        for (const char *q = p + 2; q < nl && ok;) {
+            ++q; /* the blank */
+            char *end;
+            const long column = strtol(q, &end, 10);
+            if (end == q || (end != nl && *end != ' ') || column < 1 || column > INT_MAX) {
+                set_err(err, "a bad column in the columns plan (internal)");
+                ok = 0;
+                break;
+            }
+            q = end;
+            struct batch_job *out = &jobs[n++];
+            out->line = job->line;
+            out->each_column = (int)column;
+            const size_t id_len = strlen(job->id);
+            out->id = malloc(id_len + 24);
+            if (!out->id || !copy_options(&job->opt, &out->opt)) {
+                ok = 0;
+                break;
+            }
+            snprintf(out->id, id_len + 24, "%s#%ld", job->id, column);
+            struct cli_component *c = &out->opt.components[comp];
+            c->psd_each = 0;
+            c->psd_column = (int)column;
+        }
+    }
+    if (!ok) { /* the run cannot start: every job freed, *in left empty */
+        if (!err[0]) set_err(err, "out of memory expanding \"columns\": \"each\"");
+        struct batch_input made = {jobs, n};
+        batch_input_free(&made);
+        batch_input_free(in); /* what was not moved */
+        return 2;
+    }
+    for (size_t i = 0; i < in->n_jobs; ++i) { /* the originals of the expanded jobs */
+        free(in->jobs[i].id);
+        free(in->jobs[i].error);
+        cli_free(&in->jobs[i].opt);
+    }
+    free(in->jobs);
+    in->jobs = jobs;
+    in->n_jobs = n;
+    return check_unique_ids(in, err) ? 0 : 2;
+}
+
 /* ---- the whole input ---- */
 
 int batch_format_of_name(const char *name, enum batch_format *format) {
@@ -580,6 +788,57 @@ void batch_input_free(struct batch_input *in) {
     free(in->jobs);
     in->jobs = NULL;
     in->n_jobs = 0;
+}
+
+/* An id names a row of the output (--resume finds rows by it): of jobs
+ * with equal ids, every one after the first (in input order) is refused.
+ * 0 (out of memory, with err) or 1. */
+static int check_unique_ids(struct batch_input *in, char err[BATCH_ERROR_SIZE]) {
+    size_t m = in->n_jobs;
+    size_t *order = malloc((m ? m : 1) * sizeof *order);
+    if (!order) {
+        set_err(err, "out of memory");
+        return 0;
+    }
+    size_t k = 0;
+    for (size_t i = 0; i < m; ++i)
+        if (in->jobs[i].id) order[k++] = i;
+    /* Insertion into a sorted list would be quadratic: sort indices by id,
+     * stable by line (a merge sort through a scratch array). */
+    size_t *tmp = malloc((k ? k : 1) * sizeof *tmp);
+    if (!tmp) {
+        free(order);
+        set_err(err, "out of memory");
+        return 0;
+    }
+    for (size_t width = 1; width < k; width *= 2) {
+        for (size_t lo = 0; lo < k; lo += 2 * width) {
+            size_t mid = lo + width < k ? lo + width : k, hi = lo + 2 * width < k ? lo + 2 * width : k;
+            size_t a = lo, b2 = mid, t = lo;
+            while (a < mid && b2 < hi)
+                tmp[t++] = strcmp(in->jobs[order[a]].id, in->jobs[order[b2]].id) <= 0 ? order[a++] : order[b2++];
+            while (a < mid) tmp[t++] = order[a++];
+            while (b2 < hi) tmp[t++] = order[b2++];
+        }
+        memcpy(order, tmp, k * sizeof *order);
+    }
+    for (size_t i = 1; i < k; ++i) {
+        struct batch_job *prev = &in->jobs[order[i - 1]], *job = &in->jobs[order[i]];
+        if (!strcmp(prev->id, job->id)) {
+            /* equal ids: order[] keeps them by line; every later one is refused */
+            size_t first = i - 1;
+            while (first > 0 && !strcmp(in->jobs[order[first - 1]].id, job->id)) --first;
+            const struct batch_job *f = &in->jobs[order[first]];
+            char made[64] = "";
+            if (f->each_column > 0)
+                snprintf(made, sizeof made, " (its \"columns\": \"each\", column %d)", f->each_column);
+            job_fail(job, "id '%s' is the id of line %lld too%s: ids name rows and must be unique",
+                     cli_quote(job->id).s, (long long)f->line, made);
+        }
+    }
+    free(tmp);
+    free(order);
+    return 1;
 }
 
 int batch_parse(const char *bytes, size_t len, enum batch_format format, const struct batch_defaults *defaults,
@@ -650,49 +909,7 @@ int batch_parse(const char *bytes, size_t len, enum batch_format format, const s
         set_err(err, "no CSV header line (the input is empty)");
         goto fail;
     }
-    /* An id names a row of the output (--resume finds rows by it). */
-    {
-        size_t m = in->n_jobs;
-        size_t *order = malloc((m ? m : 1) * sizeof *order);
-        if (!order) {
-            set_err(err, "out of memory");
-            goto fail;
-        }
-        size_t k = 0;
-        for (size_t i = 0; i < m; ++i)
-            if (in->jobs[i].id) order[k++] = i;
-        /* Insertion into a sorted list would be quadratic: sort indices by id,
-         * stable by line (a merge sort through a scratch array). */
-        size_t *tmp = malloc((k ? k : 1) * sizeof *tmp);
-        if (!tmp) {
-            free(order);
-            set_err(err, "out of memory");
-            goto fail;
-        }
-        for (size_t width = 1; width < k; width *= 2) {
-            for (size_t lo = 0; lo < k; lo += 2 * width) {
-                size_t mid = lo + width < k ? lo + width : k, hi = lo + 2 * width < k ? lo + 2 * width : k;
-                size_t a = lo, b2 = mid, t = lo;
-                while (a < mid && b2 < hi)
-                    tmp[t++] = strcmp(in->jobs[order[a]].id, in->jobs[order[b2]].id) <= 0 ? order[a++] : order[b2++];
-                while (a < mid) tmp[t++] = order[a++];
-                while (b2 < hi) tmp[t++] = order[b2++];
-            }
-            memcpy(order, tmp, k * sizeof *order);
-        }
-        for (size_t i = 1; i < k; ++i) {
-            struct batch_job *prev = &in->jobs[order[i - 1]], *job = &in->jobs[order[i]];
-            if (!strcmp(prev->id, job->id)) {
-                /* equal ids: order[] keeps them by line; every later one is refused */
-                size_t first = i - 1;
-                while (first > 0 && !strcmp(in->jobs[order[first - 1]].id, job->id)) --first;
-                job_fail(job, "id '%s' is the id of line %lld too: ids name rows and must be unique",
-                         cli_quote(job->id).s, (long long)in->jobs[order[first]].line);
-            }
-        }
-        free(tmp);
-        free(order);
-    }
+    if (!check_unique_ids(in, err)) goto fail;
     status = 0;
 fail:
     free(line);

@@ -28,6 +28,9 @@ struct batch_job {
     char *id;       /* malloc'd; NULL if none could be read */
     char *error;    /* malloc'd one-line message if the line is not a valid job, else NULL */
     struct cli_options opt; /* components (psd_path malloc'd), n, tol, have_n; quiet set */
+    int each_column;  /* made by "columns": "each" (batch_expand_columns): the column it reads, else 0 */
+    int each_error;   /* its error is that its "columns": "each" file could not be read (its psd files
+                         still count in the run's fingerprint) */
 };
 
 struct batch_input {
@@ -44,6 +47,22 @@ int batch_parse(const char *bytes, size_t len, enum batch_format format, const s
                 struct batch_input *in, char err[BATCH_ERROR_SIZE]);
 
 void batch_input_free(struct batch_input *in);
+
+/* "columns": "each": the job whose component says it (at most one a job)
+ * becomes one job per candidate value column of that component's file, in
+ * column order, the component reading that column; their ids are ID#K (K
+ * the column, as "column": K takes it), their line the job's. Where the
+ * columns come from is the plan (batch_columns_plan of batch_rows.h, made
+ * where the files are read): one line for each job to expand (no error and
+ * an "each" component), in input order, "ok K1 K2 ...\n" or "bad
+ * MESSAGE\n" (the job becomes a bad_job with that message). Then, as
+ * batch_parse, an id equal to an earlier one is refused. Returns 0, or 2
+ * with a message in err (out of memory, or a plan that does not fit the
+ * jobs: *in is then as it was, or emptied). No I/O. */
+int batch_expand_columns(struct batch_input *in, const char *plan, size_t len, char err[BATCH_ERROR_SIZE]);
+
+/* 1 if the job is to be expanded: no error, and a component with "columns": "each" (*component set). */
+int batch_job_expands(const struct batch_job *job, size_t *component);
 
 /* The format a file name says (.jsonl, .ndjson, .json; .csv): 1 with
  * *format set, 0 if it says none. */

@@ -175,6 +175,59 @@ int batch_run_job(const struct batch_job *job, enum batch_format output, struct 
     return 0;
 }
 
+char *batch_columns_plan(const struct batch_input *in, size_t *len) {
+    char *text = NULL;
+    *len = 0;
+    FILE *out = open_memstream(&text, len);
+    if (!out) return NULL;
+    int *columns = NULL;
+    int capacity = 0, ok = 1;
+    for (size_t i = 0; i < in->n_jobs && ok; ++i) {
+        size_t k;
+        if (!batch_job_expands(&in->jobs[i], &k)) continue;
+        const struct cli_component *c = &in->jobs[i].opt.components[k];
+        rcp_psd_options po;
+        cli_psd_options(c, &po);
+        rcp_psd_info info;
+        memset(&info, 0, sizeof info);
+        info.struct_size = sizeof info;
+        int count = 0, s;
+        for (;;) { /* until columns holds them all */
+            s = rcp_psd_file_columns(c->psd_path, &po, columns, capacity, &count, &info);
+            if (s != RCP_SUCCESS || count <= capacity) break;
+            int *bigger = realloc(columns, (size_t)count * sizeof *bigger);
+            if (!bigger) {
+                ok = 0;
+                break;
+            }
+            columns = bigger;
+            capacity = count;
+        }
+        if (!ok) break;
+        char name[CLI_SHOWN_SIZE + 32], shown[CLI_SHOWN_SIZE], why[RCPACK_PSD_MESSAGE_SIZE + 8];
+        component_name(c, name, sizeof name);
+        cli_printable(c->psd_path, shown, sizeof shown);
+        if (s != RCP_SUCCESS) {
+            if (s == RCP_ENOMEM) ok = 0;
+            fprintf(out, "bad %s '%s': %s\n", name, shown, cli_printable(info.message, why, sizeof why));
+        } else if (count < 1) {
+            fprintf(out, "bad %s '%s': \"columns\": \"each\": the file has no value columns (a sample of "
+                         "diameters has none): leave \"columns\" out\n", name, shown);
+        } else {
+            fputs("ok", out);
+            for (int j = 0; j < count; ++j) fprintf(out, " %d", columns[j]);
+            fputc('\n', out);
+        }
+    }
+    free(columns);
+    if (fclose(out) != 0 || !ok) {
+        free(text);
+        return NULL;
+    }
+    if (!text) text = calloc(1, 1);
+    return text;
+}
+
 unsigned long long batch_fnv1a64(const char *p, size_t n, unsigned long long h) {
     for (size_t i = 0; i < n; ++i) {
         h ^= (unsigned char)p[i];

@@ -23,6 +23,13 @@ struct batch_row {
  * Thread-safe: jobs share nothing. */
 int batch_run_job(const struct batch_job *job, enum batch_format output, struct batch_row *row);
 
+/* The plan of batch_expand_columns (batch_jobs.h): for each job that
+ * expands, the candidate value columns of its "columns": "each" file
+ * (rcp_psd_file_columns, with the component's format, unit and decimal
+ * mark), or why the file cannot be read. Reads those files. malloc'd, *len
+ * bytes (NULL if out of memory). */
+char *batch_columns_plan(const struct batch_input *in, size_t *len);
+
 /* What the output starts with: a line that identifies the run (rcpack's
  * version, the input's FNV-1a hash, size and number of jobs, the defaults,
  * and if psd_files > 0 the hash of the psd files' paths and contents), then

@@ -4,6 +4,7 @@
 #include <ctype.h>
 #include <errno.h>
 #include <float.h>
+#include <limits.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -13,9 +14,11 @@
 #include "cli_text.h"
 #include "rcpack.h"
 
-const char cli_usage[] =
+/* In parts: ISO C compilers need support strings of only 4095 bytes. */
+const char *const cli_usage[] = {
     "usage: rcpack phi [--lognormal D43,SIGMA,VOLUME]... [--mono D,VOLUME]... [--psd FILE[,VOLUME]]...\n"
-    "                  [--psd-format KIND] [--psd-unit UNIT] [-n N] [--tol TOL] [--json]\n"
+    "                  [--psd-format KIND] [--psd-unit UNIT] [--psd-column NAME|INDEX]\n"
+    "                  [--psd-decimal point|comma] [-n N] [--tol TOL] [--json]\n"
     "                  [--rods FILE] [--positions FILE]\n"
     "       rcpack optimize [--lognormal D43,SIGMA]... [--mono D]... [--range DMIN,DMAX,K]\n"
     "                  [--lower X1,X2,...] [--upper X1,X2,...] [-n N] [--json]\n"
@@ -40,9 +43,16 @@ const char cli_usage[] =
     "  --psd-format KIND  for the --psd files after it: classes, lower-edges,\n"
     "                     upper-edges, undersize, oversize, sample, or auto\n"
     "  --psd-unit UNIT    for the --psd files after it whose header names no\n"
-    "                     unit: nm, um or mm. Sizes with a unit are converted to\n"
-    "                     um, so --lognormal and --mono sizes mixed with them are\n"
-    "                     in um\n"
+    "                     unit: nm, um, mm or phi. Sizes with a unit are converted\n"
+    "                     to um, so --lognormal and --mono sizes mixed with them\n"
+    "                     are in um\n"
+    "  --psd-column NAME|INDEX  for the --psd files after it: the value column\n"
+    "                     to read, by its header as written (\"Sample A (%)\") or\n"
+    "                     its index from 1 (digits only); a file with several\n"
+    "                     value columns (samples) is refused without it\n"
+    "  --psd-decimal point|comma  for the --psd files after it whose numbers do\n"
+    "                     not decide it: the decimal mark (the other mark is then\n"
+    "                     read as a thousands separator)\n"
     "                     (components repeat; only volume ratios matter)\n"
     "  -n N               phi at a fixed number of rods N, as the paper reports\n"
     "                     it (a warning names any component with too few rods)\n"
@@ -55,7 +65,7 @@ const char cli_usage[] =
     "  --rods FILE        write the N rods (needs -n), one per line, longest first\n"
     "  --positions FILE   write the packed periodic line (needs -n): per rod its\n"
     "                     left end and length (in --rods order), and the length\n"
-    "\n"
+    "\n",
     "optimize: the volume shares of components of fixed size that maximise\n"
     "phi_RP (rcp_optimize_shares: GSL Nelder-Mead with restarts).\n"
     "  --lognormal D43,SIGMA, --mono D   the components (no volume: the shares\n"
@@ -78,7 +88,8 @@ const char cli_usage[] =
     "Options also take --opt=VALUE. Exit status: 0 success, 1 the computation\n"
     "or writing failed (or --tol was not reached), 2 bad arguments or a file\n"
     "that cannot be read as a size distribution. A progress line is shown on\n"
-    "stderr for runs over a second when stderr is a terminal.\n";
+    "stderr for runs over a second when stderr is a terminal.\n",
+    NULL};
 
 /* Writes "fmt..." to err, one line: control characters become '?'. */
 static void fail(char err[CLI_ERROR_SIZE], const char *fmt, ...) {
@@ -192,7 +203,10 @@ int cli_parse_n(const char *opt, const char *value, int64_t *out, char err[CLI_E
 }
 
 void cli_free(struct cli_options *opt) {
-    for (size_t i = 0; i < opt->n_components; ++i) free((char *)opt->components[i].psd_path);
+    for (size_t i = 0; i < opt->n_components; ++i) {
+        free((char *)opt->components[i].psd_path);
+        free(opt->components[i].psd_column_name);
+    }
     free(opt->components);
     free(opt->lower);
     free(opt->upper);
@@ -338,6 +352,54 @@ int cli_psd_name_value(const char *value, int is_format) {
     return -1;
 }
 
+void cli_psd_unit_names(char buf[CLI_UNIT_NAMES_SIZE]) {
+    buf[0] = '\0';
+    for (int k = 1; k < 16; ++k) { /* RCP_UNIT_NONE (0) last */
+        const char *n = rcp_unit_name(k);
+        if (!n) break;
+        const size_t len = strlen(buf);
+        snprintf(buf + len, CLI_UNIT_NAMES_SIZE - len, "%s%s", k > 1 ? ", " : "", n);
+    }
+    const size_t len = strlen(buf);
+    snprintf(buf + len, CLI_UNIT_NAMES_SIZE - len, " or %s", rcp_unit_name(RCP_UNIT_NONE));
+}
+
+int cli_psd_column_value(const char *opt, const char *value, int *index, int *is_name, char err[CLI_ERROR_SIZE]) {
+    *index = 0;
+    *is_name = 0;
+    if (value[0] == '\0') {
+        fail(err, "%s '': empty (give the value column's header as written, or its index from 1)", opt);
+        return 0;
+    }
+    if (value[strspn(value, "0123456789")] != '\0') {
+        *is_name = 1;
+        return 1;
+    }
+    long long v = 0;
+    for (const char *p = value; *p; ++p) {
+        v = 10 * v + (*p - '0');
+        if (v > INT_MAX) break;
+    }
+    if (v < 1 || v > INT_MAX) {
+        fail(err, "%s '%s': %s", opt, cli_quote(value).s,
+             v < 1 ? "columns are counted from 1" : "not a column index (too large)");
+        return 0;
+    }
+    *index = (int)v;
+    return 1;
+}
+
+int cli_psd_decimal_value(const char *value) {
+    return !strcmp(value, "point") ? '.' : !strcmp(value, "comma") ? ',' : 0;
+}
+
+char *cli_strdup(const char *s) {
+    const size_t len = strlen(s) + 1;
+    char *out = malloc(len);
+    if (out) memcpy(out, s, len);
+    return out;
+}
+
 /* Which command takes which option. */
 enum { FOR_PHI = 1, FOR_OPTIMIZE = 2, FOR_VISCOSITY = 4, FOR_ALL = 7 };
 struct option_spec {
@@ -347,6 +409,7 @@ struct option_spec {
 static const struct option_spec options[] = {
     {"--lognormal", 1, FOR_ALL},       {"--mono", 1, FOR_ALL},          {"--psd", 1, FOR_PHI | FOR_VISCOSITY},
     {"--psd-format", 1, FOR_PHI | FOR_VISCOSITY},                       {"--psd-unit", 1, FOR_PHI | FOR_VISCOSITY},
+    {"--psd-column", 1, FOR_PHI | FOR_VISCOSITY},                       {"--psd-decimal", 1, FOR_PHI | FOR_VISCOSITY},
     {"-n", 1, FOR_ALL},                {"--tol", 1, FOR_PHI | FOR_VISCOSITY},
     {"--rods", 1, FOR_PHI},            {"--positions", 1, FOR_PHI},     {"--range", 1, FOR_OPTIMIZE},
     {"--lower", 1, FOR_OPTIMIZE},      {"--upper", 1, FOR_OPTIMIZE},    {"--phi", 1, FOR_VISCOSITY},
@@ -397,8 +460,9 @@ int cli_parse(int argc, char *const argv[], struct cli_options *opt, char err[CL
     }
     size_t cap = 0, n_lower = 0, n_upper = 0;
     int have_tol = 0, have_phi_max = 0, have_intrinsic = 0;
-    int psd_format = RCP_PSD_AUTO, psd_unit = RCP_UNIT_NONE;
-    const char *pending_psd_option = NULL; /* a --psd-format/--psd-unit no --psd has followed yet */
+    int psd_format = RCP_PSD_AUTO, psd_unit = RCP_UNIT_NONE, psd_column = 0, psd_decimal = 0;
+    const char *psd_column_name = NULL;    /* points into argv */
+    const char *pending_psd_option = NULL; /* a --psd-format/-unit/-column/-decimal no --psd has followed yet */
     for (int i = 2; i < argc; ++i) {
         const char *arg = argv[i];
         if (!arg) break;
@@ -465,9 +529,17 @@ int cli_parse(int argc, char *const argv[], struct cli_options *opt, char err[CL
                 struct cli_component *c = &opt->components[opt->n_components];
                 memset(c, 0, sizeof *c);
                 if (!parse_psd(value, c, err)) goto bad;
+                ++opt->n_components; /* counted now: cli_free frees its copies if what follows fails */
                 c->psd_format = psd_format;
                 c->psd_unit = psd_unit;
+                c->psd_column = psd_column;
+                c->psd_decimal = psd_decimal;
+                if (psd_column_name && !(c->psd_column_name = cli_strdup(psd_column_name))) {
+                    fail(err, "--psd: out of memory");
+                    goto bad;
+                }
                 pending_psd_option = NULL;
+                continue;
             } else if (!parse_component(name, value, name[2] == 'm', command != FOR_OPTIMIZE,
                                         &opt->components[opt->n_components], err)) {
                 goto bad;
@@ -477,13 +549,28 @@ int cli_parse(int argc, char *const argv[], struct cli_options *opt, char err[CL
             const int is_format = name[6] == 'f';
             const int k = cli_psd_name_value(value, is_format);
             if (k < 0) {
+                char units[CLI_UNIT_NAMES_SIZE];
+                cli_psd_unit_names(units);
                 fail(err, "%s '%s': expected %s", name, cli_quote(value).s,
-                     is_format ? "auto, classes, lower-edges, upper-edges, undersize, oversize or sample"
-                               : "nm, um, mm or none");
+                     is_format ? "auto, classes, lower-edges, upper-edges, undersize, oversize or sample" : units);
                 goto bad;
             }
             *(is_format ? &psd_format : &psd_unit) = k;
             pending_psd_option = is_format ? "--psd-format" : "--psd-unit";
+        } else if (!strcmp(name, "--psd-column")) {
+            int index, is_name;
+            if (!cli_psd_column_value(name, value, &index, &is_name, err)) goto bad;
+            psd_column = index;
+            psd_column_name = is_name ? value : NULL;
+            pending_psd_option = "--psd-column";
+        } else if (!strcmp(name, "--psd-decimal")) {
+            const int mark = cli_psd_decimal_value(value);
+            if (!mark) {
+                fail(err, "--psd-decimal '%s': expected point or comma", cli_quote(value).s);
+                goto bad;
+            }
+            psd_decimal = mark;
+            pending_psd_option = "--psd-decimal";
         } else if (!strcmp(name, "--range")) {
             if (!parse_range(value, opt, &cap, err)) goto bad;
         } else if (!strcmp(name, "-n")) {

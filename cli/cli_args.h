@@ -16,6 +16,10 @@ struct cli_component {
     const char *text;          /* the option's value, for messages (points into argv) */
     const char *psd_path;      /* --psd FILE[,VOLUME]: the file (malloc'd copy; volume 1 if not given); else NULL */
     int psd_format, psd_unit;  /* --psd: RCP_PSD_* and RCP_UNIT_* from the --psd-format/--psd-unit before it */
+    int psd_column;            /* --psd: the value column from the --psd-column INDEX before it (1-based); 0: none */
+    char *psd_column_name;     /* --psd: the value column from the --psd-column NAME before it (malloc'd); or NULL */
+    int psd_decimal;           /* --psd: '.' or ',' from the --psd-decimal before it; 0: decided by the file */
+    int psd_each;              /* a batch job's psd component with "columns": "each" (expanded before running) */
     int psd_split;             /* --psd: a ",VOLUME" was split off the value */
     int batch_index;           /* a batch job's component: 1 + its index in "components"; 0: the command line */
 };
@@ -69,11 +73,28 @@ int cli_parse_number(const char *s, size_t len, double *out);
  * RCPACK_MAX_RODS. 1 with *out set, else 0 with a message naming opt. */
 int cli_parse_n(const char *opt, const char *value, int64_t *out, char err[CLI_ERROR_SIZE]);
 
-/* A psd format or unit name (auto, classes, ...; nm, um, mm, none): its
+/* A psd format or unit name (auto, classes, ...; nm, um, mm, phi, none): its
  * RCP_PSD_* or RCP_UNIT_* value, or -1. */
 int cli_psd_name_value(const char *value, int is_format);
 
-/* The usage text. */
-extern const char cli_usage[];
+/* The units --psd-unit and a batch job's "unit" take, for messages, into
+ * buf: "nm, um, mm, phi or none" (the names the library knows). */
+#define CLI_UNIT_NAMES_SIZE 96
+void cli_psd_unit_names(char buf[CLI_UNIT_NAMES_SIZE]);
+
+/* A value column as --psd-column takes it (and a batch job's "column"
+ * string): only decimal digits, an index from 1 (*index set, *is_name 0);
+ * anything else, a column's header as written (*is_name 1). 0 for an empty
+ * value, index 0 or one too large, with a message naming opt in err. */
+int cli_psd_column_value(const char *opt, const char *value, int *index, int *is_name, char err[CLI_ERROR_SIZE]);
+
+/* A decimal mark name: "point" '.', "comma" ','; else 0. */
+int cli_psd_decimal_value(const char *value);
+
+/* A malloc'd copy of s (NULL if out of memory). */
+char *cli_strdup(const char *s);
+
+/* The usage text, in parts (NULL-terminated): print them one after another. */
+extern const char *const cli_usage[];
 
 #endif

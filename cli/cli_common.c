@@ -103,6 +103,37 @@ void json_string(FILE *out, const char *s) {
     fputc('"', out);
 }
 
+/* A character as a JSON string ("."), or null for 0. */
+static void json_mark(FILE *out, int mark) {
+    if (mark > 0x20 && mark < 0x7f) {
+        const char s[2] = {(char)mark, '\0'};
+        json_string(out, s);
+    } else {
+        fputs("null", out);
+    }
+}
+
+static const char *encoding_name(int encoding) {
+    return encoding == RCP_TEXT_UTF16LE ? "utf-16le" : encoding == RCP_TEXT_UTF16BE ? "utf-16be" : "utf-8";
+}
+
+/* The version-2 fields of what a psd file read: ", \"lines_after\": ...". */
+static void json_psd_info_v2(FILE *out, const rcp_psd_info *r) {
+    fprintf(out, ", \"lines_after\": %lld, \"value_column\": %d, \"value_columns\": %d, \"value_name\": ",
+            (long long)r->lines_after, r->value_column, r->value_columns);
+    /* cut by the library to RCPACK_PSD_NAME_SIZE bytes: made valid UTF-8 */
+    char name[RCPACK_PSD_NAME_SIZE + 4];
+    char raw[RCPACK_PSD_NAME_SIZE + 1];
+    memcpy(raw, r->value_name, RCPACK_PSD_NAME_SIZE);
+    raw[RCPACK_PSD_NAME_SIZE] = '\0';
+    json_string(out, raw[0] ? cli_printable(raw, name, sizeof name) : NULL);
+    fprintf(out, ", \"horizontal\": %s, \"encoding\": \"%s\", \"decimal_mark\": ", r->horizontal ? "true" : "false",
+            encoding_name(r->encoding));
+    json_mark(out, r->decimal_mark);
+    fputs(", \"thousands_mark\": ", out);
+    json_mark(out, r->thousands_mark);
+}
+
 void json_components(FILE *out, const struct cli_options *opt, const rcp_psd_info *infos) {
     fputc('[', out);
     for (size_t i = 0; i < opt->n_components; ++i) {
@@ -115,9 +146,11 @@ void json_components(FILE *out, const struct cli_options *opt, const rcp_psd_inf
                 const rcp_psd_info *r = &infos[i];
                 fprintf(out,
                         ", \"read\": {\"format\": \"%s\", \"rows\": %lld, \"unit\": \"%s\", \"size_min\": %s, "
-                        "\"size_max\": %s, \"value_sum\": %s, \"full_scale\": %s}",
+                        "\"size_max\": %s, \"value_sum\": %s, \"full_scale\": %s",
                         rcp_psd_kind_name(r->kind), (long long)r->rows, rcp_unit_name(r->unit), num(r->size_min).s,
                         num(r->size_max).s, num(r->value_sum).s, num(r->full_scale).s);
+                json_psd_info_v2(out, r);
+                fputc('}', out);
             }
             fputc('}', out);
             continue;
@@ -170,6 +203,16 @@ const char *component_name(const struct cli_component *c, char *buf, size_t size
     return buf;
 }
 
+void cli_psd_options(const struct cli_component *c, rcp_psd_options *po) {
+    memset(po, 0, sizeof *po);
+    po->struct_size = sizeof *po;
+    po->format = c->psd_format;
+    po->unit = c->psd_unit;
+    po->column = c->psd_column;
+    po->decimal_mark = c->psd_decimal;
+    po->column_name = c->psd_column_name;
+}
+
 /* A psd component: read and add through the library's reader. 0 on
  * success, else the exit status with a one-line message in msg. */
 static int add_psd(rcp_dist *d, const struct cli_component *c, rcp_psd_info *info, char msg[CLI_MESSAGE_SIZE]) {
@@ -182,7 +225,9 @@ static int add_psd(rcp_dist *d, const struct cli_component *c, rcp_psd_info *inf
         return EXIT_USAGE;
     }
     info->struct_size = sizeof *info;
-    const int s = rcp_dist_add_psd_file(d, c->psd_path, c->psd_format, c->psd_unit, c->volume, info);
+    rcp_psd_options po;
+    cli_psd_options(c, &po);
+    const int s = rcp_dist_add_psd_file_opt(d, c->psd_path, &po, c->volume, info);
     if (s == RCP_SUCCESS) return 0;
     char text[RCPACK_PSD_MESSAGE_SIZE + 8], name[CLI_SHOWN_SIZE + 32];
     cli_printable(info->message, text, sizeof text);

@@ -56,11 +56,15 @@ const char *component_option(const struct cli_component *c);
  * command line), or "components[2] (psd)" (a batch job). Returns buf. */
 const char *component_name(const struct cli_component *c, char *buf, size_t size);
 
+/* The reader's options of a psd component (format, unit, value column,
+ * decimal mark), into *po. */
+void cli_psd_options(const struct cli_component *c, rcp_psd_options *po);
+
 /* Room for a one-line message about a job or a component. */
 #define CLI_MESSAGE_SIZE 1024
 
 /* A distribution of the parsed components (--psd files read here, by
- * rcp_dist_add_psd_file; infos, if not NULL, has one entry per component
+ * rcp_dist_add_psd_file_opt; infos, if not NULL, has one entry per component
  * and receives what each --psd read). Returns 0 with *out set (destroy with
  * rcp_dist_destroy), or an exit status after a message on stderr naming
  * the component. */

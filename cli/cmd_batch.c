@@ -50,6 +50,9 @@ const char batch_usage[] =
     "                 \"d43\": 1, \"sigma\": 0.3, \"volume\": 0.5}, {\"kind\": \"mono\",\n"
     "                 \"d\": 2, \"volume\": 0.5}, {\"kind\": \"psd\", \"path\": \"lot-7.csv\"}],\n"
     "                 \"n\": N, \"tol\": TOL}; \"task\": \"optimize\" for the best shares;\n"
+    "                 a psd component takes \"format\", \"unit\", \"column\" (NAME or\n"
+    "                 INDEX) and \"decimal\" as rcpack phi's --psd-*, or \"columns\":\n"
+    "                 \"each\": a job (rows ID#K) for each sample column K of its file;\n"
     "                 or CSV with a header: id,d43,sigma[,volume] (a lognormal a\n"
     "                 row) or id,d43_1,sigma_1,volume_1,d43_2,... (a mixture),\n"
     "                 optionally n and tol columns. The format: --input-format,\n"
@@ -242,7 +245,7 @@ static unsigned long long psd_fingerprint(const struct batch_input *in, size_t *
     char buf[1 << 15];
     for (size_t i = 0; i < in->n_jobs; ++i) {
         const struct batch_job *job = &in->jobs[i];
-        if (job->error) continue;
+        if (job->error && !job->each_error) continue;
         for (size_t k = 0; k < job->opt.n_components; ++k) {
             const char *path = job->opt.components[k].psd_path;
             if (!path) continue;
@@ -259,6 +262,44 @@ static unsigned long long psd_fingerprint(const struct batch_input *in, size_t *
         }
     }
     return h;
+}
+
+/* "columns": "each": rank 0 (or the only process) reads the files' columns
+ * and every rank expands its jobs by the same plan, so that job indices
+ * mean the same jobs everywhere. Called by every rank. 0, or an exit status
+ * after a message. */
+static int expand_columns(struct batch_input *in, int rank, int size) {
+    char *plan = NULL;
+    size_t len = 0;
+    int status = 0;
+    if (rank == 0 && !(plan = batch_columns_plan(in, &len))) status = EXIT_FAILED;
+#if RCPACK_WITH_MPI
+    if (size > 1) {
+        long long shared[2] = {status, (long long)len};
+        MPI_Bcast(shared, 2, MPI_LONG_LONG, 0, MPI_COMM_WORLD);
+        status = (int)shared[0];
+        len = (size_t)shared[1];
+        if (status == 0 && rank != 0 && !(plan = malloc(len + 1))) MPI_Abort(MPI_COMM_WORLD, EXIT_FAILED);
+        for (size_t off = 0; status == 0 && off < len; off += 1 << 30) {
+            const size_t chunk = len - off < (1u << 30) ? len - off : (1u << 30);
+            MPI_Bcast(plan + off, (int)chunk, MPI_CHAR, 0, MPI_COMM_WORLD);
+        }
+    }
+#else
+    (void)size;
+#endif
+    char err[BATCH_ERROR_SIZE];
+    if (status == 0 && batch_expand_columns(in, plan, len, err) != 0) {
+        fprintf(stderr, "rcpack: batch: %s\n", err);
+        status = EXIT_FAILED;
+#if RCPACK_WITH_MPI
+        if (size > 1) MPI_Abort(MPI_COMM_WORLD, EXIT_FAILED); /* the ranks would disagree on the jobs */
+#endif
+    } else if (status != 0 && rank == 0) {
+        fprintf(stderr, "rcpack: batch: out of memory reading the columns of the \"columns\": \"each\" files\n");
+    }
+    free(plan);
+    return status;
 }
 
 /* Writes all of buf. 0, or errno. */
@@ -840,6 +881,7 @@ int cmd_batch(int argc, char **argv) {
             status = EXIT_USAGE;
         }
     }
+    if (status == 0) status = expand_columns(&in, rank, size);
     if (status == 0 && rank == 0) {
         size_t psd_files = 0;
         const unsigned long long psd_hash = psd_fingerprint(&in, &psd_files);

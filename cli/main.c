@@ -158,7 +158,7 @@ int main(int argc, char **argv) {
         return EXIT_USAGE;
     }
     if (opt.action == CLI_HELP) {
-        fputs(cli_usage, stdout);
+        for (const char *const *part = cli_usage; *part; ++part) fputs(*part, stdout);
         cli_free(&opt);
         return flush_stdout();
     }

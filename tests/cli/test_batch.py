@@ -2,16 +2,19 @@
 """CTest cli_batch_*: rcpack batch.
 
   cli_batch_values     each row is what rcpack phi --json gives for the job;
-                       CSV and JSON Lines input and output agree
+                       CSV and JSON Lines input and output agree; "columns":
+                       "each" makes a job of each sample of a file
   cli_batch_threads    the same bytes with 1, 2, 5 and the default (all) threads
   cli_batch_resume     a run killed with SIGKILL at several moments leaves only
                        whole rows, and --resume completes it to the bytes of
-                       an uninterrupted run; a row cut short is dropped
+                       an uninterrupted run (also one whose jobs expand into
+                       columns); a row cut short is dropped
   cli_batch_bad        bad jobs get rows naming their line (the batch runs on);
                        a bad input, output or --resume: exit 2, nothing touched
   cli_batch_progress   the progress line on a terminal only
-  cli_batch_mpi_identical  2 MPI ranks give the bytes of 1 process (needs
-                       MPIEXEC; run only when rcpack is built with MPI)
+  cli_batch_mpi_identical  2 MPI ranks give the bytes of 1 process, jobs
+                       expanded into columns too (needs MPIEXEC; run only
+                       when rcpack is built with MPI)
 
 Usage: test_batch.py RCPACK_EXECUTABLE DATA_DIR WORKDIR [MPIEXEC] TestCase...
 (python3 stdlib)
@@ -151,6 +154,58 @@ class Values(unittest.TestCase):
         self.assertGreater(bad, 5)
         self.assertGreater(len(rows) - bad, 5)
 
+    def test_columns_each_makes_a_job_of_each_sample(self):
+        """A day's measurements in one export: "columns": "each" makes one
+        job, and one row, of each sample column, ID#K, each what rcpack phi
+        --psd-column K gives; "column" picks one."""
+        two = "psd/two_samples.csv"
+        psd = lambda path, **kw: dict({"kind": "psd", "path": path}, **kw)
+        jobs = [
+            {"id": "day", "components": [psd(two, columns="each")], "n": 16000},
+            {"id": "one", "components": [psd("psd/plain_powder.csv", columns="each")], "n": 16000},
+            {"id": "A", "components": [psd(two, column="Sample A (%)")], "n": 16000},
+            {"id": "B", "components": [psd(two, column=4)], "n": 16000},
+            {"id": "mixed", "components": [lognormal(3.0, 0.2, 0.5), psd(two, columns="each", volume=0.5)],
+             "n": 16000},
+            {"id": "records", "components": [psd("psd/mastersizer3000_records.csv", columns="each")], "n": 16000},
+            {"id": "decided", "components": [psd(two, columns="each", decimal="point", format="classes")],
+             "n": 16000},
+        ]
+        p = run(["batch", write("each.jsonl", "".join(json.dumps(j) + "\n" for j in jobs)), "--output-format",
+                 "jsonl", "--psd-dir", DATA])
+        self.assertEqual(p.returncode, 0, p.stderr)
+        lines = p.stdout.decode().splitlines()
+        rows = [json.loads(l) for l in lines[1:]]
+        self.assertEqual(json.loads(lines[0])["jobs"], len(rows))  # the head counts the rows
+        self.assertEqual([(r["id"], r["line"]) for r in rows],
+                         [("day#3", 1), ("day#4", 1), ("one#3", 2), ("A", 3), ("B", 4), ("mixed#3", 5),
+                          ("mixed#4", 5), ("records#2", 6), ("records#3", 6), ("decided#3", 7), ("decided#4", 7)])
+        self.assertTrue(all(r["status"] == "ok" for r in rows), rows)
+        by_id = {r["id"]: r for r in rows}
+        for ids, args in ((("day#3", "A", "decided#3"), ["--psd-column", "3", "--psd", two]),
+                          (("day#4", "B", "decided#4"), ["--psd-column", "4", "--psd", two]),
+                          (("one#3",), ["--psd", "psd/plain_powder.csv"]),
+                          (("mixed#3",), ["--lognormal", "3,0.2,0.5", "--psd-column", "3", "--psd", two + ",0.5"]),
+                          (("mixed#4",), ["--lognormal", "3,0.2,0.5", "--psd-column", "4", "--psd", two + ",0.5"]),
+                          (("records#2",), ["--psd-column", "2", "--psd", "psd/mastersizer3000_records.csv"]),
+                          (("records#3",), ["--psd-column", "3", "--psd", "psd/mastersizer3000_records.csv"])):
+            q = run(["phi", "--json", "-n", "16000"] + args, cwd=DATA)
+            self.assertEqual(q.returncode, 0, q.stderr)
+            ref = json.loads(q.stdout)
+            for i in ids:
+                self.assertEqual((by_id[i]["phi"], by_id[i]["n_used"], by_id[i]["warnings"]),
+                                 (ref["phi"], ref["n"], ref["warnings"]), (i, args))  # the same double
+        twins = [json.loads(run(["phi", "--json", "-n", "16000", "--psd", os.path.join(DATA, "psd", f)]).stdout)["phi"]
+                 for f in ("plain_powder.csv", "plain_powder_q.csv")]
+        self.assertAlmostEqual(by_id["day#3"]["phi"], twins[0], delta=1e-12)
+        self.assertAlmostEqual(by_id["day#4"]["phi"], twins[1], delta=1e-12)
+        self.assertNotEqual(by_id["day#3"]["phi"], by_id["day#4"]["phi"])
+        # CSV output: the same rows
+        c = run(["batch", path("each.jsonl"), "--psd-dir", DATA])
+        self.assertEqual(c.returncode, 0, c.stderr)
+        self.assertEqual([(r["id"], int(r["line"]), float(r["phi"])) for r in csv_rows(c.stdout)],
+                         [(r["id"], r["line"], r["phi"]) for r in rows])
+
     def test_optimize_jobs_equal_rcpack_optimize(self):
         job = {"id": "opt", "task": "optimize", "n": 4000,
                "components": [{"kind": "mono", "d": 1}, {"kind": "lognormal", "d43": 5, "sigma": 0.2},
@@ -212,8 +267,9 @@ class Threads(unittest.TestCase):
 
 
 class Resume(unittest.TestCase):
-    def kill_and_resume(self, fmt, rows_before_kill, tag):
-        jobs = path("resume.jsonl")
+    def kill_and_resume(self, fmt, rows_before_kill, tag, jobs=None, full=None):
+        jobs = jobs or path("resume.jsonl")
+        full = full or self.full
         out = path("resume_%s.%s" % (tag, fmt))
         if os.path.exists(out):
             os.remove(out)
@@ -234,12 +290,12 @@ class Resume(unittest.TestCase):
         with open(out, "rb") as f:
             cut = f.read()
         self.assertTrue(cut.endswith(b"\n"), "a half row at the end")
-        self.assertLess(cut.count(b"\n"), self.full[fmt].count(b"\n"), "killed too late to test anything")
-        self.assertTrue(self.full[fmt].startswith(cut), "the rows written before the kill differ")
+        self.assertLess(cut.count(b"\n"), full[fmt].count(b"\n"), "killed too late to test anything")
+        self.assertTrue(full[fmt].startswith(cut), "the rows written before the kill differ")
         p = run(["batch", jobs, "-j", "2", "-o", out, "--resume"])
         self.assertEqual(p.returncode, 0, p.stderr)
         with open(out, "rb") as f:
-            self.assertEqual(f.read(), self.full[fmt])
+            self.assertEqual(f.read(), full[fmt])
 
     @classmethod
     def setUpClass(cls):
@@ -255,6 +311,47 @@ class Resume(unittest.TestCase):
         for k, rows in enumerate((3, 40, 150)):
             self.kill_and_resume("csv", rows, "csv%d" % k)
         self.kill_and_resume("jsonl", 60, "jsonl")
+
+    def test_sigkill_then_resume_of_jobs_expanded_into_columns(self):
+        """Jobs that expand ("columns": "each") into two rows each: killed
+        midway (between the two rows of a job, too) and resumed, the bytes
+        of an uninterrupted run; the file changed, resuming is refused."""
+        two = os.path.join(DATA, "psd", "two_samples.csv")
+        shutil.copy(two, path("two.csv"))
+        rng = random.Random(9)
+        jobs = write("resume_each.jsonl", "".join(json.dumps({"id": "lot-%03d" % i, "n": 1000000, "components": [
+            {"kind": "psd", "path": "two.csv", "columns": "each", "volume": 1},
+            lognormal(round(10 ** rng.uniform(0, 2), 3), round(rng.uniform(0, 1), 3), round(rng.uniform(0.1, 1), 3))]})
+            + "\n" for i in range(80)))
+        full = {}
+        for fmt in ("csv", "jsonl"):
+            p = run(["batch", jobs, "-o", path("resume_each_full." + fmt)])
+            self.assertEqual(p.returncode, 0, p.stderr)
+            full[fmt] = read("resume_each_full." + fmt)
+        rows = csv_rows(full["csv"])
+        self.assertEqual([r["id"] for r in rows[:4]], ["lot-000#3", "lot-000#4", "lot-001#3", "lot-001#4"])
+        self.assertEqual(len(rows), 160)
+        self.assertIn(b", 160 jobs;", full["csv"].split(b"\n")[0])
+        for k, n_rows in enumerate((4, 31, 90)):  # lines of the file, its 2 head lines included
+            self.kill_and_resume("csv", n_rows, "each%d" % k, jobs, full)
+        self.kill_and_resume("jsonl", 51, "each_jsonl", jobs, full)
+        # cut between the two rows of a job (row 29 of 160 is lot-014#3): resumed from lot-014#4
+        for fmt, head in (("csv", 2), ("jsonl", 1)):
+            out = path("resume_each_odd." + fmt)
+            with open(out, "wb") as f:
+                f.write(b"".join(full[fmt].splitlines(True)[:head + 29]))
+            p = run(["batch", jobs, "-o", out, "--resume"])
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertEqual(read("resume_each_odd." + fmt), full[fmt])
+        # the file's content is in the first line: changed, --resume refuses
+        out = path("resume_each_changed.csv")
+        with open(out, "wb") as f:
+            f.write(b"".join(full["csv"].splitlines(True)[:10]))
+        with open(path("two.csv"), "ab") as f:
+            f.write(b"\n")
+        q = run(["batch", jobs, "-o", out, "--resume"])
+        self.assertEqual(q.returncode, 2, q.stderr)
+        self.assertIn(b"first line differs", q.stderr)
 
     def test_row_cut_short_is_dropped(self):
         full = self.full["csv"]
@@ -360,6 +457,62 @@ class Bad(unittest.TestCase):
             self.assertEqual(status[line]["status"], "bad_job", status[line])
             self.assertIn(words, status[line]["message"], status[line])
             self.assertIsNone(status[line]["phi"])
+
+    def test_bad_column_fields(self):
+        """One bad_job row for a job whose "column"/"columns" is wrong or
+        whose file cannot be read; expanded ids that collide are refused
+        as any equal ids are."""
+        two = os.path.join(DATA, "psd", "two_samples.csv")
+        garbage = write("garbage.csv", "this is,not\na table,of sizes\n")
+        psd = lambda **kw: dict({"kind": "psd", "path": two}, **kw)
+        lines = [
+            {"id": "both", "components": [psd(column=3, columns="each")]},
+            {"id": "all", "components": [psd(columns="all")]},
+            {"id": "true", "components": [psd(columns=True)]},
+            {"id": "twice", "components": [psd(columns="each"), psd(columns="each")]},
+            {"id": "zero", "components": [psd(column=0)]},
+            {"id": "half", "components": [psd(column=2.5)]},
+            {"id": "empty", "components": [psd(column="")]},
+            {"id": "decimal", "components": [psd(decimal="dot")]},
+            {"id": "nofile", "components": [dict(psd(columns="each"), path=os.path.join(WORK, "none.csv"))]},
+            {"id": "unreadable", "components": [dict(psd(columns="each"), path=garbage)]},
+            {"id": "ambiguous", "components": [psd()], "n": 2000},
+            {"id": "notthere", "components": [psd(column="Sample C (%)")], "n": 2000},
+            {"id": "x", "components": [psd(columns="each")], "n": 2000},
+            {"id": "x#4", "components": [lognormal(1, 0.5)], "n": 2000},
+            {"id": "y#3", "components": [lognormal(1, 0.5)], "n": 2000},
+            {"id": "y", "components": [psd(columns="each")], "n": 2000},
+            {"id": "sample", "components": [dict(psd(columns="each"),
+                                                 path=os.path.join(DATA, "psd", "sample_diameters.txt"))]},
+        ]
+        p = run(["batch", write("bad_columns.jsonl", "".join(json.dumps(l) + "\n" for l in lines)),
+                 "--output-format", "jsonl"])
+        self.assertEqual(p.returncode, 1, p.stderr)
+        rows = [json.loads(l) for l in p.stdout.decode().splitlines()[1:]]
+        self.assertEqual([(r["id"], r["line"]) for r in rows],
+                         [(l["id"], i + 1) for i, l in enumerate(lines[:12])] +
+                         [("x#3", 13), ("x#4", 13), ("x#4", 14), ("y#3", 15), ("y#3", 16), ("y#4", 16),
+                          ("sample", 17)])
+        by_line = {}
+        for r in rows:
+            by_line.setdefault(r["line"], []).append(r)
+        expect = {1: '"column" and "columns": give one', 2: '"columns" must be "each"', 3: '"columns" must be "each"',
+                  4: 'components[1]: "columns": "each" again', 5: '"column" must be', 6: '"column" must be',
+                  7: '"column" must be', 8: '"decimal" must be "point" or "comma"', 9: "none.csv",
+                  10: "components[0] (psd) '%s': " % garbage, 11: "--psd-column", 12: "Sample C",
+                  17: "no value columns (a sample of diameters has none)"}
+        for line, words in expect.items():
+            (row,) = by_line[line]
+            self.assertEqual(row["status"], "bad_job", row)
+            self.assertIn(words, row["message"], row)
+            self.assertIsNone(row["phi"])
+        self.assertIn("Sample A (%)", by_line[11][0]["message"])  # the candidates are listed
+        self.assertTrue(by_line[9][0]["message"].startswith("components[0] (psd) '%s'" % os.path.join(WORK, "none.csv")),
+                        by_line[9][0])
+        self.assertEqual([r["status"] for r in by_line[13] + by_line[14]], ["ok", "ok", "bad_job"])
+        self.assertIn("id 'x#4' is the id of line 13 too", by_line[14][0]["message"])
+        self.assertEqual([r["status"] for r in by_line[15] + by_line[16]], ["ok", "bad_job", "ok"])
+        self.assertIn("id 'y#3' is the id of line 15 too", by_line[16][0]["message"])
 
     def test_nul_escapes_and_utf8(self):
         lines = [
@@ -524,6 +677,15 @@ class Mpi(unittest.TestCase):
                            stderr=subprocess.PIPE, timeout=900, env=env)
         self.assertEqual(r.returncode, 1, r.stderr)
         self.assertEqual(r.stdout, run(["batch", bad]).stdout)
+        # jobs that expand into columns: rank 0 reads the columns, every rank runs the same jobs
+        two = os.path.join(DATA, "psd", "two_samples.csv")
+        each = write("mpi_each.jsonl", "".join(json.dumps({"id": "e%d" % i, "n": 4000, "components": [
+            {"kind": "psd", "path": two, "columns": "each"}, lognormal(1 + i, 0.2)]}) + "\n" for i in range(20)))
+        r = subprocess.run([MPIEXEC, "-n", "2"] + extra + [EXE, "batch", each, "-j", "1"], stdout=subprocess.PIPE,
+                           stderr=subprocess.PIPE, timeout=900, env=env)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(r.stdout, run(["batch", each]).stdout)
+        self.assertEqual(len(csv_rows(r.stdout)), 40)
 
 
 if __name__ == "__main__":

@@ -65,8 +65,14 @@ static int parse_checked(int argc, char **argv, struct cli_options *opt) {
                           c->volume >= 0 && isfinite(c->volume) && !c->mono,
                       "psd component %zu", i);
                 CHECK(c->psd_format >= 0 && c->psd_format <= RCP_PSD_SAMPLE && c->psd_unit >= 0 &&
-                          c->psd_unit <= RCP_UNIT_MM,
+                          c->psd_unit <= RCP_UNIT_PHI,
                       "psd format and unit %zu", i);
+                /* a column by index (>= 1) or by name (not only digits, not empty), not both */
+                CHECK(c->psd_column >= 0 && !(c->psd_column > 0 && c->psd_column_name) &&
+                          (!c->psd_column_name ||
+                           (c->psd_column_name[0] && c->psd_column_name[strspn(c->psd_column_name, "0123456789")])),
+                      "psd column %zu", i);
+                CHECK(c->psd_decimal == 0 || c->psd_decimal == '.' || c->psd_decimal == ',', "psd decimal %zu", i);
                 continue;
             }
             CHECK(isfinite(c->d43) && c->d43 > 0 && isfinite(c->sigma) && c->sigma >= 0 && isfinite(c->volume) &&
@@ -95,7 +101,19 @@ static const struct expected table[] = {
     {{"phi", "--psd-format", "lower-edges", "--psd", "a.csv"}, 0, RCPACK_N_AUTO, 1, NULL},
     {{"phi", "--psd", "a.csv", "--psd-unit", "mm"}, 2, 0, 0, "--psd-unit applies to the --psd files after it"},
     {{"phi", "--psd-format", "volume", "--psd", "a.csv"}, 2, 0, 0, "--psd-format 'volume': expected auto, classes"},
-    {{"phi", "--psd-unit", "inch", "--psd", "a.csv"}, 2, 0, 0, "expected nm, um, mm or none"},
+    {{"phi", "--psd-unit", "inch", "--psd", "a.csv"}, 2, 0, 0, "expected nm, um, mm"},
+    {{"phi", "--psd-column", "Sample A (%)", "--psd", "a.csv", "--psd-column=4", "--psd", "b.csv"}, 0, RCPACK_N_AUTO,
+     2, NULL},
+    {{"phi", "--psd-decimal", "comma", "--psd", "a.csv"}, 0, RCPACK_N_AUTO, 1, NULL},
+    {{"viscosity", "--phi", "0.5", "--psd-column", "3", "--psd", "a.csv"}, 0, RCPACK_N_AUTO, 1, NULL},
+    {{"phi", "--psd", "a.csv", "--psd-column", "3"}, 2, 0, 0, "--psd-column applies to the --psd files after it"},
+    {{"phi", "--psd", "a.csv", "--psd-decimal", "point"}, 2, 0, 0, "--psd-decimal applies to the --psd files"},
+    {{"phi", "--psd-column", "0", "--psd", "a.csv"}, 2, 0, 0, "--psd-column '0': columns are counted from 1"},
+    {{"phi", "--psd-column", "000", "--psd", "a.csv"}, 2, 0, 0, "counted from 1"},
+    {{"phi", "--psd-column=", "--psd", "a.csv"}, 2, 0, 0, "--psd-column '': empty"},
+    {{"phi", "--psd-column", "2147483648", "--psd", "a.csv"}, 2, 0, 0, "too large"},
+    {{"phi", "--psd-decimal", "dot", "--psd", "a.csv"}, 2, 0, 0, "expected point or comma"},
+    {{"optimize", "--psd-column", "3", "--mono", "1"}, 2, 0, 0, "not an option of 'optimize'"},
     {{"phi", "--psd", "a.csv,-1"}, 2, 0, 0, "VOLUME must be >= 0"},
     {{"phi", "--psd", ",2"}, 2, 0, 0, "empty file name"},
     {{"phi", "--mono", "1,1", "--rods", "r.txt"}, 2, 0, 0, "--rods needs one fixed -n N"},
@@ -128,7 +146,8 @@ static const char *const pool[] = {
     "inf", "-inf", "1,2,3,4", ",,", ",", "", "0x1p3,0,1", "1e-320,0,1", "9999999999999999999999",
     "1099511627776", "-9223372036854775808", " 1", "1 ", "=", "--=", "-", "--", "phi phi", "\xff\xfe",
     "1,nan,1", "1,0.5,inf", "out.txt", "-nnn", "-n-1", "--lognormal=1,0,0", "--mono=1,0", "--psd",
-    "--psd=in.csv", "--psd=in.csv,2", "--psd-format", "undersize", "--psd-unit", "mm", "optimize", "viscosity", "--tol", "--tol=1e-6", "1e-6", "--range", "1,10,3", "--range=1,10,65",
+    "--psd=in.csv", "--psd=in.csv,2", "--psd-format", "undersize", "--psd-unit", "mm", "--psd-column",
+    "--psd-column=3", "Sample A (%)", "--psd-decimal", "comma", "point", "--psd-decimal=point", "optimize", "viscosity", "--tol", "--tol=1e-6", "1e-6", "--range", "1,10,3", "--range=1,10,65",
     "--lower", "--upper", "0.5,0.6", "0.1,0.2,0.3", "--phi", "--phi=0.5,0.6", "--phi-max", "0.64", "--intrinsic",
     "2.5", "--mono=3", "--lognormal=1,0.5", "1,0.5", "--phi-max=0.64",
 };
@@ -188,6 +207,26 @@ int main(void) {
             CHECK(!strcmp(c[2].psd_path, "c,x.csv") && c[2].volume == 1.0 && c[2].psd_format == RCP_PSD_AUTO &&
                       c[2].psd_unit == RCP_UNIT_MM,
                   "c,x.csv whole, auto, still mm");
+        }
+        cli_free(&opt);
+    }
+    /* --psd-column and --psd-decimal hold for the --psd files after them: an
+     * index (digits only) or a name (copied, whole), the last one given. */
+    {
+        char *argv[] = {"rcpack", "phi", "--psd", "a.csv", "--psd-column", "Sample A (%)", "--psd-decimal", "comma",
+                        "--psd", "b.csv", "--psd-column", "04", "--psd", "c.csv", "--psd-column", "x3", "--psd",
+                        "d.csv"};
+        CHECK(parse_checked(18, argv, &opt) == 0, "--psd with columns");
+        CHECK(opt.n_components == 4, "4 psd components");
+        if (opt.n_components == 4) {
+            const struct cli_component *c = opt.components;
+            CHECK(c[0].psd_column == 0 && !c[0].psd_column_name && c[0].psd_decimal == 0, "a.csv as given");
+            CHECK(c[1].psd_column == 0 && c[1].psd_column_name && !strcmp(c[1].psd_column_name, "Sample A (%)") &&
+                      c[1].psd_decimal == ',',
+                  "b.csv: column 'Sample A (%%)', decimal comma");
+            CHECK(c[2].psd_column == 4 && !c[2].psd_column_name && c[2].psd_decimal == ',', "c.csv: column 4");
+            CHECK(c[3].psd_column == 0 && c[3].psd_column_name && !strcmp(c[3].psd_column_name, "x3"),
+                  "d.csv: column 'x3'");
         }
         cli_free(&opt);
     }

@@ -3,7 +3,9 @@
 tests/data/psd through the library's reader: every styled export gives the
 phi of its plain twin, every bad variant exits 2 with one line naming the
 file and a line number, --psd-format and --psd-unit decide what a file does
-not, volumes mix, --json says what was read.
+not, --psd-column chooses one sample of a file with several (and a file
+with several is refused without it), --psd-decimal decides the decimal
+mark, volumes mix, --json says what was read.
 
 Usage: test_cli_psd.py RCPACK_CLI DATA_DIR WORK_DIR   (python3 stdlib)
 """
@@ -19,12 +21,12 @@ del sys.argv[1:4]
 PSD = os.path.join(DATA, "psd")
 
 
-def run(*args):
-    return subprocess.run([CLI, "phi"] + list(args), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+def run(*args, command="phi"):
+    return subprocess.run([CLI, command] + list(args), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
 
 
-def phi(*args):
-    p = run(*(list(args) + ["--json"]))
+def phi(*args, command="phi"):
+    p = run(*(list(args) + ["--json"]), command=command)
     if p.returncode != 0:
         raise AssertionError("%s: exit %d: %s" % (args, p.returncode, p.stderr))
     return json.loads(p.stdout)
@@ -66,7 +68,111 @@ class CliPsd(unittest.TestCase):
         self.assertEqual(j["components"][0], {
             "kind": "psd", "file": path, "volume": 2,
             "read": {"format": "undersize", "rows": 11, "unit": "mm", "size_min": 63, "size_max": 63000,
-                     "value_sum": 100, "full_scale": 100}})
+                     "value_sum": 100, "full_scale": 100, "lines_after": 0, "value_column": 4,
+                     "value_columns": 1, "value_name": "Cumulative passing (%)", "horizontal": False,
+                     "encoding": "utf-8", "decimal_mark": ",", "thousands_mark": None}})
+        read = phi("--psd", os.path.join(PSD, "plain_powder.csv"), "-n", "1000")["components"][0]["read"]
+        self.assertEqual((read["value_column"], read["value_name"], read["decimal_mark"], read["horizontal"]),
+                         (3, "volume_percent", ".", False))
+
+    def test_several_samples_need_psd_column(self):
+        """A file with two samples side by side (columns) or one above the
+        other (the rows of a horizontal table): refused without
+        --psd-column, listing the candidates; with it, each sample is its
+        single-sample twin."""
+        p_phi = phi("--psd", os.path.join(PSD, "plain_powder.csv"), "-n", "16000")["phi"]
+        q_phi = phi("--psd", os.path.join(PSD, "plain_powder_q.csv"), "-n", "16000")["phi"]
+        self.assertGreater(abs(p_phi - q_phi), 1e-6)  # two samples, two answers
+        records = os.path.join(PSD, "mastersizer3000_records.csv")
+        with open(records, encoding="utf-8-sig") as f:
+            labels = [line.split(",")[0] for line in f if line.startswith("Volume In")]
+        self.assertEqual(len(labels), 2)
+        for name, columns, names in (("two_samples.csv", (3, 4), ("Sample A (%)", "Sample B (%)")),
+                                     ("mastersizer3000_records.csv", (2, 3), labels)):
+            path = os.path.join(PSD, name)
+            with self.subTest(name):
+                p = run("--psd", path, "-n", "16000")
+                self.assertEqual(p.returncode, 2, p.stderr)
+                self.assertEqual(p.stdout, "")
+                self.assertEqual(p.stderr.count("\n"), 1, p.stderr)
+                self.assertTrue(p.stderr.startswith("rcpack: --psd '%s': " % path), p.stderr)
+                self.assertIn("--psd-column", p.stderr)
+                for column_name in names:
+                    self.assertIn(column_name, p.stderr)
+                for column, column_name, ref in zip(columns, names, (p_phi, q_phi)):
+                    for choice in (str(column), column_name):
+                        j = phi("--psd-column", choice, "--psd", path, "-n", "16000")
+                        self.assertAlmostEqual(j["phi"], ref, delta=1e-12, msg=(name, choice))
+                        read = j["components"][0]["read"]
+                        self.assertEqual((read["value_column"], read["value_columns"], read["value_name"]),
+                                         (column, 2, column_name))
+                        self.assertEqual(read["horizontal"], name.startswith("mastersizer"))
+                    self.assertAlmostEqual(phi("--psd-column=%d" % column, "--psd", path, "-n", "16000")["phi"],
+                                           ref, delta=1e-12)
+                # a column that is not there, or holds the sizes
+                for choice in ("9", "Sample C (%)", "1"):
+                    p = run("--psd-column", choice, "--psd", path, "-n", "16000")
+                    self.assertEqual(p.returncode, 2, (choice, p.stderr))
+                    self.assertEqual(p.stderr.count("\n"), 1, p.stderr)
+                    self.assertTrue(p.stderr.startswith("rcpack: --psd '%s': " % path), p.stderr)
+        # It applies to the --psd files after it, each read with it; viscosity takes it too.
+        two = os.path.join(PSD, "two_samples.csv")
+        both = phi("--psd", os.path.join(PSD, "plain_powder.csv"), "--psd-column", "4", "--psd", two, "-n", "16000")
+        self.assertEqual([c["read"]["value_column"] for c in both["components"]], [3, 4])
+        mix = phi("--psd", os.path.join(PSD, "plain_powder.csv"), "--psd", os.path.join(PSD, "plain_powder_q.csv"),
+                  "-n", "16000")
+        self.assertAlmostEqual(both["phi"], mix["phi"], delta=1e-12)
+        self.assertEqual(run("--phi", "0.5", "--psd", two, command="viscosity").returncode, 2)
+        v = phi("--phi", "0.5", "--psd-column", "Sample A (%)", "--psd", two, "-n", "16000", command="viscosity")
+        self.assertAlmostEqual(v["phi_max"], p_phi, delta=1e-12)
+        self.assertEqual(v["components"][0]["read"]["value_column"], 3)
+
+    def test_psd_column_and_decimal_need_a_psd_after_them_and_a_valid_value(self):
+        plain = os.path.join(PSD, "plain_powder.csv")
+        for args, words in ((["--psd", plain, "--psd-column", "3"], "--psd-column applies to the --psd files after "
+                                                                     "it, and none follows"),
+                            (["--psd", plain, "--psd-decimal", "comma"], "--psd-decimal applies to the --psd files "
+                                                                         "after it, and none follows"),
+                            (["--psd-column", "0", "--psd", plain], "--psd-column '0': columns are counted from 1"),
+                            (["--psd-column", "", "--psd", plain], "--psd-column '': empty"),
+                            (["--psd-column", "99999999999", "--psd", plain], "too large"),
+                            (["--psd-decimal", "dot", "--psd", plain], "--psd-decimal 'dot': expected point or comma")):
+            with self.subTest(args):
+                p = run(*args)
+                self.assertEqual(p.returncode, 2, p.stderr)
+                self.assertEqual(p.stderr, "rcpack: %s\n" % p.stderr[len("rcpack: "):].rstrip("\n"))
+                self.assertIn(words, p.stderr)
+                self.assertEqual(p.stdout, "")
+        p = run("--psd-column", "3", "--mono", "1,1", command="optimize")
+        self.assertEqual(p.returncode, 2)
+        self.assertIn("--psd-column is not an option of 'optimize'", p.stderr)
+
+    def test_psd_decimal_decides_what_the_numbers_do_not(self):
+        """'1,500' is 1.5 with a decimal comma, 1500 with a thousands
+        separator: --psd-decimal says which."""
+        path = write("marks.csv", "Lower (um);Upper (um);Volume (%)\n1,500;2,250;20\n2,250;4,125;30\n"
+                                  "4,125;8,750;50\n")
+        comma = phi("--psd-decimal", "comma", "--psd", path, "-n", "4000")["components"][0]["read"]
+        point = phi("--psd-decimal=point", "--psd", path, "-n", "4000")["components"][0]["read"]
+        self.assertEqual((comma["size_min"], comma["size_max"], comma["decimal_mark"], comma["thousands_mark"]),
+                         (1.5, 8.75, ",", None))
+        self.assertEqual((point["size_min"], point["size_max"], point["thousands_mark"]), (1500, 8750, ","))
+        # mixed with a --mono, the sizes matter
+        a = phi("--psd-decimal", "comma", "--psd", path, "--mono", "3,1", "-n", "4000")["phi"]
+        b = phi("--psd-decimal", "point", "--psd", path, "--mono", "3,1", "-n", "4000")["phi"]
+        self.assertNotEqual(a, b)
+        ref = phi("--psd", write("marks_twin.csv", "1.5,2.25,20\n2.25,4.125,30\n4.125,8.75,50\n"), "--mono", "3,1",
+                  "-n", "4000")["phi"]
+        self.assertAlmostEqual(a, ref, delta=1e-12)
+        # the corpus file that nothing decides: refused naming the option, read with it
+        undecided = os.path.join(PSD, "bad_thousands_undecided.csv")
+        p = run("--psd", undecided)
+        self.assertEqual(p.returncode, 2, p.stderr)
+        self.assertIn("--psd-decimal", p.stderr)
+        comma = phi("--psd-decimal", "comma", "--psd", undecided, "-n", "1000")["components"][0]["read"]
+        point = phi("--psd-decimal", "point", "--psd", undecided, "-n", "1000")["components"][0]["read"]
+        self.assertEqual((comma["size_min"], comma["size_max"], comma["decimal_mark"]), (1, 8, ","))
+        self.assertEqual((point["size_min"], point["size_max"], point["thousands_mark"]), (1000, 8000, ","))
 
     def test_every_bad_variant_is_one_line_with_a_line_number(self):
         bad = sorted(f for f in os.listdir(PSD) if f.startswith("bad_"))
