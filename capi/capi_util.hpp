@@ -18,7 +18,7 @@
 
 #include <new>
 
-#include "status.hpp"
+#include "common/status.hpp"
 
 namespace rcpack_capi {
 

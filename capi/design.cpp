@@ -1,16 +1,16 @@
 // extern "C" layer of section 6 of rcpack.h, design and viscosity: the
-// composition optimizer (libsrc/design.cpp, built only where GSL was
+// composition optimizer (libsrc/design/design.cpp, built only where GSL was
 // found: RCPACK_HAVE_GSL) and the Krieger-Dougherty viscosity
-// (libsrc/viscosity.cpp). Argument checks here, numerical work in libsrc/.
+// (libsrc/design/viscosity.cpp). Argument checks here, numerical work in libsrc/.
 #include "capi_util.hpp"  // rcpack.h (exported), code(), guarded()
 
 #include <vector>
 
-#include "status.hpp"
-#include "viscosity.hpp"
+#include "common/status.hpp"
+#include "design/viscosity.hpp"
 #if RCPACK_HAVE_GSL
-#include "component.hpp"
-#include "design.hpp"
+#include "distribution/component.hpp"
+#include "design/design.hpp"
 #endif
 
 namespace {

@@ -1,11 +1,11 @@
 // The one definition of the opaque handle rcp_dist of include/rcpack.h: a
-// mixture of components (libsrc/distribution.hpp) and the rod plans it keeps
-// between calls (libsrc/rod_plan.hpp), dropped whenever a component is
+// mixture of components (libsrc/distribution/distribution.hpp) and the rod plans it keeps
+// between calls (libsrc/rods/rod_plan.hpp), dropped whenever a component is
 // added. Every capi file that looks inside a handle includes this.
 #pragma once
 
-#include "distribution.hpp"
-#include "rod_plan.hpp"
+#include "distribution/distribution.hpp"
+#include "rods/rod_plan.hpp"
 
 struct rcp_dist {
     rcpack::Distribution dist;

@@ -1,17 +1,17 @@
 // extern "C" layer of section 2 of rcpack.h, distributions: the handle,
 // every component kind, and the rods each component expects. Argument
-// checks and status codes; the kernels are libsrc/distribution.cpp (the
+// checks and status codes; the kernels are libsrc/distribution/distribution.cpp (the
 // mixture), libsrc/shape*.cpp (the component kinds beyond the lognormal) and
-// libsrc/convergence.cpp (surface shares).
+// libsrc/limit/convergence.cpp (surface shares).
 #include "capi_util.hpp"  // rcpack.h (exported), code(), guarded()
 
 #include <cmath>
 #include <new>
 
-#include "component.hpp"
-#include "convergence.hpp"
+#include "distribution/component.hpp"
+#include "limit/convergence.hpp"
 #include "dist_handle.hpp"  // struct rcp_dist
-#include "shape.hpp"
+#include "distribution/shape.hpp"
 
 namespace {
 

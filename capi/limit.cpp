@@ -1,7 +1,7 @@
 // extern "C" layer of section 5 of rcpack.h, the limit N -> infinity:
 // rcp_phi_converged (and its automatic cap), rcp_phi_converged_plan,
 // rcp_phi_lognormal_fit. Argument checks and status codes; the kernel is
-// libsrc/convergence.cpp.
+// libsrc/limit/convergence.cpp.
 #include "capi_util.hpp"  // rcpack.h (exported), code(), guarded()
 
 #include <unistd.h>
@@ -11,10 +11,10 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "convergence.hpp"
+#include "limit/convergence.hpp"
 #include "dist_handle.hpp"  // struct rcp_dist
-#include "distribution.hpp"
-#include "packer.hpp"
+#include "distribution/distribution.hpp"
+#include "packing/packer.hpp"
 
 using rcpack_capi::guarded;
 

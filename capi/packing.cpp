@@ -1,13 +1,13 @@
 // extern "C" layer of section 3 of rcpack.h, rods and packing: rcp_rods,
 // rcp_pack, rcp_phi, rcp_pack_positions. Argument checks and status codes;
-// the kernels are libsrc/rod_packing.cpp (the pipeline), libsrc/packer.cpp
-// and libsrc/packer_positions.cpp.
+// the kernels are libsrc/packing/rod_packing.cpp (the pipeline), libsrc/packing/packer.cpp
+// and libsrc/packing/packer_positions.cpp.
 #include "capi_util.hpp"  // rcpack.h (exported), code(), guarded()
 
 #include "dist_handle.hpp"  // struct rcp_dist
-#include "packer.hpp"
-#include "packer_positions.hpp"
-#include "rod_packing.hpp"
+#include "packing/packer.hpp"
+#include "packing/packer_positions.hpp"
+#include "packing/rod_packing.hpp"
 
 using rcpack_capi::guarded;
 

@@ -1,7 +1,7 @@
 // extern "C" layer of the size-distribution files of section 2 of
 // rcpack.h: rcp_dist_add_psd (a buffer), rcp_dist_add_psd_file (the one
 // place that reads a file), and the names of formats and units. The parsing
-// is libsrc/psd_text.cpp; the classes or the sample go in through the table
+// is libsrc/psd/psd_text.cpp; the classes or the sample go in through the table
 // and sample kernels.
 #include "capi_util.hpp"  // rcpack.h (exported), code(), guarded()
 
@@ -13,10 +13,10 @@
 #include <string>
 #include <vector>
 
-#include "component.hpp"
+#include "distribution/component.hpp"
 #include "dist_handle.hpp"  // struct rcp_dist
-#include "psd_text.hpp"
-#include "shape.hpp"
+#include "psd/psd_text.hpp"
+#include "distribution/shape.hpp"
 
 namespace {
 

@@ -3,11 +3,11 @@
 // and limit equals the public one.
 #include "capi_util.hpp"  // rcpack.h (exported), code()
 
-#include "design.hpp"
-#include "psd_text.hpp"
-#include "rod_generator.hpp"
-#include "shape.hpp"
-#include "status.hpp"
+#include "design/design.hpp"
+#include "psd/psd_text.hpp"
+#include "rods/rod_generator.hpp"
+#include "distribution/shape.hpp"
+#include "common/status.hpp"
 
 namespace {
 

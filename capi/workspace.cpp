@@ -4,8 +4,8 @@
 #include "capi_util.hpp"  // rcpack.h (exported), code(), guarded()
 
 #include "dist_handle.hpp"  // struct rcp_dist
-#include "packer.hpp"
-#include "rod_packing.hpp"
+#include "packing/packer.hpp"
+#include "packing/rod_packing.hpp"
 
 using rcpack_capi::guarded;
 

@@ -2,38 +2,39 @@
 # include/rcpack.h), for the main build and the fuzz build (tests/fuzz).
 # Paths are relative to the top of the checkout; RCPACK_TOP must be set.
 
-# libsrc/: the kernels (no I/O, no public header), in the order of the data
-# flow: distributions -> rod CDF -> rods -> packer -> phi -> limit.
+# libsrc/: the kernels (no I/O, no public header), by folder in the order
+# of its layers (libsrc/README.md): each uses only those above it here.
 set(RCPACK_KERNEL_SOURCES
-  # distributions: components and their rod CDFs, the kinds beyond the
-  # lognormal, size-distribution texts
-  libsrc/component.cpp
-  libsrc/distribution.cpp
-  libsrc/lognormal_rod_cdf.cpp
-  libsrc/rod_cdf.cpp
-  libsrc/shape.cpp
-  libsrc/shape_classes.cpp
-  libsrc/shape_sample.cpp
-  libsrc/shape_rosin_rammler.cpp
-  libsrc/shape_gaussian.cpp
-  libsrc/special.cpp
-  libsrc/psd_text.cpp
-  # rods: quantile inversion
-  libsrc/quantile.cpp
-  libsrc/mono_quantile.cpp
-  libsrc/quantile_table.cpp
-  libsrc/rod_generator.cpp
-  libsrc/rod_plan.cpp
+  # common: special functions
+  libsrc/common/special.cpp
+  # distribution: components and their kinds
+  libsrc/distribution/component.cpp
+  libsrc/distribution/distribution.cpp
+  libsrc/distribution/shape.cpp
+  libsrc/distribution/shape_classes.cpp
+  libsrc/distribution/shape_sample.cpp
+  libsrc/distribution/shape_rosin_rammler.cpp
+  libsrc/distribution/shape_gaussian.cpp
+  # psd: size-distribution texts
+  libsrc/psd/psd_text.cpp
+  # rods: the rod CDF and its quantiles
+  libsrc/rods/lognormal_rod_cdf.cpp
+  libsrc/rods/rod_cdf.cpp
+  libsrc/rods/quantile.cpp
+  libsrc/rods/mono_quantile.cpp
+  libsrc/rods/quantile_table.cpp
+  libsrc/rods/rod_generator.cpp
+  libsrc/rods/rod_plan.cpp
   # packing: the packer and its gap structure, positions, the pipeline
-  libsrc/packer.cpp
-  libsrc/packer_positions.cpp
-  libsrc/rod_packing.cpp
-  # the limit N -> infinity
-  libsrc/convergence.cpp
-  # viscosity (the optimizer, which needs GSL, is below)
-  libsrc/viscosity.cpp)
+  libsrc/packing/packer.cpp
+  libsrc/packing/packer_positions.cpp
+  libsrc/packing/rod_packing.cpp
+  # limit: N -> infinity
+  libsrc/limit/convergence.cpp
+  # design: viscosity (the optimizer, which needs GSL, is below)
+  libsrc/design/viscosity.cpp)
 # The composition optimizer (GSL).
-set(RCPACK_DESIGN_SOURCES libsrc/design.cpp)
+set(RCPACK_DESIGN_SOURCES libsrc/design/design.cpp)
 # capi/: the extern "C" layer, one file per section of the header.
 set(RCPACK_CAPI_SOURCES
   capi/status.cpp

@@ -35,7 +35,7 @@ rcpack_unit_test(rcpack_convergence_kernel_tests unit/test_convergence_kernel.cp
 # Special functions against high precision (Boost.Multiprecision).
 rcpack_unit_test(rcpack_normal_tests unit/test_normal.cpp)
 # Numerics at the extremes that need no extended reference (the public API,
-# and libsrc/summation.hpp).
+# and libsrc/packing/summation.hpp).
 rcpack_api_test(rcpack_numerics_tests unit/test_numerics.cpp)
 target_include_directories(rcpack_numerics_tests PRIVATE ${PROJECT_SOURCE_DIR}/libsrc)
 if(RCPACK_HAVE_GSL)
@@ -230,6 +230,12 @@ endif()
 add_test(NAME abi_compatible
   COMMAND Python3::Interpreter ${TESTS}/packaging/check_abi.py ${ABIDIFF_EXECUTABLE}
     ${PROJECT_SOURCE_DIR}/abi/librcpack.so.0.abi $<TARGET_FILE:rcpack> ${PROJECT_SOURCE_DIR}/include)
+# libsrc/ in layers (libsrc/README.md): every include goes down a layer.
+add_test(NAME libsrc_layers
+  COMMAND Python3::Interpreter ${TESTS}/packaging/check_layers.py ${PROJECT_SOURCE_DIR}/libsrc)
+add_test(NAME libsrc_layers_self_test
+  COMMAND Python3::Interpreter ${TESTS}/packaging/check_layers.py --self-test
+    ${CMAKE_CURRENT_BINARY_DIR}/layers_self_test)
 add_test(NAME abi_check_self_test
   COMMAND Python3::Interpreter ${TESTS}/packaging/check_abi.py --self-test ${ABIDIFF_EXECUTABLE}
     ${ABIDW_EXECUTABLE} ${CMAKE_C_COMPILER} ${CMAKE_CURRENT_BINARY_DIR}/abi_self_test)

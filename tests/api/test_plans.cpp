@@ -1,4 +1,4 @@
-// What a distribution keeps between calls (libsrc/rod_plan.hpp): phi, rods
+// What a distribution keeps between calls (libsrc/rods/rod_plan.hpp): phi, rods
 // and the limit of a distribution asked again equal those of a fresh one bit
 // for bit; adding a component drops what was kept; threads sharing a const
 // distribution, asking more N than it keeps, get the serial results (also

@@ -277,7 +277,7 @@ TEST(Workspace, PhiWsAllocatesOnlyPerDistribution) {
 }
 
 // A distribution asked again at the same n keeps its rod CDF and tables
-// (libsrc/rod_plan.hpp): the call allocates nothing, with the same phi; a
+// (libsrc/rods/rod_plan.hpp): the call allocates nothing, with the same phi; a
 // component added drops them.
 TEST(Workspace, SameDistributionAgainAllocatesNothing) {
     DistPtr d = make_dist({{1.0, 0.8, 1.0}});

@@ -6,9 +6,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "rod_cdf.hpp"
-#include "rod_generator.hpp"
-#include "status.hpp"
+#include "rods/rod_cdf.hpp"
+#include "rods/rod_generator.hpp"
+#include "common/status.hpp"
 
 // The n rods of cdf from the rod generator (table = false forces an exact
 // solve for every rod).

@@ -1,5 +1,5 @@
 // libFuzzer harness for the size-distribution reader (rcp_dist_add_psd on a
-// buffer; libsrc/psd_text.cpp). The first byte chooses the format and unit
+// buffer; libsrc/psd/psd_text.cpp). The first byte chooses the format and unit
 // asserted (most inputs: detect), or (0xE0-0xEF) a value column and a
 // decimal mark; the rest is the text. The reader must add a component or
 // refuse it with a one-line message; never crash, leak, overrun or change

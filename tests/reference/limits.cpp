@@ -30,7 +30,7 @@
 #include <string>
 #include <vector>
 
-#include "convergence.hpp"
+#include "limit/convergence.hpp"
 #include "convergence_cases.hpp"
 #include "rcpack.h"
 

@@ -7,9 +7,9 @@
 #include <limits>
 #include <vector>
 
-#include "convergence.hpp"
-#include "rod_generator.hpp"  // kMaxRods
-#include "rod_packing.hpp"
+#include "limit/convergence.hpp"
+#include "rods/rod_generator.hpp"  // kMaxRods
+#include "packing/rod_packing.hpp"
 
 namespace {
 

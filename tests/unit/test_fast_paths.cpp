@@ -14,15 +14,15 @@
 #include <string>
 #include <vector>
 
-#include "distribution.hpp"
+#include "distribution/distribution.hpp"
 #include "kernel_util.hpp"
-#include "packer.hpp"
-#include "quantile.hpp"
-#include "quantile_table.hpp"
-#include "radix_gaps.hpp"
-#include "rod_cdf.hpp"
-#include "rod_generator.hpp"
-#include "summation.hpp"
+#include "packing/packer.hpp"
+#include "rods/quantile.hpp"
+#include "rods/quantile_table.hpp"
+#include "packing/radix_gaps.hpp"
+#include "rods/rod_cdf.hpp"
+#include "rods/rod_generator.hpp"
+#include "packing/summation.hpp"
 
 namespace {
 
@@ -49,7 +49,7 @@ double plain_heap_phi(const std::vector<double>& rods, double f) {
     return static_cast<double>(total / line);
 }
 
-// The same algorithm with the packer's own arithmetic (libsrc/packer.cpp),
+// The same algorithm with the packer's own arithmetic (libsrc/packing/packer.cpp),
 // on a plain binary heap that holds every gap: rods scaled by the same power
 // of two, summed by BlockSum in blocks of 256 from rod 0, the line summed by
 // NeumaierSum in rod order (first L (1 + f), then need - g for every rod that

@@ -1,4 +1,4 @@
-// The standard normal's Phi and Phic (libsrc/normal.hpp) against a 50-digit
+// The standard normal's Phi and Phic (libsrc/common/normal.hpp) against a 50-digit
 // reference, over the arguments the rod CDF passes them: from Phi near 1 to
 // Phic at the edge of underflow.
 #include <gtest/gtest.h>
@@ -8,7 +8,7 @@
 #include <cfloat>
 #include <cmath>
 
-#include "normal.hpp"
+#include "common/normal.hpp"
 
 namespace {
 

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "rcpack.h"
-#include "summation.hpp"
+#include "packing/summation.hpp"
 
 namespace {
 

@@ -1,5 +1,5 @@
 // White-box test of the order-maintenance list behind rcp_pack_positions
-// (libsrc/packer_positions.hpp): after any sequence of insertions the labels
+// (libsrc/packing/packer_positions.hpp): after any sequence of insertions the labels
 // increase strictly along the list, and the list order is the order of a
 // plain reference sequence. The insertion patterns force relabelling (62
 // halvings exhaust the label space) to the left and right of the insertion.
@@ -9,7 +9,7 @@
 #include <random>
 #include <vector>
 
-#include "packer_positions.hpp"
+#include "packing/packer_positions.hpp"
 
 namespace {
 

@@ -14,12 +14,12 @@
 #include <string>
 #include <vector>
 
-#include "distribution.hpp"
+#include "distribution/distribution.hpp"
 #include "kernel_util.hpp"
-#include "quantile.hpp"
-#include "rod_cdf.hpp"
-#include "rod_generator.hpp"
-#include "shape.hpp"
+#include "rods/quantile.hpp"
+#include "rods/rod_cdf.hpp"
+#include "rods/rod_generator.hpp"
+#include "distribution/shape.hpp"
 
 namespace {
 

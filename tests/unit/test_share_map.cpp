@@ -1,4 +1,4 @@
-// White-box tests of the optimizer's parametrization (libsrc/design.hpp):
+// White-box tests of the optimizer's parametrization (libsrc/design/design.hpp):
 // every parameter vector maps into the bounded simplex, the starts give the
 // weights asked for, and faces and corners are reached exactly.
 #include <gtest/gtest.h>
@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "design.hpp"
+#include "design/design.hpp"
 
 namespace {
 

@@ -1,0 +1,25 @@
+// A size distribution: an ordered list of components (Eq. 14). Adding is
+// all-or-nothing: a rejected component leaves the distribution unchanged.
+#pragma once
+
+#include <vector>
+
+#include "distribution/component.hpp"
+#include "common/status.hpp"
+
+namespace rcpack {
+
+class Distribution {
+public:
+    // Validates c, and that its d43 (its sizes, for a shape) is within
+    // kDiameterRatioMax of every component already present; may report
+    // out_of_memory.
+    Status add(const Component& c) noexcept;
+
+    const std::vector<Component>& components() const { return components_; }
+
+private:
+    std::vector<Component> components_;
+};
+
+}  // namespace rcpack
