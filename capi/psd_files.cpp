@@ -49,11 +49,54 @@ static_assert(RCP_TEXT_UTF16BE == static_cast<int>(rcpack::TextEncoding::utf16be
 constexpr std::int64_t kInfoSizeV1 = offsetof(rcp_psd_info, message) + RCPACK_PSD_MESSAGE_SIZE;
 constexpr std::int64_t kInfoSizeV2 = offsetof(rcp_psd_info, value_name) + RCPACK_PSD_NAME_SIZE;
 static_assert(kInfoSizeV1 == RCPACK_PSD_INFO_SIZE_V1 && kInfoSizeV1 == 328, "rcp_psd_info version 1 layout");
-static_assert(kInfoSizeV2 == RCPACK_PSD_INFO_SIZE_V2 && sizeof(rcp_psd_info) == kInfoSizeV2,
-              "rcp_psd_info version 2 layout");
+static_assert(kInfoSizeV2 == RCPACK_PSD_INFO_SIZE_V2, "rcp_psd_info version 2 layout");
+constexpr std::int64_t kInfoSizeV3 = offsetof(rcp_psd_info, reserved2) + sizeof(int);
+static_assert(kInfoSizeV3 == RCPACK_PSD_INFO_SIZE_V3 && sizeof(rcp_psd_info) == kInfoSizeV3,
+              "rcp_psd_info version 3 layout");
+static_assert(RCP_PSD_DECIDE_FORMAT == static_cast<int>(rcpack::PsdDecide::format) &&
+                  RCP_PSD_DECIDE_UNIT == static_cast<int>(rcpack::PsdDecide::unit) &&
+                  RCP_PSD_DECIDE_COLUMN == static_cast<int>(rcpack::PsdDecide::column) &&
+                  RCP_PSD_DECIDE_DECIMAL == static_cast<int>(rcpack::PsdDecide::decimal),
+              "decide map");
+
+// This API's spelling of the option that would decide a refusal (the
+// header's rcp_psd_info, version 3): "format RCP_PSD_LOWER_EDGES or
+// RCP_PSD_UPPER_EDGES".
+std::string c_spelling(const PsdDiagnostic& diag) {
+    static const char* const kinds[] = {"RCP_PSD_AUTO",      "RCP_PSD_CLASSES",   "RCP_PSD_LOWER_EDGES",
+                                        "RCP_PSD_UPPER_EDGES", "RCP_PSD_UNDERSIZE", "RCP_PSD_OVERSIZE",
+                                        "RCP_PSD_SAMPLE"};
+    static const char* const units[] = {"RCP_UNIT_NONE", "RCP_UNIT_NM", "RCP_UNIT_UM", "RCP_UNIT_MM", "RCP_UNIT_PHI"};
+    static_assert(sizeof kinds / sizeof *kinds == rcpack::kPsdKindCount, "kind names");
+    static_assert(sizeof units / sizeof *units == rcpack::kSizeUnitCount, "unit names");
+    auto list = [&](const char* const* names, int count) {
+        std::string out;
+        const std::size_t n = diag.decide_values.size();
+        for (std::size_t k = 0; k < n; ++k) {
+            const int v = diag.decide_values[k];
+            if (k) out += k + 1 == n ? " or " : ", ";
+            out += v >= 0 && v < count ? names[v] : "?";
+        }
+        return out;
+    };
+    switch (diag.decide_by) {
+        case rcpack::PsdDecide::format: return "format " + list(kinds, rcpack::kPsdKindCount);
+        case rcpack::PsdDecide::unit: return "unit " + list(units, rcpack::kSizeUnitCount);
+        case rcpack::PsdDecide::column: return "column (a number) or column_name";
+        case rcpack::PsdDecide::decimal: return "decimal_mark '.' or ','";
+        default: return "";
+    }
+}
 constexpr std::int64_t kOptionsSizeV1 = offsetof(rcp_psd_options, column_name) + sizeof(const char*);
 static_assert(kOptionsSizeV1 == RCPACK_PSD_OPTIONS_SIZE_V1 && sizeof(rcp_psd_options) == kOptionsSizeV1,
               "rcp_psd_options version 1 layout");
+
+// A diagnostic of this layer: a message, no line.
+PsdDiagnostic said(std::string message) {
+    PsdDiagnostic d;
+    d.message = std::move(message);
+    return d;
+}
 
 bool info_ok(const rcp_psd_info* info) { return !info || info->struct_size >= kInfoSizeV1; }
 
@@ -71,7 +114,17 @@ void report(rcp_psd_info* info, int status, const PsdData* data, const PsdDiagno
     info->value_sum = data ? data->value_sum : 0.0;
     info->full_scale = data ? data->full_scale : 0.0;
     std::string msg = status == RCP_SUCCESS ? std::string() : diag.message.empty() ? rcp_strerror(status) : diag.message;
-    if (msg.size() >= RCPACK_PSD_MESSAGE_SIZE) msg = msg.substr(0, RCPACK_PSD_MESSAGE_SIZE - 4) + "...";
+    // The reader's words, cut to leave room for the option's spelling.
+    const bool decide = status != RCP_SUCCESS && diag.decide_by != rcpack::PsdDecide::none;
+    const std::string spelled = decide ? " with " + c_spelling(diag) : std::string();
+    const std::size_t room = RCPACK_PSD_MESSAGE_SIZE - 1 - spelled.size();
+    if (msg.size() > room) {
+        std::size_t n = room - 3;
+        while (n > 0 && (static_cast<unsigned char>(msg[n]) & 0xC0) == 0x80) --n;  // not inside a character
+        msg = msg.substr(0, n) + "...";
+    }
+    const std::size_t base = msg.size();
+    msg += spelled;
     std::memset(info->message, 0, RCPACK_PSD_MESSAGE_SIZE);
     std::memcpy(info->message, msg.data(), msg.size());
     if (info->struct_size < kInfoSizeV2) return;
@@ -89,6 +142,15 @@ void report(rcp_psd_info* info, int status, const PsdData* data, const PsdDiagno
             --n;  // not inside a UTF-8 character
         std::memcpy(info->value_name, data->value_name.data(), n);
     }
+    if (info->struct_size < kInfoSizeV3) return;
+    info->decide_by = decide ? static_cast<int>(diag.decide_by) : 0;
+    info->message_base = static_cast<int>(base);
+    std::memset(info->decide_values, 0, sizeof info->decide_values);
+    info->n_decide_values = 0;
+    if (decide)
+        for (int v : diag.decide_values)
+            if (info->n_decide_values < 8) info->decide_values[info->n_decide_values++] = v;
+    info->reserved2 = 0;
 }
 
 // The options as the kernel takes them; false (and the message) if invalid.
@@ -193,11 +255,11 @@ bool legacy_options(int format, int unit, rcpack::PsdOptions& o) {
 int add_psd(rcp_dist* d, const char* text, int64_t len, const rcpack::PsdOptions& o, double volume,
             rcp_psd_info* info) {
     if (!d || !text) {
-        report(info, RCP_ENULL, nullptr, PsdDiagnostic{0, 0, rcp_strerror(RCP_ENULL), {}});
+        report(info, RCP_ENULL, nullptr, said(rcp_strerror(RCP_ENULL)));
         return RCP_ENULL;
     }
     if (len < 0) {
-        report(info, RCP_EINVAL, nullptr, PsdDiagnostic{0, 0, "the length must be >= 0", {}});
+        report(info, RCP_EINVAL, nullptr, said("the length must be >= 0"));
         return RCP_EINVAL;
     }
     return add_text(d, text, static_cast<std::size_t>(len), o, volume, info);
@@ -205,14 +267,14 @@ int add_psd(rcp_dist* d, const char* text, int64_t len, const rcpack::PsdOptions
 
 int add_psd_file(rcp_dist* d, const char* path, const rcpack::PsdOptions& o, double volume, rcp_psd_info* info) {
     if (!d || !path) {
-        report(info, RCP_ENULL, nullptr, PsdDiagnostic{0, 0, rcp_strerror(RCP_ENULL), {}});
+        report(info, RCP_ENULL, nullptr, said(rcp_strerror(RCP_ENULL)));
         return RCP_ENULL;
     }
     std::vector<char> text;
     std::string why;
     const int s = read_file(path, text, why);
     if (s != RCP_SUCCESS) {
-        report(info, s, nullptr, PsdDiagnostic{0, 0, s == RCP_EIO ? why : rcp_strerror(s), {}});
+        report(info, s, nullptr, said(s == RCP_EIO ? why : rcp_strerror(s)));
         return s;
     }
     return add_text(d, text.data() ? text.data() : "", text.size(), o, volume, info);
@@ -242,16 +304,20 @@ int check_columns_args(const rcp_psd_options* opt, int* columns, int capacity, i
                        rcp_psd_info* info) {
     PsdDiagnostic diag;
     if (!count || (capacity > 0 && !columns)) {
-        report(info, RCP_ENULL, nullptr, PsdDiagnostic{0, 0, rcp_strerror(RCP_ENULL), {}});
+        report(info, RCP_ENULL, nullptr, said(rcp_strerror(RCP_ENULL)));
         return RCP_ENULL;
     }
     if (capacity < 0) {
-        report(info, RCP_EINVAL, nullptr, PsdDiagnostic{0, 0, "the capacity must be >= 0", {}});
+        report(info, RCP_EINVAL, nullptr, said("the capacity must be >= 0"));
         return RCP_EINVAL;
     }
     rcp_psd_options copy;
+    if (opt && opt->struct_size < kOptionsSizeV1) {
+        report(info, RCP_EINVAL, nullptr, said("rcp_psd_options: struct_size is smaller than version 1 of the struct"));
+        return RCP_EINVAL;
+    }
     if (opt) {
-        copy = *opt;
+        std::memcpy(&copy, opt, kOptionsSizeV1);  // version 1: all this library reads
         copy.column = 0;
         copy.column_name = nullptr;
     }
@@ -271,7 +337,7 @@ int rcp_dist_add_psd(rcp_dist* d, const char* text, int64_t len, int format, int
     if (!info_ok(info)) return RCP_EINVAL;
     rcpack::PsdOptions o;
     if (d && text && len >= 0 && std::isfinite(volume) && volume >= 0.0 && !legacy_options(format, unit, o)) {
-        report(info, RCP_EINVAL, nullptr, PsdDiagnostic{0, 0, "format or unit out of range", {}});
+        report(info, RCP_EINVAL, nullptr, said("format or unit out of range"));
         return RCP_EINVAL;
     }
     return add_psd(d, text, len, o, volume, info);
@@ -282,7 +348,7 @@ int rcp_dist_add_psd_file(rcp_dist* d, const char* path, int format, int unit, d
     if (!info_ok(info)) return RCP_EINVAL;
     rcpack::PsdOptions o;
     if (d && path && std::isfinite(volume) && volume >= 0.0 && !legacy_options(format, unit, o)) {
-        report(info, RCP_EINVAL, nullptr, PsdDiagnostic{0, 0, "format or unit out of range", {}});
+        report(info, RCP_EINVAL, nullptr, said("format or unit out of range"));
         return RCP_EINVAL;
     }
     return add_psd_file(d, path, o, volume, info);
@@ -316,11 +382,11 @@ int rcp_psd_columns(const char* text, int64_t len, const rcp_psd_options* opt, i
                     int* count, rcp_psd_info* info) {
     if (!info_ok(info)) return RCP_EINVAL;
     if (!text) {
-        report(info, RCP_ENULL, nullptr, PsdDiagnostic{0, 0, rcp_strerror(RCP_ENULL), {}});
+        report(info, RCP_ENULL, nullptr, said(rcp_strerror(RCP_ENULL)));
         return RCP_ENULL;
     }
     if (len < 0) {
-        report(info, RCP_EINVAL, nullptr, PsdDiagnostic{0, 0, "the length must be >= 0", {}});
+        report(info, RCP_EINVAL, nullptr, said("the length must be >= 0"));
         return RCP_EINVAL;
     }
     rcpack::PsdOptions o;
@@ -333,7 +399,7 @@ int rcp_psd_file_columns(const char* path, const rcp_psd_options* opt, int* colu
                          rcp_psd_info* info) {
     if (!info_ok(info)) return RCP_EINVAL;
     if (!path) {
-        report(info, RCP_ENULL, nullptr, PsdDiagnostic{0, 0, rcp_strerror(RCP_ENULL), {}});
+        report(info, RCP_ENULL, nullptr, said(rcp_strerror(RCP_ENULL)));
         return RCP_ENULL;
     }
     rcpack::PsdOptions o;
@@ -343,7 +409,7 @@ int rcp_psd_file_columns(const char* path, const rcp_psd_options* opt, int* colu
     std::string why;
     s = read_file(path, text, why);
     if (s != RCP_SUCCESS) {
-        report(info, s, nullptr, PsdDiagnostic{0, 0, s == RCP_EIO ? why : rcp_strerror(s), {}});
+        report(info, s, nullptr, said(s == RCP_EIO ? why : rcp_strerror(s)));
         return s;
     }
     return columns_of(text.data() ? text.data() : "", text.size(), o, columns, capacity, count, info);

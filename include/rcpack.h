@@ -87,6 +87,7 @@ enum {
 #define RCPACK_PSD_NAME_SIZE 64               /* bytes of rcp_psd_info.value_name */
 #define RCPACK_PSD_INFO_SIZE_V1 328           /* rcp_psd_info up to message */
 #define RCPACK_PSD_INFO_SIZE_V2 424           /* rcp_psd_info up to value_name */
+#define RCPACK_PSD_INFO_SIZE_V3 472           /* rcp_psd_info up to reserved2 */
 #define RCPACK_PSD_OPTIONS_SIZE_V1 32         /* rcp_psd_options up to column_name */
 #define RCPACK_N_AUTO ((int64_t)0)            /* n_max: the library chooses (section 5) */
 #define RCPACK_OPT_MAX_COMPONENTS 64          /* most components rcp_optimize_shares takes */
@@ -244,7 +245,34 @@ typedef struct rcp_psd_info {
     int decimal_mark;    /* '.' or ',': how the numbers' fractions were written (0: none had one) */
     int thousands_mark;  /* ',' or '.': the thousands separator met, else 0 */
     char value_name[RCPACK_PSD_NAME_SIZE]; /* the value column's header as written (cut), or "" */
+    /* Version 3 (struct_size >= RCPACK_PSD_INFO_SIZE_V3): on a refusal that
+     * an option would decide, which one and with what. message is then
+     * message_base bytes in the reader's words, ending with the words that
+     * take the option ("... of its class? Say so"), then " with " and this
+     * API's spelling of it: "format RCP_PSD_LOWER_EDGES or
+     * RCP_PSD_UPPER_EDGES" (one value: "format RCP_PSD_SAMPLE"; more:
+     * "format RCP_PSD_CLASSES, ... or RCP_PSD_SAMPLE"), "unit RCP_UNIT_UM",
+     * "column (a number) or column_name", "decimal_mark '.' or ','". A front
+     * end keeps the first message_base bytes and adds " with " and its own
+     * spelling (the command line: "--psd-format lower-edges or --psd-format
+     * upper-edges"). decide_by is RCP_PSD_DECIDE_NONE (0) otherwise, and
+     * message_base the message's whole length. */
+    int decide_by;           /* RCP_PSD_DECIDE_*: the option that would decide */
+    int message_base;        /* bytes of message before the decision's spelling */
+    int decide_values[8];    /* the values that would: RCP_PSD_* (format), RCP_UNIT_*
+                                (unit) or '.' and ',' (decimal mark); none for a column */
+    int n_decide_values;     /* how many of decide_values are set (0 to 8) */
+    int reserved2;           /* 0 */
 } rcp_psd_info;
+
+/* The options a refusal names (rcp_psd_info.decide_by). */
+enum {
+    RCP_PSD_DECIDE_NONE    = 0,
+    RCP_PSD_DECIDE_FORMAT  = 1, /* rcp_psd_options.format (or the format argument) */
+    RCP_PSD_DECIDE_UNIT    = 2, /* rcp_psd_options.unit */
+    RCP_PSD_DECIDE_COLUMN  = 3, /* rcp_psd_options.column or column_name: one of the candidates */
+    RCP_PSD_DECIDE_DECIMAL = 4  /* rcp_psd_options.decimal_mark */
+};
 
 /* Options of the reader. A zeroed struct with struct_size set (or a NULL
  * pointer) is the default: detect the format, no unit assumed, refuse a

@@ -67,6 +67,15 @@ void refuse(PsdDiagnostic& diag, Status s, std::int64_t line, int column, const 
     throw Refusal{s};
 }
 
+// The option that would decide a refusal, and its values (the C API spells
+// them; each front end in its own words): set just before refuse().
+void decided_by(PsdDiagnostic& diag, PsdDecide by, std::initializer_list<int> values) {
+    diag.decide_by = by;
+    diag.decide_values.assign(values.begin(), values.end());
+}
+
+constexpr std::initializer_list<int> kAllFormats = {1, 2, 3, 4, 5, 6};
+
 bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\f' || c == '\v'; }
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
 
@@ -323,7 +332,16 @@ bool parse_cell(const Field& f, bool points_group, Cell& c) {
 // is never taken for one.
 bool is_label(const Field& f) {
     const string_view t = trim(f.text);
-    return !t.empty() && !is_digit(t[0]) && t[0] != '+' && t[0] != '-' && t[0] != '.' && t[0] != ',';
+    if (t.empty() || is_digit(t[0]) || std::strchr("+-.,<>", t[0]) || t.rfind("\xE2\x89\xA4", 0) == 0 ||
+        t.rfind("\xE2\x89\xA5", 0) == 0)  // also not "<0.063", ">63" or their Unicode signs
+        return false;
+    // Nor the rows of a sieve analysis that have no number for a size: the
+    // pan below the finest sieve, or a value that is missing.
+    std::string low;
+    for (char c : t) low += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    for (const char* w : {"pan", "receiver", "receptacle", "fines", "bottom", "nan", "n/a", "na", "none", "null"})
+        if (low == w) return false;
+    return true;
 }
 
 struct Row {
@@ -543,11 +561,11 @@ void decide_marks(const std::vector<CellRef>& cells, char forced, char& decimal_
         const Cell& c = both->row->cells[both->field];
         const char mark = c.has_comma ? ',' : '.';
         const double as_grp = mark == ',' ? c.point : c.comma, as_dec = mark == ',' ? c.comma : c.point;
+        decided_by(diag, PsdDecide::decimal, {'.', ','});
         refuse(diag, Status::ambiguous, both->row->line, col(both),
                "line %lld, column %d: '%s' is %.10g with '%c' a thousands separator or %.10g with '%c' a decimal "
-               "%s, and no other number in the file decides; say which with --psd-decimal point or --psd-decimal "
-               "comma", line(both), col(both), text(both).c_str(), as_grp, mark, as_dec, mark,
-               mark == ',' ? "comma" : "point");
+               "%s, and no other number in the file decides; say which", line(both), col(both), text(both).c_str(),
+               as_grp, mark, as_dec, mark, mark == ',' ? "comma" : "point");
     }
     decimal_mark = thousands_mark = 0;
     for (const CellRef& r : cells) {
@@ -703,6 +721,7 @@ struct Table {
         return col(c) + ", columns " + std::to_string(lo) + "-" + std::to_string(hi);
     }
     std::int64_t header_line() const { return L.rows[L.header >= 0 ? L.header : 0].line; }
+    mutable bool by_values = false;  // decide() chose the kind from the values, not the header
 };
 
 // The full scale (100 or 1) that x is within tolerance of, else 0.
@@ -869,7 +888,6 @@ int monotone_cumulative(const Table& t, int sz, int c) {
     if (down && !up && scale_of(first) > 0.0 && last >= 0.0 && last <= kPsdScaleTolerance * scale_of(first)) return -1;
     return 0;
 }
-const char kFormats[] = "classes, lower-edges, upper-edges, undersize, oversize or sample";
 
 // Several columns could hold the values (samples side by side, or the rows
 // of several measurements): refused, naming them, until one is chosen.
@@ -886,12 +904,13 @@ const char kFormats[] = "classes, lower-edges, upper-edges, undersize, oversize 
             list += t.name_of(c);
         t.diag.candidates.push_back(t.L.col_no[c]);
     }
+    decided_by(t.diag, PsdDecide::column, {});
     if (t.L.horizontal)
         refuse(t.diag, Status::ambiguous, t.header_line(), 0,
-               "rows %s of the table could each hold the %s; choose one with --psd-column NAME or INDEX (its place "
-               "in the table, the size row being 1)", list.c_str(), what);
-    refuse(t.diag, Status::ambiguous, t.header_line(), 0,
-           "columns %s could each hold the %s; choose one with --psd-column NAME or INDEX", list.c_str(), what);
+               "rows %s of the table (numbered from its size row, 1) could each hold the %s; choose one",
+               list.c_str(), what);
+    refuse(t.diag, Status::ambiguous, t.header_line(), 0, "columns %s could each hold the %s; choose one",
+           list.c_str(), what);
 }
 
 PsdKind decide(const Layout& L, const Table& t, const std::vector<ColumnWords>& w, PsdKind format, int& c_size,
@@ -908,10 +927,12 @@ PsdKind decide(const Layout& L, const Table& t, const std::vector<ColumnWords>& 
     if (role_col[kMesh] >= 0)
         refuse(t.diag, Status::bad_format, hline, L.col_no[role_col[kMesh]],
                "%s: mesh numbers are not sizes: give the sieve apertures (in um or mm)", t.col(role_col[kMesh]).c_str());
-    if (role_col[kNumberShare] >= 0 && format == PsdKind::automatic)
+    if (role_col[kNumberShare] >= 0 && format == PsdKind::automatic) {
+        decided_by(t.diag, PsdDecide::format, kAllFormats);
         refuse(t.diag, Status::ambiguous, hline, L.col_no[role_col[kNumberShare]],
-               "%s: a share by number, not by volume: export the volume distribution, or name the format with "
-               "--psd-format (%s)", t.col(role_col[kNumberShare]).c_str(), kFormats);
+               "%s: a share by number, not by volume: export the volume distribution, or say which",
+               t.col(role_col[kNumberShare]).c_str());
+    }
     const int lo = role_col[kLower], hi = role_col[kUpper], sz = role_col[kSize];
     const int under = role_col[kUnder], over = role_col[kOver], count = role_col[kCount];
     const int value = role_col[kValue], density = role_col[kDensity];
@@ -976,10 +997,12 @@ PsdKind decide(const Layout& L, const Table& t, const std::vector<ColumnWords>& 
         c_size = lo;
         c_size2 = hi;
         c_value = value >= 0 ? value : density >= 0 ? -3 : need(value_left({lo, hi}, "class values"), "class values");
-        if (c_value == -3)
+        if (c_value == -3) {
+            decided_by(t.diag, PsdDecide::format, {static_cast<int>(PsdKind::classes)});
             refuse(t.diag, Status::ambiguous, hline, L.col_no[density],
                    "%s is a density (per unit of log size), not a share per class: if its values are shares per "
-                   "class, say so with --psd-format classes", t.col(density).c_str());
+                   "class, say so", t.col(density).c_str());
+        }
         return PsdKind::classes;
     }
     if (count >= 0) {
@@ -987,18 +1010,22 @@ PsdKind decide(const Layout& L, const Table& t, const std::vector<ColumnWords>& 
         c_value = count;
         return PsdKind::sample;
     }
-    if (density >= 0)
+    if (density >= 0) {
+        decided_by(t.diag, PsdDecide::format, kAllFormats);
         refuse(t.diag, Status::ambiguous, hline, L.col_no[density],
-               "%s is a density (per unit of log size), not a share per class: name the format with --psd-format "
-               "(%s)", t.col(density).c_str(), kFormats);
+               "%s is a density (per unit of log size), not a share per class: say which",
+               t.col(density).c_str());
+    }
     if (value >= 0 && s >= 0) {
         c_size = s;
         c_value = value;
         if (s == lo) return PsdKind::lower_edges;
         if (s == hi) return PsdKind::upper_edges;
+        decided_by(t.diag, PsdDecide::format,
+                   {static_cast<int>(PsdKind::lower_edges), static_cast<int>(PsdKind::upper_edges)});
         refuse(t.diag, Status::ambiguous, hline, L.col_no[s],
-               "%s with one value per size (%s): is each size the lower or the upper edge of its class? Say so "
-               "with --psd-format lower-edges or --psd-format upper-edges", t.col(s).c_str(), t.col(value).c_str());
+               "%s with one value per size (%s): is each size the lower or the upper edge of its class? Say so",
+               t.col(s).c_str(), t.col(value).c_str());
     }
     if (ncols == 1 && s >= 0) {
         c_size = s;
@@ -1013,6 +1040,7 @@ PsdKind decide(const Layout& L, const Table& t, const std::vector<ColumnWords>& 
             c_size = 0;
             c_size2 = 1;
             c_value = 2;
+            t.by_values = true;
             return PsdKind::classes;
         }
     }
@@ -1024,17 +1052,19 @@ PsdKind decide(const Layout& L, const Table& t, const std::vector<ColumnWords>& 
             if (scale_of(sum) == 0.0) {
                 c_size = 0;
                 c_value = 1;
+                t.by_values = true;
                 return dir > 0 ? PsdKind::undersize : PsdKind::oversize;
             }
         }
     }
-    if (ncols == 1)
+    if (ncols == 1) {
+        decided_by(t.diag, PsdDecide::format, {static_cast<int>(PsdKind::sample)});
         refuse(t.diag, Status::ambiguous, hline, 1,
-               "one column of numbers: if these are particle diameters, name the column 'diameter' or give "
-               "--psd-format sample");
-    refuse(t.diag, Status::ambiguous, hline, 0,
-           "%zu columns%s: what they hold is not decided by the %s; name the format with --psd-format (%s)", L.ncols,
-           L.header >= 0 ? "" : " and no header", L.header >= 0 ? "header or the values" : "values", kFormats);
+               "one column of numbers: if these are particle diameters, name the column 'diameter' or say so");
+    }
+    decided_by(t.diag, PsdDecide::format, kAllFormats);
+    refuse(t.diag, Status::ambiguous, hline, 0, "%zu columns%s: what they hold is not decided by the %s; say which",
+           L.ncols, L.header >= 0 ? "" : " and no header", L.header >= 0 ? "header or the values" : "values");
 }
 
 SizeUnit header_unit(const Table& t, const std::vector<ColumnWords>& w, std::initializer_list<int> cols,
@@ -1143,42 +1173,66 @@ struct Horizontal {
     std::size_t size_row = 0;
     std::vector<std::size_t> value_rows;
     std::size_t numbers = 0;
+    std::size_t bad_after = 0;  // 1 + the index of a row of values of another width after the table
     bool found = false;
 };
 
 Horizontal find_horizontal(const std::vector<Line>& lines, Sep sep) {
-    Horizontal h;
-    for (const Line& l : lines) h.rows.push_back(read_row(l, sep));
-    std::size_t i = 0;
-    for (; i < h.rows.size(); ++i) {
-        const Row& r = h.rows[i];
-        if (r.labelled() && r.fields.size() >= 3 && size_role(read_words(r.fields[0].text).role)) break;
+    Horizontal best;
+    std::vector<Row> rows;
+    for (const Line& l : lines) rows.push_back(read_row(l, sep));
+    // Every labelled row of sizes with the rows of values under it; the
+    // largest such table is the table (a "Size range (um),0.02,2000" line
+    // of the metadata is not, having no rows of values).
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        const Row& r = rows[i];
+        if (!(r.labelled() && r.fields.size() >= 3 && size_role(read_words(r.fields[0].text).role))) continue;
+        const std::size_t n = r.fields.size() - 1;
+        Horizontal h;
+        std::size_t j = i + 1;
+        for (; j < rows.size(); ++j) {
+            const Row& v = rows[j];
+            const std::size_t w = v.fields.size() - 1;
+            if (!v.labelled() || w < 2 || (w != n && w + 1 != n)) break;
+            h.value_rows.push_back(j);
+        }
+        if (h.value_rows.empty()) continue;
+        bool after_ok = true;  // after the table: labelled lines only
+        for (std::size_t k = j; k < rows.size(); ++k) {
+            if (!(rows[k].first_bad == 0 && is_label(rows[k].fields[0]))) after_ok = false;
+            // A labelled row of numbers under the table is a row of values of
+            // another width, not a statistic: refused (transpose).
+            if (rows[k].labelled() && rows[k].n_numbers >= 2 && !h.bad_after) h.bad_after = k + 1;
+        }
+        if (!after_ok) continue;
+        h.size_row = i;
+        h.numbers = n;
+        for (std::size_t v : h.value_rows) h.numbers += rows[v].fields.size() - 1;
+        if (!best.found || h.numbers > best.numbers) {
+            h.found = true;
+            best = std::move(h);
+        }
     }
-    if (i == h.rows.size()) return h;
-    const std::size_t n = h.rows[i].fields.size() - 1;
-    std::size_t j = i + 1;
-    for (; j < h.rows.size(); ++j) {
-        const Row& r = h.rows[j];
-        const std::size_t w = r.fields.size() - 1;
-        if (!r.labelled() || (w != n && w + 1 != n)) break;
-        h.value_rows.push_back(j);
-    }
-    if (h.value_rows.empty()) return h;
-    for (std::size_t k = j; k < h.rows.size(); ++k)  // after the table: labelled lines only
-        if (!(h.rows[k].first_bad == 0 && is_label(h.rows[k].fields[0]))) return h;
-    h.size_row = i;
-    h.numbers = n;
-    for (std::size_t v : h.value_rows) h.numbers += h.rows[v].fields.size() - 1;
-    h.found = true;
-    return h;
+    if (best.found) best.rows = std::move(rows);
+    return best;
 }
 
-Layout transpose(Horizontal& h, const PsdOptions& opt, PsdDiagnostic& diag) {
+// The horizontal table as a vertical layout. In list mode, a table whose
+// value rows differ in width lists them all (listed) and returns no layout.
+Layout transpose(Horizontal& h, const PsdOptions& opt, std::vector<int>* listed, PsdDiagnostic& diag) {
     Row& sr = h.rows[h.size_row];
     const std::size_t n = sr.fields.size() - 1;
-    // Rows of one width: that of the chosen row; else, where the widths
-    // differ, the cumulative rows at the sizes if there are any, else the
-    // rows of classes.
+    if (h.bad_after) {
+        const Row& r = h.rows[h.bad_after - 1];
+        refuse(diag, Status::bad_format, r.line, 0,
+               "line %lld ('%s'): %zu values under the table, whose sizes on line %lld are %zu: a row of another "
+               "width", (long long)r.line, shown(r.fields[0].text).c_str(), r.fields.size() - 1, (long long)sr.line, n);
+    }
+    // Rows of one width: that of the chosen row; where the widths differ
+    // and none is chosen, the cumulative rows at the sizes beside rows of
+    // classes (Mastersizer's "Volume Below" beside its "Volume In", as a
+    // vertical table's cumulative column is read beside its per-class one);
+    // any other mix is several samples, refused until one is chosen.
     std::vector<std::size_t> rows = h.value_rows;
     std::size_t width = h.rows[rows[0]].fields.size() - 1;
     bool mixed = false;
@@ -1187,17 +1241,40 @@ Layout transpose(Horizontal& h, const PsdOptions& opt, PsdDiagnostic& diag) {
         long chosen = -1;
         for (std::size_t k = 0; k < rows.size(); ++k) {
             const Row& r = h.rows[rows[k]];
-            if ((opt.column > 0 && static_cast<std::size_t>(opt.column) == k + 2) ||
-                (opt.column_name && trim(r.fields[0].text) == trim(string_view(opt.column_name))))
+            if (!opt.list_columns && ((opt.column > 0 && static_cast<std::size_t>(opt.column) == k + 2) ||
+                                      (opt.column_name && trim(r.fields[0].text) == trim(string_view(opt.column_name)))))
                 chosen = static_cast<long>(k);
         }
         if (chosen >= 0) {
             width = h.rows[rows[static_cast<std::size_t>(chosen)]].fields.size() - 1;
         } else {
-            width = n - 1;
+            bool at_sizes_cumulative = true, classes_cumulative = false;
             for (std::size_t v : rows) {
                 const Role r = read_words(h.rows[v].fields[0].text).role;
-                if (h.rows[v].fields.size() - 1 == n && (r == kUnder || r == kOver)) width = n;
+                const bool cumulative = r == kUnder || r == kOver;
+                if (h.rows[v].fields.size() - 1 == n) at_sizes_cumulative = at_sizes_cumulative && cumulative;
+                else classes_cumulative = classes_cumulative || cumulative;
+            }
+            if (at_sizes_cumulative && !classes_cumulative) {
+                width = n;
+            } else {
+                std::string list;
+                diag.candidates.clear();
+                for (std::size_t k = 0; k < rows.size(); ++k) {
+                    const Row& r = h.rows[rows[k]];
+                    if (k) list += k + 1 == rows.size() ? " and " : ", ";
+                    list += std::to_string(k + 2) + " (line " + std::to_string(r.line) + ", '" +
+                            shown(r.fields[0].text) + "')";
+                    diag.candidates.push_back(static_cast<int>(k) + 2);
+                }
+                if (listed) {
+                    *listed = diag.candidates;
+                    return Layout{};
+                }
+                decided_by(diag, PsdDecide::column, {});
+                refuse(diag, Status::ambiguous, sr.line, 0,
+                       "rows %s of the table (numbered from its size row, 1) could each hold the values (some at the "
+                       "sizes, some between them); choose one", list.c_str());
             }
         }
     }
@@ -1238,7 +1315,7 @@ Layout transpose(Horizontal& h, const PsdOptions& opt, PsdDiagnostic& diag) {
         head.fields.push_back(sr.fields[0]);
         T.col_no.push_back(1);
         T.col_line.push_back(sr.line);
-        T.col_role.push_back(classes ? (c == 0 ? kLower : kUpper) : -1);
+        T.col_role.push_back(sw.role == kMesh ? kMesh : classes ? (c == 0 ? kLower : kUpper) : -1);
         T.col_in_um.push_back(phi);
     }
     for (std::size_t k = 0; k < kept.size(); ++k) {
@@ -1311,6 +1388,12 @@ bool check_suffixes(const Table& t, std::vector<ColumnWords>& w, std::initialize
             u = cell.unit;
         }
         if (u == SizeUnit::none) continue;
+        for (std::size_t k = 0; k < t.n(); ++k)
+            if (t.row(k).cells[static_cast<std::size_t>(c)].unit == SizeUnit::none)
+                refuse(t.diag, Status::bad_format, t.line_of(k, c), t.field_of(k, c),
+                       "%s: '%s' has no unit, but %s: '%s' is in %s: one column, one unit", t.cell(k, c).c_str(),
+                       shown(t.row(k).fields[c].text).c_str(), t.ref(from, c).c_str(),
+                       shown(t.row(from).fields[c].text).c_str(), size_unit_name(static_cast<int>(u)));
         if (w[c].unit != SizeUnit::none && w[c].unit != u)
             refuse(t.diag, Status::bad_format, t.line_of(from, c), t.field_of(from, c),
                    "%s: '%s' is in %s, but the header says %s", t.cell(from, c).c_str(),
@@ -1334,6 +1417,10 @@ bool check_suffixes(const Table& t, std::vector<ColumnWords>& w, std::initialize
 // The classes or sample of one reading of the text (throws a Refusal).
 void interpret(Layout& L, const PsdOptions& opt, PsdData& out, PsdDiagnostic& diag) {
     Table t{L, diag, {}};
+    // One header field a column (a header with fewer fields names the first
+    // columns; the rest have no name), so that columns keep their names
+    // when some are left out.
+    if (L.header >= 0 && L.header_fields.size() != L.ncols) L.header_fields.resize(L.ncols);
     std::vector<ColumnWords> words(L.ncols);
     for (std::size_t c = 0; c < L.ncols; ++c) {
         if (c < L.header_fields.size()) {
@@ -1344,15 +1431,17 @@ void interpret(Layout& L, const PsdOptions& opt, PsdData& out, PsdDiagnostic& di
         }
         if (L.col_role[c] >= 0) words[c].role = static_cast<Role>(L.col_role[c]);
     }
-    // Sizes on the phi scale, in micrometres before anything compares them.
-    for (std::size_t c = 0; c < L.ncols; ++c) {
-        const bool size_col = L.header < 0 ? (c == 0 || (c == 1 && L.ncols == 3)) : size_role(words[c].role);
-        const bool phi = words[c].unit == SizeUnit::phi ||
-                         (opt.assumed == SizeUnit::phi && words[c].unit == SizeUnit::none && size_col);
-        if (!phi || L.col_in_um[c]) continue;
+    // Sizes on the phi scale, in micrometres before anything compares them:
+    // the columns named as sizes whose unit is phi, stated or given.
+    auto to_um = [&](std::size_t c) {
         for (std::size_t i = L.first_row(); i < L.rows.size(); ++i) L.rows[i].values[c] = phi_to_um(L.rows[i].values[c]);
         L.col_in_um[c] = 1;
-    }
+    };
+    for (std::size_t c = 0; c < L.ncols; ++c)
+        if (size_role(words[c].role) && !L.col_in_um[c] &&
+            (words[c].unit == SizeUnit::phi || (opt.assumed == SizeUnit::phi && words[c].unit == SizeUnit::none)))
+            to_um(c);
+    bool by_values = false;  // the kind was read from the values, not from the header
     int c_size = -1, c_size2 = -1, c_value = -1;
     // The candidates for the value column, on the whole table.
     std::vector<int> cand;
@@ -1362,6 +1451,7 @@ void interpret(Layout& L, const PsdOptions& opt, PsdData& out, PsdDiagnostic& di
         Table t0{L, first, t.names};
         try {
             kind = decide(L, t0, words, opt.format, c_size, c_size2, c_value);
+            by_values = t0.by_values;
             if (c_value >= 0) {
                 cand.push_back(c_value);
                 if (words[c_value].role != kUnknown)
@@ -1398,21 +1488,44 @@ void interpret(Layout& L, const PsdOptions& opt, PsdData& out, PsdDiagnostic& di
     if (!chosen) {
         if (cand.size() > 1) refuse_candidates(t, cand, values_word(kind));
     } else {
+        // The chosen column in place of the other candidates and of every
+        // other column named as values; columns of sizes, named or not, stay.
         const int c_star = chosen_column(t, words, opt);
-        std::vector<char> keep(L.ncols, 0);
-        for (std::size_t c = 0; c < L.ncols; ++c) keep[c] = static_cast<int>(c) == c_star || size_role(words[c].role);
+        std::vector<char> keep(L.ncols, 1);
+        for (std::size_t c = 0; c < L.ncols; ++c) {
+            const Role r = words[c].role;
+            const bool named_values = r == kUnder || r == kOver || r == kValue || r == kCount || r == kDensity ||
+                                      r == kNumberShare;
+            const bool candidate = std::find(cand.begin(), cand.end(), static_cast<int>(c)) != cand.end();
+            if (static_cast<int>(c) != c_star && (named_values || candidate)) keep[c] = 0;
+        }
         project(L, words, t.names, keep);
         c_size = c_size2 = c_value = -1;
         kind = decide(L, t, words, opt.format, c_size, c_size2, c_value);
+        by_values = t.by_values;
+    }
+    // A unit of phi given for sizes that no header word names: the columns
+    // the format puts them in, unless the kind came from the values (which
+    // run the other way on the phi scale).
+    for (int c : {c_size, c_size2}) {
+        if (c < 0 || L.col_in_um[c] || opt.assumed != SizeUnit::phi || words[c].unit != SizeUnit::none) continue;
+        if (by_values) {
+            decided_by(diag, PsdDecide::format, kAllFormats);
+            refuse(diag, Status::ambiguous, t.header_line(), 0,
+                   "sizes on the phi scale in columns that no header word names: what the columns hold is decided "
+                   "from values that run the other way on that scale; say which");
+        }
+        to_um(static_cast<std::size_t>(c));
     }
     for (int c : {c_size, c_size2, c_value}) {  // a column chosen by its name must be the only one of that name
         if (c < 0 || words[c].role == kUnknown) continue;
         for (std::size_t o = 0; o < L.ncols; ++o)
-            if (static_cast<int>(o) != c && words[o].role == words[c].role && L.col_no[o] != L.col_no[c])
+            if (static_cast<int>(o) != c && words[o].role == words[c].role && L.col_no[o] != L.col_no[c]) {
+                decided_by(diag, PsdDecide::format, kAllFormats);
                 refuse(diag, Status::ambiguous, t.header_line(), L.col_no[o],
-                       "line %lld: %s and %s name the same thing; name the format with --psd-format (%s)",
-                       (long long)t.header_line(), t.col(std::min<int>(c, o)).c_str(),
-                       t.col(std::max<int>(c, o)).c_str(), kFormats);
+                       "line %lld: %s and %s name the same thing; say which", (long long)t.header_line(),
+                       t.col(std::min<int>(c, o)).c_str(), t.col(std::max<int>(c, o)).c_str());
+            }
     }
     const bool pct = check_suffixes(t, words, {c_size, c_size2}, c_value);
     const SizeUnit unit = header_unit(t, words, {c_size, c_size2}, opt.assumed);
@@ -1471,7 +1584,13 @@ void parse(const char* text, std::size_t len, const PsdOptions& opt, PsdData& ou
             if (h.found && (!best_h.found || h.numbers > best_h.numbers)) best_h = std::move(h);
         }
         if (best_h.found) {
-            Layout T = transpose(best_h, opt, diag);
+            std::vector<int> listed;
+            Layout T = transpose(best_h, opt, opt.list_columns ? &listed : nullptr, diag);
+            if (!T.ok) {  // list mode, rows of several widths
+                out.candidates = listed;
+                out.horizontal = true;
+                return;
+            }
             interpret(T, opt, out, diag);
             return;
         }

@@ -91,11 +91,22 @@ struct PsdOptions {
 // Where and why a text was refused: 1-based line and column (field), 0
 // where none applies, and a one-line message (no file name: the caller
 // knows it).
+// The option that would decide a refusal (values fixed: the C API's
+// RCP_PSD_DECIDE_*).
+enum class PsdDecide : int { none = 0, format = 1, unit = 2, column = 3, decimal = 4 };
+
 struct PsdDiagnostic {
     std::int64_t line = 0;
     int column = 0;
+    // In the reader's words, naming no front end's spelling of an option:
+    // where one would decide, the message ends with the words that take it
+    // ("Say so") and decide_by and decide_values say which and with what
+    // (PsdKind values for the format, SizeUnit for the unit, '.' and ','
+    // for the decimal mark, none for a column).
     std::string message;
     std::vector<int> candidates;  // a refusal for several value columns: them, 1-based
+    PsdDecide decide_by = PsdDecide::none;
+    std::vector<int> decide_values;
 };
 
 // Parses text[0..len). format: PsdKind::automatic to detect, else the kind

@@ -229,7 +229,8 @@ TEST(PsdExports, SeveralSamplesAreRefusedUntilOneIsChosen) {
     EXPECT_EQ(both.info.value_columns, 2);
     const std::string msg = both.info.message;
     EXPECT_NE(msg.find("columns 3 ('Sample A (%)') and 4 ('Sample B (%)') could each hold"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("--psd-column"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("choose one with column (a number) or column_name"), std::string::npos) << msg;
+    EXPECT_EQ(both.info.decide_by, RCP_PSD_DECIDE_COLUMN);
     EXPECT_EQ(read_file_opt(data_path("two_samples.csv"), options(0, "Sample A (%)")).phi,
               read_file_opt(data_path("two_samples.csv"), options(3)).phi);
     EXPECT_EQ(read_file_opt(data_path("two_samples.csv"), options(0, " Sample B (%) ")).phi,
@@ -311,10 +312,105 @@ TEST(PsdExports, ThePhiScale) {
     EXPECT_EQ(r.phi, read_text("Size (um),Cumulative finer (%)\n250,0\n500,30\n1000,60\n2000,100\n").phi);
     // The Greek letter names it too; a caller's unit decides a headerless file.
     EXPECT_EQ(read_text("\xCF\x86,Cumulative finer (%)\n2,0\n1,30\n0,60\n-1,100\n").phi, r.phi);
-    EXPECT_EQ(read_text("2,0\n1,30\n0,60\n-1,100\n", RCP_PSD_AUTO, RCP_UNIT_PHI).phi, r.phi);
+    EXPECT_EQ(read_text("2,0\n1,30\n0,60\n-1,100\n", RCP_PSD_UNDERSIZE, RCP_UNIT_PHI).phi, r.phi);
+    EXPECT_EQ(read_text("Size,Finer\n2,0\n1,30\n0,60\n-1,100\n", RCP_PSD_UNDERSIZE, RCP_UNIT_PHI).phi, r.phi);
+    // Without a format, what unnamed columns hold is read from values that
+    // run the other way on the phi scale: refused, not guessed.
+    EXPECT_EQ(read_text("2,0\n1,30\n0,60\n-1,100\n", RCP_PSD_AUTO, RCP_UNIT_PHI).status, RCP_EAMBIGUOUS);
+    EXPECT_EQ(read_text("A,B\n1,0\n2,40\n3,100\n", RCP_PSD_AUTO, RCP_UNIT_PHI).status, RCP_EAMBIGUOUS);
+    // Only columns of sizes are on the phi scale: a count "per phi" is a count.
+    EXPECT_EQ(read_text("Diameter (um),Count per phi\n10,5\n20,3\n30,1\n").phi,
+              read_text("Diameter (um),Count\n10,5\n20,3\n30,1\n").phi);
     // A size column that states no unit is not taken for phi: its negative
     // values are refused as sizes.
     EXPECT_EQ(read_text("Size,Cumulative finer (%)\n2,0\n1,30\n0,60\n-1,100\n").status, RCP_EFORMAT);
+}
+
+// Cases found by review: each was read as something other than it holds.
+TEST(PsdExports, ReviewedCornerCases) {
+    // Metadata with a size word and numbers is not the horizontal table.
+    EXPECT_EQ(read_text("Sample Name,P-3\nSize Range (um),0.02,2000\nRecord Number,1\nSize Classes (um),1,2,4,8\n"
+                        "Volume In (%),20,30,50\n").phi,
+              read_text("Size Classes (um),1,2,4,8\nVolume In (%),20,30,50\n").phi);
+    // Mesh numbers across a row are no more sizes than down a column.
+    const Read mesh = read_text("Mesh,10,20,40\nVolume (%),50,50\n");
+    EXPECT_EQ(mesh.status, RCP_EFORMAT) << mesh.info.message;
+    // Value rows of two widths, neither a cumulative row beside classes: two samples.
+    const std::string mixed = "Size (um),1,2,4,8\nVolume A (%),20,30,50\nVolume B (%),0,20,30,50\n";
+    const Read m = read_text(mixed);
+    EXPECT_EQ(m.status, RCP_EAMBIGUOUS) << m.info.message;
+    EXPECT_EQ(m.info.value_columns, 2);
+    DistPtr d = make_dist({});
+    rcp_psd_info info = new_info();
+    rcp_psd_options o = options(3);  // row B, its sizes as upper edges (B's first value is 0)
+    o.format = RCP_PSD_UPPER_EDGES;
+    ASSERT_EQ(rcp_dist_add_psd_opt(d.get(), mixed.data(), (int64_t)mixed.size(), &o, 1.0, &info), RCP_SUCCESS)
+        << info.message;
+    EXPECT_EQ(info.kind, RCP_PSD_UPPER_EDGES);
+    // A row of values of another width under the table is refused, not left out.
+    EXPECT_EQ(read_text("Size (um),1,2,4,8\nVolume A (%),20,30,50\nVolume B (%),60,40\n").status, RCP_EFORMAT);
+    // A chosen column keeps its name where the header has more fields than the rows.
+    const Read named = read_file_opt(data_path("two_samples.csv"), options(4));
+    const std::string extra = "Lower (um),Upper (um),Sample A (%),Sample B (%),Note\n1,2,50,10\n2,4,50,90\n";
+    DistPtr e = make_dist({});
+    rcp_psd_info ei = new_info();
+    o = options(4);
+    ASSERT_EQ(rcp_dist_add_psd_opt(e.get(), extra.data(), (int64_t)extra.size(), &o, 1.0, &ei), RCP_SUCCESS) << ei.message;
+    EXPECT_STREQ(ei.value_name, "Sample B (%)");
+    EXPECT_STREQ(named.info.value_name, "Sample B (%)");
+    // Columns of sizes known only by their place stay when a column is chosen.
+    DistPtr f = make_dist({});
+    rcp_psd_info fi = new_info();
+    const std::string sample = "10\t3\n20\t1\n30\t5\n";
+    o = options(2);
+    o.format = RCP_PSD_SAMPLE;
+    ASSERT_EQ(rcp_dist_add_psd_opt(f.get(), sample.data(), (int64_t)sample.size(), &o, 1.0, &fi), RCP_SUCCESS);
+    EXPECT_EQ(fi.size_min, 10.0);
+    EXPECT_EQ(phi_of(f.get(), 16000), read_text(sample, RCP_PSD_SAMPLE).phi);
+    o = options(3);
+    const std::string three = "1,2,40\n2,4,60\n";
+    DistPtr g = make_dist({});
+    ASSERT_EQ(rcp_dist_add_psd_opt(g.get(), three.data(), (int64_t)three.size(), &o, 1.0, &fi), RCP_SUCCESS)
+        << fi.message;
+    EXPECT_EQ(phi_of(g.get(), 16000), read_text(three).phi);
+    // Rows after the table that are data without a number for their size
+    // (the pan, "<0.063") are refused, not left out as statistics.
+    EXPECT_EQ(read_text("Lower (mm),Upper (mm),Mass (%)\n0.063,0.125,40\n0.125,0.25,59.6\n<0.063,0.063,0.4\n").status,
+              RCP_EFORMAT);
+    EXPECT_EQ(read_text("Opening (mm),Cumulative retained (%)\n0.25,100\n0.5,60\n1,0\nPan,100\n").status,
+              RCP_EFORMAT);
+    // One unit a column: a size without one beside sizes with one is refused.
+    EXPECT_EQ(read_text("Size,Passing\n1,0\n2 um,40\n4 um,100\n").status, RCP_EFORMAT);
+}
+
+// A refusal that an option would decide says which and with what, the
+// reader's words apart from this API's spelling (each front end adds its own).
+TEST(PsdExports, RefusalsSayWhatWouldDecideThem) {
+    struct Case {
+        const char* text;
+        int by;
+        std::vector<int> values;
+        const char* spelled;
+    } cases[] = {
+        {"Size (um),Volume (%)\n1,20\n2,80\n", RCP_PSD_DECIDE_FORMAT, {RCP_PSD_LOWER_EDGES, RCP_PSD_UPPER_EDGES},
+         " with format RCP_PSD_LOWER_EDGES or RCP_PSD_UPPER_EDGES"},
+        {"1\n2\n3\n", RCP_PSD_DECIDE_FORMAT, {RCP_PSD_SAMPLE}, " with format RCP_PSD_SAMPLE"},
+        {"\"Size\",\"Passing\"\n\"1,000\",0\n\"2,000\",100\n", RCP_PSD_DECIDE_DECIMAL, {'.', ','},
+         " with decimal_mark '.' or ','"},
+        {"lower,upper,A %,B %\n1,2,50,40\n2,4,50,60\n", RCP_PSD_DECIDE_COLUMN, {},
+         " with column (a number) or column_name"},
+        {"lower,upper,percent\n1,2,50\n2,4,49\n", RCP_PSD_DECIDE_NONE, {}, ""},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.text);
+        const Read r = read_text(c.text);
+        ASSERT_NE(r.status, RCP_SUCCESS);
+        EXPECT_EQ(r.info.decide_by, c.by) << r.info.message;
+        EXPECT_EQ(std::vector<int>(r.info.decide_values, r.info.decide_values + r.info.n_decide_values), c.values);
+        const std::string msg = r.info.message;
+        EXPECT_EQ(msg.substr(r.info.message_base), c.spelled) << msg;
+        EXPECT_EQ(msg.find("--psd"), std::string::npos) << msg;
+    }
 }
 
 // A caller compiled against version 1 of rcp_psd_info gets nothing written

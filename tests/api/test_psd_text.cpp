@@ -77,8 +77,8 @@ struct Bad {
 };
 
 const Bad kBad[] = {
-    {"bad_size_volume_ambiguous.csv", RCP_EAMBIGUOUS, 1, "--psd-format lower-edges"},
-    {"bad_no_header_two_columns.csv", RCP_EAMBIGUOUS, 1, "--psd-format"},
+    {"bad_size_volume_ambiguous.csv", RCP_EAMBIGUOUS, 1, "Say so with format RCP_PSD_LOWER_EDGES or RCP_PSD_UPPER_EDGES"},
+    {"bad_no_header_two_columns.csv", RCP_EAMBIGUOUS, 1, "say which with format RCP_PSD_CLASSES, "},
     {"bad_cumulative_falls.csv", RCP_EFORMAT, 32, "falls from 33.65 (line 31) to 31.32"},
     {"bad_sum.csv", RCP_ESHARES, 2, "lines 2-61, column 3 ('volume_percent'): the class values sum to 96.59"},
     {"bad_fines_below_smallest_sieve.csv", RCP_EFORMAT, 12, "below the smallest size"},
@@ -111,6 +111,11 @@ TEST(PsdCorpus, BadVariantsAreRefusedNamingTheLine) {
         EXPECT_NE(msg.find(b.says), std::string::npos) << msg;
         EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
         EXPECT_LT(msg.size(), static_cast<std::size_t>(RCPACK_PSD_MESSAGE_SIZE));
+        EXPECT_EQ(msg.find("--psd-"), std::string::npos) << msg;  // no front end's spelling
+        // The reader's words, then this API's spelling of what would decide.
+        ASSERT_LE(info.message_base, (int)msg.size());
+        if (info.decide_by != RCP_PSD_DECIDE_NONE) EXPECT_EQ(msg.substr(info.message_base, 6), " with ") << msg;
+        else EXPECT_EQ(info.message_base, (int)msg.size());
         EXPECT_EQ(phi_of(d.get(), 4000), before);  // nothing added
         std::printf("%-44s %s\n", b.file, info.message);
     }
@@ -262,7 +267,7 @@ TEST(PsdText, RefusalsNameLineAndColumn) {
         {"1,2,40\n2,4,50\n4,8,5\n", RCP_ESHARES, 1, 3, "expected 100 (percent) or 1 (fractions)"},
         {"1,2,50\n3,4,50\n", RCP_EFORMAT, 2, 1, "contiguous"},
         {"lower,upper,%\n1,2,50\n2,1.5,50\n", RCP_EFORMAT, 3, 2, "lower < upper"},
-        {"1,2,50\n2,1.5,50\n", RCP_EAMBIGUOUS, 1, 0, "--psd-format"},
+        {"1,2,50\n2,1.5,50\n", RCP_EAMBIGUOUS, 1, 0, "with format RCP_PSD_CLASSES"},
         {"1,2,-5\n2,3,105\n", RCP_EFORMAT, 1, 3, "must be >= 0"},
         {"size,passing\n1,0\n2,60\n2,80\n4,100\n", RCP_EFORMAT, 4, 1, "appears twice"},
         {"size,passing\n1,0\n2,60\n4,98\n", RCP_ESHARES, 4, 2, "reaches 98"},
@@ -284,9 +289,9 @@ TEST(PsdText, RefusalsNameLineAndColumn) {
         {"Size,Number (%)\n1,20\n2,80\n", RCP_EAMBIGUOUS, 1, 2, "by number"},
         {"Size,Passing,Undersize\n1,0,0\n2,100,100\n", RCP_EAMBIGUOUS, 1, 0, "columns 2 ('Passing') and 3 ('Undersize') could each hold"},
         {"Lower,Lower,Volume %\n1,2,50\n2,4,50\n", RCP_EAMBIGUOUS, 1, 2, "name the same thing"},
-        {"a b c d\n1 2 3 4\n", RCP_EAMBIGUOUS, 1, 0, "--psd-format"},
-        {"12,5\n13,5\n", RCP_EAMBIGUOUS, 1, 0, "--psd-format"},
-        {"a,b,c\n1,2,50\n2,1,50\n", RCP_EAMBIGUOUS, 1, 0, "--psd-format"},
+        {"a b c d\n1 2 3 4\n", RCP_EAMBIGUOUS, 1, 0, "with format RCP_PSD_CLASSES"},
+        {"12,5\n13,5\n", RCP_EAMBIGUOUS, 1, 0, "with format RCP_PSD_CLASSES"},
+        {"a,b,c\n1,2,50\n2,1,50\n", RCP_EAMBIGUOUS, 1, 0, "with format RCP_PSD_CLASSES"},
     };
     for (const auto& c : cases) {
         std::string t = c.text;
