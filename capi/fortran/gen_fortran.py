@@ -15,10 +15,12 @@ Python 3 standard library only. What it understands is the header's style:
   * `enum { NAME = value, ... };`: c_int parameters;
   * `typedef struct X X;`: an opaque handle, passed as type(c_ptr);
   * `typedef struct X { fields } X;` with fields of type int, int64_t,
-    double or char[N], or a pointer to one of those or void (`const char
-    *name`: type(c_ptr), which the caller sets with c_loc or leaves
-    c_null_ptr): a `type, bind(C) :: X`, passed as type(X) (X * is
-    intent(inout), const X * intent(in));
+    double, a fixed-size array of one of those (`int values[8]`:
+    `integer(c_int) :: values(8)`, the size a number or an earlier macro)
+    or char[N], or a pointer to one of those or void (`const char *name`:
+    type(c_ptr), which the caller sets with c_loc or leaves c_null_ptr): a
+    `type, bind(C) :: X`, passed as type(X) (X * is intent(inout), const
+    X * intent(in));
   * function declarations returning int, int64_t, double, void or
     const char * (or a handle pointer), with parameters of type double,
     int64_t, int (by value), pointers to those, const double * (and other
@@ -460,11 +462,18 @@ def parse_declaration(decl, doc, h, known, add_constant, raw=""):
                 fields.append(("type(c_ptr)", pm.group(2), None))
                 continue
             fm = re.match(r"^(int|int64_t|double|char)\s+([A-Za-z_]\w*)\s*(?:\[\s*([A-Za-z_]\w*|\d+)\s*\])?$", f)
-            if not fm or (fm.group(1) == "char") != (fm.group(3) is not None):
-                raise HeaderError("struct %s: field '%s' is not int, int64_t, double, char[N] or a pointer"
-                                  % (sm.group(1), f))
+            if not fm or (fm.group(1) == "char" and fm.group(3) is None):
+                raise HeaderError("struct %s: field '%s' is not int, int64_t, double, an array of one of "
+                                  "those [N], char[N] or a pointer" % (sm.group(1), f))
             if fm.group(3) is not None and not fm.group(3).isdigit() and fm.group(3) not in known:
                 raise HeaderError("struct %s: unknown size '%s'" % (sm.group(1), fm.group(3)))
+            if fm.group(3) is not None:  # an array: its size a positive integer
+                dim = fm.group(3)
+                size = (int(dim), "c_int") if dim.isdigit() else (known[dim].value, known[dim].kind)
+                if size[1] == "c_double":
+                    raise HeaderError("struct %s: field '%s': the size is not an integer" % (sm.group(1), f))
+                if size[0] < 1:
+                    raise HeaderError("struct %s: field '%s' has no elements" % (sm.group(1), f))
             ftype = "character(kind=c_char)" if fm.group(1) == "char" else FORTRAN_TYPE[SCALAR_TYPES[fm.group(1)]]
             fields.append((ftype, fm.group(2), fm.group(3)))
         h.structs.append((sm.group(1), fields, doc))

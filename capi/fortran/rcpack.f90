@@ -89,6 +89,7 @@ module rcpack
   integer(c_int), parameter :: RCPACK_PSD_NAME_SIZE = 64
   integer(c_int), parameter :: RCPACK_PSD_INFO_SIZE_V1 = 328
   integer(c_int), parameter :: RCPACK_PSD_INFO_SIZE_V2 = 424
+  integer(c_int), parameter :: RCPACK_PSD_INFO_SIZE_V3 = 472
   integer(c_int), parameter :: RCPACK_PSD_OPTIONS_SIZE_V1 = 32
   integer(c_int64_t), parameter :: RCPACK_N_AUTO = 0_c_int64_t
   integer(c_int), parameter :: RCPACK_OPT_MAX_COMPONENTS = 64
@@ -122,6 +123,14 @@ module rcpack
   integer(c_int), parameter :: RCP_TEXT_UTF8 = 0
   integer(c_int), parameter :: RCP_TEXT_UTF16LE = 1
   integer(c_int), parameter :: RCP_TEXT_UTF16BE = 2
+  ! The options a refusal names (rcp_psd_info.decide_by).
+  integer(c_int), parameter :: RCP_PSD_DECIDE_NONE = 0
+  integer(c_int), parameter :: RCP_PSD_DECIDE_FORMAT = 1 ! rcp_psd_options.format (or the format
+                                                         ! argument)
+  integer(c_int), parameter :: RCP_PSD_DECIDE_UNIT = 2 ! rcp_psd_options.unit
+  integer(c_int), parameter :: RCP_PSD_DECIDE_COLUMN = 3 ! rcp_psd_options.column or column_name:
+                                                         ! one of the candidates
+  integer(c_int), parameter :: RCP_PSD_DECIDE_DECIMAL = 4 ! rcp_psd_options.decimal_mark
 
   ! ---- Structures (bind(C): the layout of the C struct)
   ! What the reader found. The caller sets struct_size = sizeof(rcp_psd_info)
@@ -151,6 +160,11 @@ module rcpack
     integer(c_int) :: decimal_mark
     integer(c_int) :: thousands_mark
     character(kind=c_char) :: value_name(RCPACK_PSD_NAME_SIZE)
+    integer(c_int) :: decide_by
+    integer(c_int) :: message_base
+    integer(c_int) :: decide_values(8)
+    integer(c_int) :: n_decide_values
+    integer(c_int) :: reserved2
   end type rcp_psd_info
   ! Options of the reader. A zeroed struct with struct_size set (or a NULL
   ! pointer) is the default: detect the format, no unit assumed, refuse a

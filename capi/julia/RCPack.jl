@@ -313,9 +313,15 @@ const RCPACK_PSD_MESSAGE_SIZE = Cint(256)
 const RCPACK_PSD_NAME_SIZE = Cint(64)
 const RCPACK_PSD_INFO_SIZE_V1 = Cint(328)
 const RCPACK_PSD_INFO_SIZE_V2 = Cint(424)
+const RCPACK_PSD_INFO_SIZE_V3 = Cint(472)
 const RCPACK_PSD_OPTIONS_SIZE_V1 = Cint(32)
+const RCP_PSD_DECIDE_NONE = Cint(0)
+const RCP_PSD_DECIDE_FORMAT = Cint(1)
+const RCP_PSD_DECIDE_UNIT = Cint(2)
+const RCP_PSD_DECIDE_COLUMN = Cint(3)
+const RCP_PSD_DECIDE_DECIMAL = Cint(4)
 
-# The C struct rcp_psd_info (version 2), field for field (passed by Ref).
+# The C struct rcp_psd_info (version 3), field for field (passed by Ref).
 mutable struct rcp_psd_info
     struct_size::Int64
     kind::Cint
@@ -337,9 +343,15 @@ mutable struct rcp_psd_info
     decimal_mark::Cint
     thousands_mark::Cint
     value_name::NTuple{64,UInt8}
+    decide_by::Cint
+    message_base::Cint
+    decide_values::NTuple{8,Cint}
+    n_decide_values::Cint
+    reserved2::Cint
 end
-rcp_psd_info() = rcp_psd_info(Int64(RCPACK_PSD_INFO_SIZE_V2), 0, 0, 0, 0, 0, 0, 0.0, 0.0, 0.0, 0.0,
-                              ntuple(_ -> 0x00, 256), 0, 0, 0, 0, 0, 0, 0, ntuple(_ -> 0x00, 64))
+rcp_psd_info() = rcp_psd_info(Int64(RCPACK_PSD_INFO_SIZE_V3), 0, 0, 0, 0, 0, 0, 0.0, 0.0, 0.0, 0.0,
+                              ntuple(_ -> 0x00, 256), 0, 0, 0, 0, 0, 0, 0, ntuple(_ -> 0x00, 64),
+                              0, 0, ntuple(_ -> Cint(0), 8), 0, 0)
 
 # The C struct rcp_psd_options, field for field (isbits: passed by Ref).
 struct rcp_psd_options
@@ -353,8 +365,11 @@ end
 
 """A size-distribution file refused by the reader: the status, the line and
 column of the file (0 where none applies), the library's message (for
-RCP_EAMBIGUOUS over the value column: naming the candidates) and how many
-columns could hold the values (set for that refusal, else 0)."""
+RCP_EAMBIGUOUS over the value column: naming the candidates; where a
+keyword of read_psd! would decide, ending with it as Julia spells it:
+"... Say so with format=RCPack.RCP_PSD_LOWER_EDGES or
+format=RCPack.RCP_PSD_UPPER_EDGES") and how many columns could hold the
+values (set for that refusal, else 0)."""
 struct PsdReadError <: Exception
     status::Cint
     line::Int64
@@ -371,7 +386,55 @@ function c_chars(t::NTuple{N,UInt8}) where {N}
     n = something(findfirst(==(0x00), t), N + 1) - 1
     return String(UInt8[t[i] for i in 1:n])
 end
-psd_message(info::rcp_psd_info) = c_chars(info.message)
+
+# The constant a caller passes to read_psd!'s format (kind true) or unit for
+# value v, named from the library's name of v ("lower-edges":
+# RCPack.RCP_PSD_LOWER_EDGES); nothing for a value the library does not name.
+function psd_constant(kind::Bool, v::Integer)
+    p = kind ? ccall((:rcp_psd_kind_name, librcpack), Cstring, (Cint,), v) :
+        ccall((:rcp_unit_name, librcpack), Cstring, (Cint,), v)
+    p == C_NULL && return nothing
+    return (kind ? "RCPack.RCP_PSD_" : "RCPack.RCP_UNIT_") * uppercase(replace(unsafe_string(p), '-' => '_'))
+end
+
+# keyword=a (one value), keyword=a or keyword=b (two), one of keyword=a, b, ... or z (more).
+function psd_alternatives(keyword::String, values::Vector{String})
+    length(values) == 1 && return keyword * "=" * values[1]
+    length(values) == 2 && return keyword * "=" * values[1] * " or " * keyword * "=" * values[2]
+    return "one of " * keyword * "=" * join(values, ", ", " or ")
+end
+
+# Julia's spelling of the keyword of read_psd! that would decide a refusal
+# (rcp_psd_info version 3: decide_by, decide_values); nothing where none
+# would, or where the library names a value this file does not know.
+function psd_spelling(info::rcp_psd_info)
+    n = clamp(Int(info.n_decide_values), 0, 8)
+    values = Int[info.decide_values[i] for i in 1:n]
+    by = info.decide_by
+    if by == RCP_PSD_DECIDE_FORMAT || by == RCP_PSD_DECIDE_UNIT
+        names = [psd_constant(by == RCP_PSD_DECIDE_FORMAT, v) for v in values]
+        (isempty(names) || any(isnothing, names)) && return nothing
+        return psd_alternatives(by == RCP_PSD_DECIDE_FORMAT ? "format" : "unit", String[x for x in names])
+    elseif by == RCP_PSD_DECIDE_COLUMN
+        return "column=NAME or column=INDEX"
+    elseif by == RCP_PSD_DECIDE_DECIMAL
+        (isempty(values) || any(v -> !(v in (Int('.'), Int(','))), values)) && return nothing
+        return psd_alternatives("decimal", String["'" * Char(v) * "'" for v in values])
+    end
+    return nothing
+end
+
+# A refusal's message in Julia's words: the library's first message_base
+# bytes (its own words, ending with those that take the option: "Say so",
+# "say which", "choose one"), " with " and Julia's spelling of the option;
+# the library's message whole where no option would decide.
+function psd_message(info::rcp_psd_info)
+    whole = c_chars(info.message)
+    spelled = psd_spelling(info)
+    base = Int(info.message_base)
+    (spelled === nothing || !(0 < base <= ncodeunits(whole))) && return whole
+    return String(codeunits(whole)[1:base]) * " with " * spelled
+end
 psd_mark(c::Integer) = c == 0 ? nothing : Char(c)
 const TEXT_ENCODINGS = ("utf-8", "utf-16le", "utf-16be")
 

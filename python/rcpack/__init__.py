@@ -73,8 +73,10 @@ DECIMAL_MARKS = {None: 0, ".": ord("."), ",": ord(",")}
 #: The text encodings the reader reports (RCP_TEXT_*).
 ENCODINGS = {0: "utf-8", 1: "utf-16le", 2: "utf-16be"}
 PSD_MESSAGE_SIZE, PSD_NAME_SIZE = 256, 64        # RCPACK_PSD_MESSAGE_SIZE, RCPACK_PSD_NAME_SIZE
-PSD_INFO_SIZE_V1, PSD_INFO_SIZE_V2 = 328, 424    # RCPACK_PSD_INFO_SIZE_V1, _V2
+PSD_INFO_SIZE_V1, PSD_INFO_SIZE_V2, PSD_INFO_SIZE_V3 = 328, 424, 472  # RCPACK_PSD_INFO_SIZE_V1, _V2, _V3
 PSD_OPTIONS_SIZE_V1 = 32                         # RCPACK_PSD_OPTIONS_SIZE_V1
+#: The options a refused file names (rcp_psd_info.decide_by: RCP_PSD_DECIDE_*).
+PSD_DECIDE_NONE, PSD_DECIDE_FORMAT, PSD_DECIDE_UNIT, PSD_DECIDE_COLUMN, PSD_DECIDE_DECIMAL = 0, 1, 2, 3, 4
 
 _c_int, _c_i64, _c_dbl, _c_p = ctypes.c_int, ctypes.c_int64, ctypes.c_double, ctypes.c_void_p
 _P_dbl, _P_i64, _P_int = ctypes.POINTER(_c_dbl), ctypes.POINTER(_c_i64), ctypes.POINTER(_c_int)
@@ -82,16 +84,19 @@ _P_dbl, _P_i64, _P_int = ctypes.POINTER(_c_dbl), ctypes.POINTER(_c_i64), ctypes.
 
 class PsdInfo(ctypes.Structure):
     """What the size-distribution reader found (the C struct rcp_psd_info,
-    version 2): the fields as in include/rcpack.h (value_name and message
-    bytes), and format, unit_name, column_name, decimal, thousands and
-    encoding_name as Python strings."""
+    version 3): the fields as in include/rcpack.h (value_name and message
+    bytes, message in the C API's words), and format, unit_name,
+    column_name, decimal, thousands and encoding_name as Python strings."""
     _fields_ = [("struct_size", _c_i64), ("kind", _c_int), ("unit", _c_int), ("rows", _c_i64), ("line", _c_i64),
                 ("column", _c_int), ("reserved", _c_int), ("size_min", _c_dbl), ("size_max", _c_dbl),
                 ("value_sum", _c_dbl), ("full_scale", _c_dbl), ("message", ctypes.c_char * PSD_MESSAGE_SIZE),
                 # version 2
                 ("lines_after", _c_i64), ("value_column", _c_int), ("value_columns", _c_int),
                 ("horizontal", _c_int), ("encoding", _c_int), ("decimal_mark", _c_int), ("thousands_mark", _c_int),
-                ("value_name", ctypes.c_char * PSD_NAME_SIZE)]
+                ("value_name", ctypes.c_char * PSD_NAME_SIZE),
+                # version 3: the option that would decide a refusal
+                ("decide_by", _c_int), ("message_base", _c_int), ("decide_values", _c_int * 8),
+                ("n_decide_values", _c_int), ("reserved2", _c_int)]
 
     @property
     def column_name(self):
@@ -141,11 +146,11 @@ class PsdOptions(ctypes.Structure):
 
 # The mirrors must have the header's sizes (a field added to one and not the
 # other would shift everything after it).
-if ctypes.sizeof(PsdInfo) != PSD_INFO_SIZE_V2 or PsdInfo.lines_after.offset != PSD_INFO_SIZE_V1 \
-        or ctypes.sizeof(PsdOptions) != PSD_OPTIONS_SIZE_V1:
+if ctypes.sizeof(PsdInfo) != PSD_INFO_SIZE_V3 or PsdInfo.lines_after.offset != PSD_INFO_SIZE_V1 \
+        or PsdInfo.decide_by.offset != PSD_INFO_SIZE_V2 or ctypes.sizeof(PsdOptions) != PSD_OPTIONS_SIZE_V1:
     raise ImportError("rcpack: the ctypes mirrors of rcp_psd_info (%d bytes) and rcp_psd_options (%d) do not have "
                       "the header's sizes (%d, %d)" % (ctypes.sizeof(PsdInfo), ctypes.sizeof(PsdOptions),
-                                                       PSD_INFO_SIZE_V2, PSD_OPTIONS_SIZE_V1))
+                                                       PSD_INFO_SIZE_V3, PSD_OPTIONS_SIZE_V1))
 _P_info, _P_opt = ctypes.POINTER(PsdInfo), ctypes.POINTER(PsdOptions)
 
 
@@ -190,7 +195,10 @@ class Error(ValueError):
     include/rcpack.h), .function and the library's message. Nothing was
     changed by the call. A refused size-distribution file also gives .info,
     the reader's PsdInfo (line, column; value_columns where several columns
-    could hold the values and none was chosen, the message naming them)."""
+    could hold the values and none was chosen, the message naming them);
+    where an argument would decide what the file does not, the message ends
+    with it as read_psd takes it: '... Say so with format="lower-edges" or
+    format="upper-edges"' (info.message keeps the C API's words)."""
 
     def __init__(self, function, status, message=None, info=None):
         self.function, self.status, self.info = function, status, info
@@ -393,14 +401,61 @@ def _options(format, unit, column=None, decimal=None):
     return opt
 
 
+def _alternatives(keyword, values):
+    """keyword="a" (one value), keyword="a" or keyword="b" (two), one of
+    keyword="a", "b", ... or "z" (more)."""
+    if len(values) == 1:
+        return "%s=%s" % (keyword, values[0])
+    if len(values) == 2:
+        return "%s=%s or %s=%s" % (keyword, values[0], keyword, values[1])
+    return "one of %s=%s or %s" % (keyword, ", ".join(values[:-1]), values[-1])
+
+
+def _python_spelling(info):
+    """This package's spelling of the option that would decide a refusal
+    (rcp_psd_info version 3: decide_by, decide_values), as read_psd's
+    keywords take it; None where none would, or where the library names a
+    value this package does not know (the library's message is then kept)."""
+    values = list(info.decide_values[:max(0, min(info.n_decide_values, 8))])
+    if info.decide_by in (PSD_DECIDE_FORMAT, PSD_DECIDE_UNIT):
+        name = _lib.rcp_psd_kind_name if info.decide_by == PSD_DECIDE_FORMAT else _lib.rcp_unit_name
+        names = [name(v) for v in values]
+        if not names or None in names:
+            return None
+        return _alternatives("format" if info.decide_by == PSD_DECIDE_FORMAT else "unit",
+                             ['"%s"' % n.decode() for n in names])
+    if info.decide_by == PSD_DECIDE_COLUMN:
+        return "column=NAME or column=INDEX"
+    if info.decide_by == PSD_DECIDE_DECIMAL:
+        if not values or any(v not in (ord("."), ord(",")) for v in values):
+            return None
+        return _alternatives("decimal", ['"%s"' % chr(v) for v in values])
+    return None
+
+
+def _psd_message(info):
+    """The reader's message for a refused file, in this package's words: the
+    library's first message_base bytes (its own words, ending with those that
+    take the option: "Say so", "say which", "choose one") and " with " and
+    the keyword that would decide, e.g. format="lower-edges" or
+    format="upper-edges". Where no option would decide, the library's
+    message whole."""
+    whole = info.message  # the bytes before the first NUL
+    spelled = _python_spelling(info)
+    if spelled is None or not 0 < info.message_base <= len(whole):
+        return whole.decode(errors="replace")
+    return whole[:info.message_base].decode(errors="replace") + " with " + spelled
+
+
 def _psd_call(function, call):
     """call(pointer to a fresh PsdInfo) -> status; raises Error with the
-    reader's message and info on a refusal, else returns the PsdInfo."""
+    reader's message (in this package's words, _psd_message) and info on a
+    refusal, else returns the PsdInfo."""
     info = PsdInfo()
     info.struct_size = ctypes.sizeof(PsdInfo)
     s = call(ctypes.byref(info))
     if s != SUCCESS:
-        raise Error(function, s, info.message.decode(errors="replace") or None, info)
+        raise Error(function, s, _psd_message(info) or None, info)
     return info
 
 

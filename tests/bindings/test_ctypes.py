@@ -55,8 +55,12 @@ def ctypes_struct(name, fields):
     RCPack.jl would pass."""
     out = []
     for field, jtype in fields:
-        m = re.match(r"^NTuple\{(\d+),UInt8\}$", jtype)
-        out.append((field, ctypes.c_char * int(m.group(1)) if m else FIELD_CTYPES[jtype]))
+        m = re.match(r"^NTuple\{(\d+),(\w+)\}$", jtype)
+        if m:  # char[N] (UInt8: bytes) or a fixed-size array of another field type
+            element = ctypes.c_char if m.group(2) == "UInt8" else FIELD_CTYPES[m.group(2)]
+            out.append((field, element * int(m.group(1))))
+        else:
+            out.append((field, FIELD_CTYPES[jtype]))
     return type(name, (ctypes.Structure,), {"_fields_": out})
 # Julia spelling of each header field type of a struct.
 FIELD_TYPES = {"int": "Cint", "int64_t": "Int64", "double": "Cdouble"}
@@ -152,7 +156,9 @@ class JuliaMatchesHeader(unittest.TestCase):
                 for ftype, field, dim in fields:
                     if dim:
                         size = int(dim) if dim.isdigit() else int(next(c.value for c in self.h.constants if c.name == dim))
-                        want.append((field, {"NTuple{%d,UInt8}" % size}))
+                        element = {"character(kind=c_char)": "UInt8", "integer(c_int)": "Cint",
+                                   "integer(c_int64_t)": "Int64", "real(c_double)": "Cdouble"}[ftype]
+                        want.append((field, {"NTuple{%d,%s}" % (size, element)}))
                     else:
                         want.append((field, {"integer(c_int)": {"Cint"}, "integer(c_int64_t)": {"Int64"},
                                              "real(c_double)": {"Cdouble"},
@@ -276,13 +282,19 @@ class LibraryThroughJuliaSignatures(unittest.TestCase):
         # The Julia structs, laid out by the C rules, have the header's sizes,
         # and the Julia constructors fill in those sizes.
         info, opt = self.struct("rcp_psd_info"), self.struct("rcp_psd_options")
-        self.assertEqual(ctypes.sizeof(info), self.const("RCPACK_PSD_INFO_SIZE_V2"))
-        self.assertEqual(ctypes.sizeof(info), 424)
+        self.assertEqual(ctypes.sizeof(info), self.const("RCPACK_PSD_INFO_SIZE_V3"))
+        self.assertEqual(ctypes.sizeof(info), 472)
         self.assertEqual(info.lines_after.offset, self.const("RCPACK_PSD_INFO_SIZE_V1"))
         self.assertEqual(info.value_name.size, self.const("RCPACK_PSD_NAME_SIZE"))
+        # version 3 after value_name: decide_by at the end of version 2, then
+        # message_base, decide_values[8], n_decide_values and reserved2.
+        self.assertEqual(info.decide_by.offset, self.const("RCPACK_PSD_INFO_SIZE_V2"))
+        self.assertEqual([getattr(info, f).offset for f in ("message_base", "decide_values", "n_decide_values",
+                                                            "reserved2")], [428, 432, 464, 468])
+        self.assertEqual(info.decide_values.size, 32)
         self.assertEqual(ctypes.sizeof(opt), self.const("RCPACK_PSD_OPTIONS_SIZE_V1"))
         self.assertEqual(ctypes.sizeof(opt), 32)
-        self.assertEqual(INFO_SIZE_DEFAULT, "RCPACK_PSD_INFO_SIZE_V2")
+        self.assertEqual(INFO_SIZE_DEFAULT, "RCPACK_PSD_INFO_SIZE_V3")
         self.assertEqual(OPTIONS_SIZE_DEFAULT, "RCPACK_PSD_OPTIONS_SIZE_V1")
 
     def options(self, column=0, column_name=None, decimal_mark=0):
@@ -369,7 +381,7 @@ class LibraryThroughJuliaSignatures(unittest.TestCase):
     def test_size_distribution_text(self):
         d = self.dist((1.0, 0.5, 0.0))
         info = self.info()
-        self.assertEqual(info.struct_size, 424)
+        self.assertEqual(info.struct_size, 472)
         text = "Size (mm);Passing (%)\n0,001;0\n0,002;40\n0,004;100\n".encode()
         self.assertEqual(self.lib.rcp_dist_add_psd(d, text, len(text), self.const("RCP_PSD_AUTO"),
                                                    self.const("RCP_UNIT_NONE"), 1.0, ctypes.byref(info)), 0)
@@ -379,13 +391,39 @@ class LibraryThroughJuliaSignatures(unittest.TestCase):
         bad = b"Size,Volume (%)\n1,50\n2,50\n"
         self.assertEqual(self.lib.rcp_dist_add_psd(d, bad, len(bad), 0, 0, 1.0, ctypes.byref(info)),
                          self.const("RCP_EAMBIGUOUS"))
-        self.assertIn(b"--psd-format", info.message)
         self.assertEqual(info.line, 1)
+        # Version 3: the option that would decide, and where the C spelling
+        # starts (RCPack.jl keeps message[:message_base] and adds its own).
+        self.assertEqual(info.decide_by, self.const("RCP_PSD_DECIDE_FORMAT"))
+        self.assertEqual(list(info.decide_values[:info.n_decide_values]),
+                         [self.const("RCP_PSD_LOWER_EDGES"), self.const("RCP_PSD_UPPER_EDGES")])
+        self.assertEqual(info.message[info.message_base:], b" with format RCP_PSD_LOWER_EDGES or RCP_PSD_UPPER_EDGES")
+        self.assertTrue(info.message[:info.message_base].endswith(b"Say so"), info.message)
+        self.assertNotIn(b"--psd-", info.message)
+        # A refusal no option decides: decide_by 0, message_base the whole message.
+        self.assertEqual(self.lib.rcp_dist_add_psd(d, b"a\n", 2, 0, 0, 1.0, ctypes.byref(info)), self.const("RCP_EFORMAT"))
+        self.assertEqual((info.decide_by, info.n_decide_values, info.message_base), (0, 0, len(info.message)))
         n0, first, cap = ctypes.c_int64(), ctypes.c_int64(), ctypes.c_int64()
         self.assertEqual(self.lib.rcp_phi_converged_plan(d, self.const("RCPACK_N_AUTO"), ctypes.byref(n0),
                                                          ctypes.byref(first), ctypes.byref(cap)), 0)
         self.assertEqual(n0.value, 1000)
         self.assertGreaterEqual(cap.value, 1 << 26)
+
+    def test_refusal_spelling_names_julia_constants(self):
+        # RCPack.jl spells a format or unit value as RCPack.RCP_PSD_<NAME> /
+        # RCPack.RCP_UNIT_<NAME>, NAME the library's name of the value
+        # (rcp_psd_kind_name, rcp_unit_name) upper-cased, '-' as '_': each
+        # such name must be a constant of RCPack.jl with that value.
+        with open(JULIA, encoding="utf-8") as fh:
+            text = fh.read()
+        self.assertIn('(kind ? "RCPack.RCP_PSD_" : "RCPack.RCP_UNIT_") * uppercase(replace(unsafe_string(p), '
+                      "'-' => '_'))", text)
+        for prefix, namefunc, count in (("RCP_PSD_", self.lib.rcp_psd_kind_name, 7),
+                                        ("RCP_UNIT_", self.lib.rcp_unit_name, 5)):
+            for v in range(count):
+                name = prefix + namefunc(v).decode().upper().replace("-", "_")
+                self.assertEqual(self.const(name), v, name)
+            self.assertIsNone(namefunc(count))  # NULL past the last: RCPack.jl keeps the library's message
 
     def test_viscosity_and_optimizer(self):
         eta = ctypes.c_double()

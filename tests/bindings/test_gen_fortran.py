@@ -4,7 +4,8 @@
   - a synthetic header with every declaration kind the generator supports:
     the generated module is compiled with gfortran against a C
     implementation and a Fortran program checks every value crossing;
-  - declarations it cannot translate stop it with an error;
+  - declarations it cannot translate stop it with an error; fixed-size
+    array fields of a struct become arrays of the bind(C) type;
   - on rcpack.h, the array/scalar decisions for each pointer parameter.
 
 Usage: test_gen_fortran.py WORKDIR   (python3 stdlib; needs gcc and gfortran)
@@ -72,6 +73,13 @@ class Rejects(unittest.TestCase):
         "float pointer field": "typedef struct s { float *p; } s;",
         "pointer to pointer field": "typedef struct s { const char **p; } s;",
         "struct pointer field": "typedef struct t t;\ntypedef struct s { t *p; } s;",
+        "float array field": "typedef struct s { float a[3]; } s;",
+        "char field without a size": "typedef struct s { char c; } s;",
+        "array of an unknown size": "typedef struct s { int a[N]; } s;",
+        "array of no elements": "typedef struct s { int a[0]; } s;",
+        "array of a macro's no elements": "#define N 0\ntypedef struct s { double a[N]; } s;",
+        "array of a floating size": "#define N 2.5\ntypedef struct s { int a[N]; } s;",
+        "two-dimensional array field": "typedef struct s { int a[2][3]; } s;",
     }
 
     def test_untranslatable_declarations_are_errors(self):
@@ -79,6 +87,16 @@ class Rejects(unittest.TestCase):
             with self.subTest(what):
                 with self.assertRaises(gen.HeaderError):
                     gen.generate(parse(text), "t.h")
+
+    def test_array_fields(self):
+        h = parse("#define N 4\ntypedef struct s { int a[8]; int64_t b[2]; double c[N]; char d[N]; int e; } s;")
+        self.assertEqual(h.structs[0][1], [("integer(c_int)", "a", "8"), ("integer(c_int64_t)", "b", "2"),
+                                           ("real(c_double)", "c", "N"), ("character(kind=c_char)", "d", "N"),
+                                           ("integer(c_int)", "e", None)])
+        text = gen.generate(h, "t.h")
+        for line in ("integer(c_int) :: a(8)", "integer(c_int64_t) :: b(2)", "real(c_double) :: c(N)",
+                     "character(kind=c_char) :: d(N)", "integer(c_int) :: e\n"):
+            self.assertIn("    " + line, text)
 
     def test_cplusplus_block_is_skipped(self):
         h = parse('#ifdef __cplusplus\nextern "C" {\n#endif\nint f(int k);\n#ifdef __cplusplus\n}\n#endif\n')
@@ -115,7 +133,14 @@ class RcpackHeader(unittest.TestCase):
     def test_struct_pointer_field(self):
         fields = {name: f for name, f, _ in self.h.structs}
         self.assertIn(("type(c_ptr)", "column_name", None), fields["rcp_psd_options"])
-        self.assertEqual(fields["rcp_psd_info"][-1], ("character(kind=c_char)", "value_name", "RCPACK_PSD_NAME_SIZE"))
+        self.assertIn(("character(kind=c_char)", "value_name", "RCPACK_PSD_NAME_SIZE"), fields["rcp_psd_info"])
+
+    def test_struct_array_field(self):
+        fields = {name: f for name, f, _ in self.h.structs}
+        self.assertEqual(fields["rcp_psd_info"][-5:], [
+            ("integer(c_int)", "decide_by", None), ("integer(c_int)", "message_base", None),
+            ("integer(c_int)", "decide_values", "8"), ("integer(c_int)", "n_decide_values", None),
+            ("integer(c_int)", "reserved2", None)])
 
     def test_constants(self):
         c = {k.name: k for k in self.h.constants}

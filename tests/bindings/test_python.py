@@ -105,7 +105,7 @@ class Files(unittest.TestCase):
         with self.assertRaises(rcpack.Error) as e:
             rcpack.read_psd(os.path.join(DATA, "psd", "bad_size_volume_ambiguous.csv"))
         self.assertEqual(e.exception.status, -19)
-        self.assertIn("--psd-format lower-edges", str(e.exception))
+        self.assertIn('format="lower-edges" or format="upper-edges"', str(e.exception))
         with self.assertRaises(rcpack.Error) as e:
             rcpack.read_psd(os.path.join(DATA, "psd", "does-not-exist.csv"))
         self.assertEqual(e.exception.status, -20)
@@ -136,8 +136,14 @@ class ValueColumns(unittest.TestCase):
 
     def test_ctypes_mirrors_are_the_header_structs(self):
         consts, structs = header_psd_structs()
-        self.assertEqual(ctypes.sizeof(rcpack.PsdInfo), consts["RCPACK_PSD_INFO_SIZE_V2"])
+        self.assertEqual(ctypes.sizeof(rcpack.PsdInfo), consts["RCPACK_PSD_INFO_SIZE_V3"])
+        self.assertEqual(ctypes.sizeof(rcpack.PsdInfo), 472)
         self.assertEqual(rcpack.PsdInfo.lines_after.offset, consts["RCPACK_PSD_INFO_SIZE_V1"])
+        self.assertEqual(rcpack.PsdInfo.decide_by.offset, consts["RCPACK_PSD_INFO_SIZE_V2"])
+        self.assertEqual(rcpack.PsdInfo.decide_values.size, 8 * ctypes.sizeof(ctypes.c_int))
+        self.assertEqual([rcpack.PSD_DECIDE_NONE, rcpack.PSD_DECIDE_FORMAT, rcpack.PSD_DECIDE_UNIT,
+                          rcpack.PSD_DECIDE_COLUMN, rcpack.PSD_DECIDE_DECIMAL],
+                         [consts["RCP_PSD_DECIDE_" + k] for k in ("NONE", "FORMAT", "UNIT", "COLUMN", "DECIMAL")])
         self.assertEqual(rcpack.PsdInfo.value_name.size, consts["RCPACK_PSD_NAME_SIZE"])
         self.assertEqual(ctypes.sizeof(rcpack.PsdOptions), consts["RCPACK_PSD_OPTIONS_SIZE_V1"])
         self.assertEqual([f[0] for f in rcpack.PsdInfo._fields_], structs["rcp_psd_info"])
@@ -206,6 +212,79 @@ class ValueColumns(unittest.TestCase):
         self.assertEqual((point.encoding_name, point.value_column, point.value_columns, point.column_name),
                          ("utf-8", 2, 1, "Passing (%)"))
         self.assertNotIn("column=", repr(point))  # one candidate: nothing was chosen
+
+
+class RefusalMessages(unittest.TestCase):
+    """A refused file's message: the library's words up to message_base, then
+    " with " and the keyword of read_psd that would decide, as Python
+    spells it (never the C API's RCP_* names nor the command line's
+    --psd-* options)."""
+
+    def refusal(self, text=None, path=None, **kw):
+        with self.assertRaises(rcpack.Error) as e:
+            if path is not None:
+                rcpack.read_psd(path, **kw)
+            else:
+                rcpack.Distribution().add_psd_text(text, **kw)
+        return e.exception
+
+    def assert_python_words(self, e, decide_by, spelled):
+        info = e.info
+        self.assertEqual(e.status, -19)  # RCP_EAMBIGUOUS
+        self.assertEqual(info.decide_by, decide_by)
+        base = info.message[:info.message_base].decode()
+        self.assertEqual(e.message, base + " with " + spelled)
+        self.assertIn(spelled, str(e))
+        self.assertNotIn("RCP_", e.message)
+        self.assertNotIn("--psd-", e.message)
+        self.assertNotEqual(e.message, info.message.decode())  # info.message: the C API's words
+
+    def test_format_with_two_values(self):
+        e = self.refusal(path=os.path.join(DATA, "psd", "bad_size_volume_ambiguous.csv"))
+        self.assert_python_words(e, rcpack.PSD_DECIDE_FORMAT, 'format="lower-edges" or format="upper-edges"')
+        self.assertTrue(e.message.startswith("line 1, column 1"), e.message)
+        self.assertIn("Say so with format=", e.message)
+
+    def test_format_with_one_value(self):
+        e = self.refusal("1.5\n2.5\n3.5\n")
+        self.assert_python_words(e, rcpack.PSD_DECIDE_FORMAT, 'format="sample"')
+        self.assertEqual(rcpack.Distribution().add_psd_text("1.5\n2.5\n3.5\n", format="sample").psd_info[0].rows, 3)
+
+    def test_format_with_every_value(self):
+        e = self.refusal("1;2;3;4\n5;6;7;8\n")
+        self.assert_python_words(e, rcpack.PSD_DECIDE_FORMAT, 'one of format="classes", "lower-edges", '
+                                 '"upper-edges", "undersize", "oversize" or "sample"')
+
+    def test_decimal(self):
+        e = self.refusal("Size (um);Passing (%)\n1,500;0\n2,000;40\n4,000;100\n")
+        self.assert_python_words(e, rcpack.PSD_DECIDE_DECIMAL, 'decimal="." or decimal=","')
+        self.assertIn("say which with decimal=", e.message)
+
+    def test_column(self):
+        e = self.refusal(path=os.path.join(DATA, "psd", "two_samples.csv"))
+        self.assert_python_words(e, rcpack.PSD_DECIDE_COLUMN, "column=NAME or column=INDEX")
+        self.assertIn("'Sample A (%)'", e.message)
+        self.assertIn("choose one with column=", e.message)
+
+    def test_unit_and_values_it_does_not_know(self):
+        # No refusal of today's reader names a unit: the spelling from a PsdInfo.
+        info = rcpack.PsdInfo(struct_size=ctypes.sizeof(rcpack.PsdInfo), message=b"sizes in what? Say so with unit X",
+                              message_base=21, decide_by=rcpack.PSD_DECIDE_UNIT, n_decide_values=1)
+        info.decide_values[0] = rcpack.UNITS["um"]
+        self.assertEqual(rcpack._psd_message(info), 'sizes in what? Say so with unit="um"')
+        info.decide_values[0] = 99  # a value the library does not name: its message whole
+        self.assertEqual(rcpack._psd_message(info), "sizes in what? Say so with unit X")
+        info.decide_values[0], info.decide_by = 2, 77  # an option this package does not know
+        self.assertEqual(rcpack._psd_message(info), "sizes in what? Say so with unit X")
+
+    def test_a_refusal_no_option_decides_keeps_the_librarys_message(self):
+        for e in (self.refusal("a\n"), self.refusal("1,2,40\n2,4,50\n"),
+                  self.refusal(path=os.path.join(DATA, "psd", "does-not-exist.csv"))):
+            with self.subTest(e.message):
+                self.assertEqual(e.info.decide_by, rcpack.PSD_DECIDE_NONE)
+                self.assertTrue(e.message)
+                self.assertEqual(e.message, e.info.message.decode())
+                self.assertEqual(e.info.message_base, len(e.info.message))
 
 
 class Errors(unittest.TestCase):

@@ -84,3 +84,16 @@ int syn_opt_len(const syn_options *opt, int *length) {
     if (opt->target) *opt->target = 2.5;
     return (int)sizeof *opt;
 }
+
+int syn_arrays_fill(syn_arrays *a) {
+    int sum = 0;
+    for (int i = 0; i < SYN_N_VALUES; ++i) sum += a->ivals[i];
+    for (int i = 0; i < SYN_N_VALUES; ++i) {
+        a->ivals[i] = 10 * i + 1;
+        a->dvals[i] = i + 0.5;
+    }
+    for (int i = 0; i < 2; ++i) a->big[i] = ((int64_t)1 << 33) + i;
+    a->n = SYN_N_VALUES;
+    a->tail = sum;
+    return (int)sizeof *a;
+}

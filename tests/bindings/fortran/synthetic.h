@@ -86,6 +86,23 @@ typedef struct syn_options {
  * *opt->target = 2.5 where target is not NULL; returns sizeof *opt. */
 int syn_opt_len(const syn_options *opt, int *length);
 
+#define SYN_N_VALUES 3
+
+/* A struct with fixed-size arrays of int, int64_t and double (arrays in
+ * the bind(C) type), the size a macro or a number. */
+typedef struct syn_arrays {
+    int n;
+    int ivals[SYN_N_VALUES];
+    int64_t big[2];
+    double dvals[SYN_N_VALUES];
+    int tail;
+} syn_arrays;
+
+/* a->ivals[i] = 10 i + 1, a->big[i] = (2^33 + i), a->dvals[i] = i + 0.5,
+ * a->n = 3, a->tail = the sum of the ivals given in (before filling);
+ * returns sizeof *a. */
+int syn_arrays_fill(syn_arrays *a);
+
 /* *y = x[0] + x[1], or -1 if x is NULL; x may be NULL, and y (if not NULL)
  * receives the result, which is also returned. */
 double syn_maybe(const double *x, double *y);

@@ -26,7 +26,7 @@ program test_psd_columns
   allocate(character(len=length + 21) :: two)  ! (not by assignment: gfortran's maybe-uninitialized)
   two = data // '/psd/two_samples.csv' // c_null_char
 
-  call check(c_sizeof(info) == int(RCPACK_PSD_INFO_SIZE_V2, c_size_t), 'rcp_psd_info: RCPACK_PSD_INFO_SIZE_V2 bytes')
+  call check(c_sizeof(info) == int(RCPACK_PSD_INFO_SIZE_V3, c_size_t), 'rcp_psd_info: RCPACK_PSD_INFO_SIZE_V3 bytes')
   call check(c_sizeof(opt) == int(RCPACK_PSD_OPTIONS_SIZE_V1, c_size_t), &
              'rcp_psd_options: RCPACK_PSD_OPTIONS_SIZE_V1 bytes')
   info%struct_size = c_sizeof(info)
@@ -54,6 +54,15 @@ program test_psd_columns
   s = read_phi(opt, phi)
   call check(s == RCP_EAMBIGUOUS .and. info%value_columns == 2, &
              'no column chosen: RCP_EAMBIGUOUS, value_columns = 2')
+  ! Version 3: the option that would decide (a column, no values), and the
+  ! message in C's spelling after the reader's words (message_base bytes).
+  call check(info%decide_by == RCP_PSD_DECIDE_COLUMN .and. info%n_decide_values == 0, &
+             'no column chosen: decide_by = RCP_PSD_DECIDE_COLUMN')
+  call check(info%message_base > 0 .and. info%message_base + 6 < RCPACK_PSD_MESSAGE_SIZE, &
+             'message_base inside the message')
+  if (info%message_base > 0 .and. info%message_base + 6 < RCPACK_PSD_MESSAGE_SIZE) &
+    call check(all(info%message(info%message_base + 1:info%message_base + 6) == &
+                   [' ', 'w', 'i', 't', 'h', ' ']), 'the message goes on with " with " at message_base')
 
   ! column = 4: plain_powder_q.csv's phi.
   opt%column = 4

@@ -110,8 +110,8 @@ program test_rcpack
 
   ! A size-distribution text through the bind(C) type rcp_psd_info: what
   ! was read comes back in its fields, a refusal in its message.
-  call check(c_sizeof(info) == 424_c_size_t .and. RCPACK_PSD_INFO_SIZE_V2 == 424, &
-             'rcp_psd_info has the C layout (424 bytes, version 2)')
+  call check(c_sizeof(info) == 472_c_size_t .and. RCPACK_PSD_INFO_SIZE_V3 == 472, &
+             'rcp_psd_info has the C layout (472 bytes, version 3)')
   call check(rcp_dist_create(d) == RCP_SUCCESS, 'rcp_dist_create (psd)')
   text = 'Size (mm);Passing (%)' // achar(10) // '0,001;0' // achar(10) // '0,002;40' // achar(10) // &
          '0,004;100' // achar(10)

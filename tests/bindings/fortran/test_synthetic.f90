@@ -14,6 +14,7 @@ program test_synthetic
   type(syn_options) :: opt
   character(kind=c_char, len=6), target :: label
   real(c_double), target :: tgt
+  type(syn_arrays) :: arr
 
   failures = 0
   call check(SYN_INT == 7 .and. SYN_NEG == -5 .and. SYN_DERIVED == 15, 'int constants')
@@ -63,6 +64,15 @@ program test_synthetic
   opt%label = c_null_ptr
   opt%target = c_null_ptr
   call check(syn_opt_len(opt, length) == 32 .and. length == 9, 'NULL pointer fields')
+  arr%ivals = [4, 5, 6]
+  call check(syn_arrays_fill(arr) == int(c_sizeof(arr), c_int) .and. c_sizeof(arr) == 64_c_size_t, &
+             'struct with array fields: size as in C')
+  call check(size(arr%ivals) == SYN_N_VALUES .and. size(arr%big) == 2 .and. size(arr%dvals) == 3, &
+             'array fields have their C sizes')
+  call check(arr%tail == 15, 'an int array field reaches C')
+  call check(arr%n == 3 .and. all(arr%ivals == [1, 11, 21]), 'int array field from C')
+  call check(all(arr%big == [2_c_int64_t**33, 2_c_int64_t**33 + 1]), 'int64_t array field from C')
+  call check(all(arr%dvals == [0.5_c_double, 1.5_c_double, 2.5_c_double]), 'double array field from C')
   if (failures /= 0) then
     print '(i0, a)', failures, ' check(s) failed'
     error stop 1
