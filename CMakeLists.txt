@@ -1,24 +1,48 @@
-cmake_minimum_required(VERSION 3.18)
-project(rcpack VERSION 0.1.0 LANGUAGES C CXX)
+# 3.21: PROJECT_IS_TOP_LEVEL (Debian 12 has 3.25).
+cmake_minimum_required(VERSION 3.21)
+# C++ only: the library (libsrc/, capi/) is C++17 behind a C header. C is
+# enabled below for what is written in C: the command line and the tests.
+project(rcpack VERSION 0.1.0 LANGUAGES CXX)
 
 # ---- Options ----------------------------------------------------------------
+# What is built besides the library: on when rcpack is the top-level project
+# (the README's commands build everything), off as a subproject
+# (add_subdirectory: the library alone). A library-only build
+# (-DRCPACK_BUILD_CLI=OFF -DRCPACK_BUILD_BENCHMARKS=OFF -DRCPACK_BUILD_TESTS=OFF)
+# needs a C++ compiler, CMake and Boost, nothing else (.ci/run checks it).
+#   RCPACK_BUILD_CLI: the rcpack command line (C; cJSON required, MPI if found).
+#   RCPACK_BUILD_BENCHMARKS: the programs of bench/ (table1, the main job).
+#   RCPACK_BUILD_TESTS: the CTest suite (GTest, Python 3; needs the CLI; the
+#     tests of bench/fig6 are skipped without the benchmarks).
 # RCPACK_SANITIZE: a -fsanitize= list for every target (.ci/run builds with
 # address,undefined and with thread). RCPACK_EXTENDED_TESTS: the tests and
 # bench/stiff against the extended-precision reference (quad-precision
 # templates that compile slowly; the sanitizer builds turn them off).
 # RCPACK_WITH_GSL: the composition optimizer where GSL is found.
 # RCPACK_LONG_TESTS: register the long tests (CTest label long).
+option(RCPACK_BUILD_CLI "Build the rcpack command line (needs cJSON)" ${PROJECT_IS_TOP_LEVEL})
+option(RCPACK_BUILD_BENCHMARKS "Build the benchmark programs (bench/)" ${PROJECT_IS_TOP_LEVEL})
+option(RCPACK_BUILD_TESTS "Build the CTest suite (tests/; needs GTest, Python 3 and the CLI)" ${PROJECT_IS_TOP_LEVEL})
 set(RCPACK_SANITIZE "" CACHE STRING "-fsanitize= list for every target (empty: none)")
 option(RCPACK_EXTENDED_TESTS "Build the tests against the extended-precision reference" ON)
 option(RCPACK_WITH_GSL "Build the composition optimizer if GSL is found" ON)
 option(RCPACK_LONG_TESTS "Register the long tests (CTest label long)" OFF)
+if(RCPACK_BUILD_TESTS AND NOT RCPACK_BUILD_CLI)
+  message(FATAL_ERROR "rcpack: the tests run the command line: configure with -DRCPACK_BUILD_CLI=ON, "
+    "or without the tests (-DRCPACK_BUILD_TESTS=OFF)")
+endif()
+if(RCPACK_BUILD_CLI OR RCPACK_BUILD_TESTS)
+  enable_language(C)
+endif()
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_C_STANDARD 99)
 set(CMAKE_C_STANDARD_REQUIRED ON)
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+# Release by default, when rcpack is the top-level project (a parent
+# project's build type is its own).
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 if(RCPACK_SANITIZE)
@@ -96,15 +120,33 @@ set_target_properties(${rcpack_static_parts} PROPERTIES POSITION_INDEPENDENT_COD
 set_target_properties(${rcpack_static_parts} rcpack PROPERTIES
   C_VISIBILITY_PRESET hidden CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_compile_options(rcpack PRIVATE -g "-ffile-prefix-map=${CMAKE_CURRENT_SOURCE_DIR}/=")
-target_link_options(rcpack PRIVATE
-  "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/capi/rcpack.map" "LINKER:--no-undefined")
-set_property(TARGET rcpack APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/capi/rcpack.map)
+# The version script and --no-undefined are options of the GNU-style
+# linkers (GNU ld, gold, lld on ELF): used where the linker takes them.
+# Elsewhere (Apple's ld64, for one) hidden visibility alone keeps the
+# exports to the rcp_* functions.
+include(CheckLinkerFlag)
+set(rcpack_map ${CMAKE_CURRENT_SOURCE_DIR}/capi/rcpack.map)
+check_linker_flag(CXX "LINKER:--version-script=${rcpack_map}" RCPACK_LINKER_VERSION_SCRIPT)
+check_linker_flag(CXX "LINKER:--no-undefined" RCPACK_LINKER_NO_UNDEFINED)
+if(RCPACK_LINKER_VERSION_SCRIPT)
+  target_link_options(rcpack PRIVATE "LINKER:--version-script=${rcpack_map}")
+  set_property(TARGET rcpack APPEND PROPERTY LINK_DEPENDS ${rcpack_map})
+else()
+  message(STATUS "rcpack: the linker takes no version script: exports by visibility alone")
+endif()
+if(RCPACK_LINKER_NO_UNDEFINED)
+  target_link_options(rcpack PRIVATE "LINKER:--no-undefined")
+endif()
 
 # ---- The command line, install, benchmarks, tests -----------------------------
-add_subdirectory(cli)
+if(RCPACK_BUILD_CLI)
+  add_subdirectory(cli)
+endif()
 include(cmake/install.cmake)  # library, header, Fortran source, Julia module, CLI, pkg-config, CMake package
-add_subdirectory(bench)
-include(CTest)
-if(BUILD_TESTING)
+if(RCPACK_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+if(RCPACK_BUILD_TESTS)
+  include(CTest)
   add_subdirectory(tests)
 endif()

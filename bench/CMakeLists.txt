@@ -1,5 +1,7 @@
-# The paper's method (Eq. 26 as printed, bisection, binary heap): a baseline
-# for side-by-side timing, clearly not part of the library.
+# The benchmark programs: built with RCPACK_BUILD_BENCHMARKS (the
+# top-level CMakeLists.txt). The paper's method (Eq. 26 as printed,
+# bisection, binary heap): a baseline for side-by-side timing, clearly not
+# part of the library.
 add_library(paper_method STATIC paper_method.cpp)
 target_link_libraries(paper_method PUBLIC Boost::headers)
 
@@ -36,18 +38,25 @@ if(RCPACK_EXTENDED_TESTS)
   target_link_libraries(stiff PRIVATE rcpack Threads::Threads)
 endif()
 
+# The 3-D reference packer (libsrc/pack3d): speed, memory, Table 2 rows 1-2.
+add_executable(pack3d pack3d.cpp)
+target_link_libraries(pack3d PRIVATE rcpack_core)
+
 # Soak run (not a CTest test: .ci/run runs it under ASan + LSan).
 add_executable(soak soak.cpp)
 target_link_libraries(soak PRIVATE rcpack)
 
 # ---- Design: figures, sweeps, benchmarks --------------------------------------
 # OpenMP is optional here. fig6 runs its grid through rcpack batch (threads,
-# and MPI ranks under a launcher); its identity tests are tests/reference.
+# and MPI ranks under a launcher), so it is built with the command line
+# (RCPACK_BUILD_CLI); its identity tests are tests/reference.
 find_package(OpenMP COMPONENTS CXX)
-add_executable(fig6 fig6.cpp)
-target_link_libraries(fig6 PRIVATE rcpack)
-target_compile_definitions(fig6 PRIVATE RCPACK_CLI_PATH="$<TARGET_FILE:rcpack_cli>")
-add_dependencies(fig6 rcpack_cli)
+if(TARGET rcpack_cli)
+  add_executable(fig6 fig6.cpp)
+  target_link_libraries(fig6 PRIVATE rcpack)
+  target_compile_definitions(fig6 PRIVATE RCPACK_CLI_PATH="$<TARGET_FILE:rcpack_cli>")
+  add_dependencies(fig6 rcpack_cli)
+endif()
 # Figures and timings (docs/design.md); OpenMP where it helps.
 foreach(prog optimize_time fig5 fig1_2 practical packed_line)
   add_executable(${prog} ${prog}.cpp)

@@ -1,7 +1,8 @@
 # The rcpack command line: C11 (for the lifetime of temporaries: num(x).s is
 # passed to printf), sees only include/rcpack.h, links the shared
-# library. The argument parser is its own library so tests (and, later, a
-# fuzzer) can drive cli_parse() directly.
+# library. The argument parser is its own library so tests and the fuzzers
+# (tests/fuzz) can drive cli_parse() directly. Built with RCPACK_BUILD_CLI
+# (the top-level CMakeLists.txt): only then are cJSON and MPI looked for.
 find_package(Threads REQUIRED)
 include(GNUInstallDirs)
 
@@ -13,7 +14,11 @@ set_target_properties(rcpack_cli_args PROPERTIES C_STANDARD 11 C_EXTENSIONS OFF)
 
 # rcpack batch reads JSON Lines with cJSON (Debian: libcjson-dev), and
 # with MPI (optional) shares its jobs among the ranks of mpirun.
-find_package(cJSON REQUIRED)
+find_package(cJSON)
+if(NOT cJSON_FOUND)
+  message(FATAL_ERROR "rcpack: the command line needs cJSON (Debian: apt-get install libcjson-dev); "
+    "without it, configure with -DRCPACK_BUILD_CLI=OFF -DRCPACK_BUILD_TESTS=OFF (the library alone)")
+endif()
 find_package(MPI COMPONENTS C)
 add_executable(rcpack_cli ${RCPACK_CLI_SOURCES})
 target_link_libraries(rcpack_cli PRIVATE rcpack_cli_args rcpack Threads::Threads ${CJSON_LIBRARIES})
@@ -23,6 +28,13 @@ if(MPI_C_FOUND)
   target_compile_definitions(rcpack_cli PRIVATE RCPACK_WITH_MPI=1)
 endif()
 target_compile_options(rcpack_cli PRIVATE -Wall -Wextra -pedantic)
+# Installed, it finds the library relative to itself ($ORIGIN on ELF,
+# @loader_path on Apple).
+if(APPLE)
+  set(rcpack_cli_origin "@loader_path")
+else()
+  set(rcpack_cli_origin "$ORIGIN")
+endif()
 set_target_properties(rcpack_cli PROPERTIES
   OUTPUT_NAME rcpack C_STANDARD 11 C_EXTENSIONS OFF
-  INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+  INSTALL_RPATH "${rcpack_cli_origin}/../${CMAKE_INSTALL_LIBDIR}")

@@ -1,7 +1,8 @@
 # cmake --install: the shared library (SONAME librcpack.so.<major>), the
-# header, the Fortran module source, the Julia module, the CLI, a pkg-config
-# file rcpack.pc and a CMake package (find_package(rcpack) ->
-# rcpack::rcpack). Included from the top-level CMakeLists.txt.
+# header, the Fortran module source, the Julia module, the CLI (when built:
+# RCPACK_BUILD_CLI), a pkg-config file rcpack.pc, a CMake package
+# (find_package(rcpack) -> rcpack::rcpack) and the Python package. Included
+# from the top-level CMakeLists.txt.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
@@ -18,12 +19,20 @@ install(TARGETS rcpack EXPORT rcpackTargets
 install(FILES ${PROJECT_SOURCE_DIR}/include/rcpack.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/capi/fortran/rcpack.f90 DESTINATION ${RCPACK_FORTRAN_DIR})
 install(FILES ${PROJECT_SOURCE_DIR}/capi/julia/RCPack.jl DESTINATION ${RCPACK_JULIA_DIR})
-install(TARGETS rcpack_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(RCPACK_BUILD_CLI)
+  install(TARGETS rcpack_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
 
 # pkg-config: paths relative to the .pc file (${pcfiledir}), so that
 # `cmake --install --prefix P` gives a correct file for any P. Libs carries
-# an rpath, so that a program linked with `pkg-config --libs rcpack` finds
-# the library wherever the prefix is, without LD_LIBRARY_PATH or ldconfig.
+# an rpath (-Wl,-rpath: ELF and Apple linkers, through the compiler driver),
+# so that a program linked with `pkg-config --libs rcpack` finds the library
+# wherever the prefix is, without LD_LIBRARY_PATH or ldconfig.
+if(UNIX)
+  set(RCPACK_PC_RPATH " -Wl,-rpath,\${libdir}")
+else()
+  set(RCPACK_PC_RPATH "")
+endif()
 foreach(kind LIBDIR INCLUDEDIR DATADIR)
   if(IS_ABSOLUTE "${CMAKE_INSTALL_${kind}}")
     set(RCPACK_PC_${kind} "${CMAKE_INSTALL_${kind}}")

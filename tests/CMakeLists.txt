@@ -3,7 +3,7 @@
 #   api        the C API through include/rcpack.h, by concept
 #   bindings   C99, Fortran and Julia against the header and the library
 #   cli        the command line
-#   packaging  exported symbols, ABI, install
+#   packaging  exported symbols, ABI, install, subproject build, the function table
 #   reference  against independent implementations and stored limits
 # tests/fuzz is a separate project (clang, libFuzzer), run by .ci/run.
 find_package(GTest REQUIRED)
@@ -34,6 +34,8 @@ rcpack_unit_test(rcpack_psd_kernel_tests unit/test_psd_kernels.cpp)
 rcpack_unit_test(rcpack_convergence_kernel_tests unit/test_convergence_kernel.cpp)
 # Special functions against high precision (Boost.Multiprecision).
 rcpack_unit_test(rcpack_normal_tests unit/test_normal.cpp)
+# The 3-D reference packer (libsrc/pack3d): its event engine against brute force, the protocol.
+rcpack_unit_test(rcpack_pack3d_tests unit/test_pack3d_core.cpp unit/test_pack3d_packing.cpp)
 # Numerics at the extremes that need no extended reference (the public API,
 # and libsrc/packing/summation.hpp).
 rcpack_api_test(rcpack_numerics_tests unit/test_numerics.cpp)
@@ -85,6 +87,13 @@ gtest_discover_tests(rcpack_bad_input_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME bad_input_table
   COMMAND Python3::Interpreter ${TESTS}/api/check_bad_input_table.py
           $<TARGET_FILE:rcpack_bad_input_tests> ${PROJECT_SOURCE_DIR}/docs/c-api.md)
+# The manual's table of every function (docs/c-api.md) is what
+# packaging/gen_capi_table.py makes of the header (run it to regenerate).
+add_test(NAME capi_function_table
+  COMMAND Python3::Interpreter ${TESTS}/packaging/gen_capi_table.py --check
+    --header ${PROJECT_SOURCE_DIR}/include/rcpack.h --doc ${PROJECT_SOURCE_DIR}/docs/c-api.md)
+add_test(NAME capi_function_table_self_test
+  COMMAND Python3::Interpreter ${TESTS}/packaging/gen_capi_table.py --self-test)
 # Injected allocation failures: replaces operator new in this program.
 rcpack_api_test(rcpack_alloc_tests api/test_alloc_failure.cpp)
 
@@ -181,7 +190,7 @@ if(RCPACK_HAVE_SANITIZERS)
 endif()
 add_test(NAME cli_parse COMMAND test_cli_parse)
 foreach(part values:Values bad_args:BadArguments progress:Progress tol:Tolerance design:Design
-    wide_limit_long:WideLimit)
+    outputs:Outputs wide_limit_long:WideLimit)
   string(REPLACE ":" ";" part ${part})
   list(GET part 0 name)
   list(GET part 1 case)
@@ -194,7 +203,7 @@ add_test(NAME cli_psd
     ${TESTS}/data ${CMAKE_CURRENT_BINARY_DIR}/cli_psd_work)
 # rcpack batch; the MPI case only where the command line is built with MPI
 # (cli/CMakeLists.txt), else skipped.
-foreach(part values:Values threads:Threads resume:Resume bad:Bad progress:Progress)
+foreach(part values:Values threads:Threads resume:Resume bad:Bad progress:Progress outputs:Outputs)
   string(REPLACE ":" ";" part ${part})
   list(GET part 0 name)
   list(GET part 1 case)
@@ -246,6 +255,13 @@ find_program(OBJDUMP_EXECUTABLE NAMES objdump REQUIRED)
 add_test(NAME install_consumers
   COMMAND sh ${TESTS}/packaging/install/test_install.sh ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR}
     ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_consumers ${CMAKE_C_COMPILER})
+# rcpack as a subproject (add_subdirectory) builds its library alone, with
+# cJSON, GTest, MPI and GSL hidden; a C program links the target rcpack.
+add_test(NAME subproject_library_only
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/subproject
+    -DCC=${CMAKE_C_COMPILER} -DCXX=${CMAKE_CXX_COMPILER} -DGENERATOR=${CMAKE_GENERATOR}
+    -P ${TESTS}/packaging/subproject/test_subproject.cmake)
+set_tests_properties(subproject_library_only PROPERTIES TIMEOUT 900)
 
 # ---- reference: independent implementations, stored limits, determinism -----------
 # Rods and phi against the extended-precision reference, and the reference
@@ -275,20 +291,21 @@ if(RCPACK_LONG_TESTS)
 endif()
 # bench/fig6 (Fig. 6 sweep, through rcpack batch): the CSV does not depend
 # on how the grid points are spread, over threads or over MPI ranks (the
-# latter only where rcpack is built with MPI).
+# latter only where rcpack is built with MPI). Skipped without the
+# benchmarks (RCPACK_BUILD_BENCHMARKS=OFF).
 set(fig6_work ${CMAKE_CURRENT_BINARY_DIR}/fig6_identical)
-if(RCPACK_HAVE_GSL)
+if(RCPACK_HAVE_GSL AND TARGET fig6)
   add_test(NAME fig6_threads_identical COMMAND ${CMAKE_COMMAND} -DFIG6=$<TARGET_FILE:fig6>
     -DWORK=${fig6_work}/threads -DMODE=threads -P ${TESTS}/reference/fig6_identical.cmake)
 else()
-  add_test(NAME fig6_threads_identical COMMAND ${CMAKE_COMMAND} -E echo "skipped: no GSL")
+  add_test(NAME fig6_threads_identical COMMAND ${CMAKE_COMMAND} -E echo "skipped: no GSL or no bench/fig6")
   set_tests_properties(fig6_threads_identical PROPERTIES SKIP_REGULAR_EXPRESSION "skipped:")
 endif()
-if(RCPACK_HAVE_GSL AND MPI_C_FOUND AND MPIEXEC_EXECUTABLE)
+if(RCPACK_HAVE_GSL AND TARGET fig6 AND MPI_C_FOUND AND MPIEXEC_EXECUTABLE)
   add_test(NAME fig6_mpi_identical COMMAND ${CMAKE_COMMAND} -DFIG6=$<TARGET_FILE:fig6>
     -DWORK=${fig6_work}/mpi -DMODE=mpi -DMPIEXEC=${MPIEXEC_EXECUTABLE} -DNPFLAG=${MPIEXEC_NUMPROC_FLAG}
     -P ${TESTS}/reference/fig6_identical.cmake)
 else()
-  add_test(NAME fig6_mpi_identical COMMAND ${CMAKE_COMMAND} -E echo "skipped: no MPI or GSL")
+  add_test(NAME fig6_mpi_identical COMMAND ${CMAKE_COMMAND} -E echo "skipped: no MPI, GSL or bench/fig6")
   set_tests_properties(fig6_mpi_identical PROPERTIES SKIP_REGULAR_EXPRESSION "skipped:")
 endif()

@@ -1,5 +1,7 @@
 /* An external program built against an installed librcpack, once through
- * pkg-config and once through find_package(rcpack) (tests/install). */
+ * pkg-config and once through find_package(rcpack) (test_install.sh), and
+ * linked to the target rcpack by a project that adds rcpack as a subproject
+ * (tests/packaging/subproject). */
 #include <math.h>
 #include <stdio.h>
 

@@ -4,9 +4,11 @@
 # tests/packaging/install/consumer.c against it through pkg-config and through
 # find_package(rcpack), run both, run the installed CLI; then move the prefix
 # and do it again (the .pc file and the CMake package are relocatable).
-# Usage: test_install.sh CMAKE BUILD_DIR SOURCE_DIR WORK_DIR C_COMPILER
+# With --no-cli (a library-only build: tests/packaging/library_only.sh),
+# the CLI must not be installed.
+# Usage: test_install.sh CMAKE BUILD_DIR SOURCE_DIR WORK_DIR C_COMPILER [--no-cli]
 set -eu
-cmake=$1 build=$2 src=$3 work=$4 cc=$5
+cmake=$1 build=$2 src=$3 work=$4 cc=$5 cli=${6:-}
 rm -rf "$work" && mkdir -p "$work"
 prefix=$work/prefix
 "$cmake" --install "$build" --prefix "$prefix" >"$work/install.log"
@@ -44,7 +46,12 @@ consume() {
   "$cmake" --build "$work/cmake_$tag" >>"$work/cmake_$tag.log"
   env -i PATH=/usr/bin:/bin "$work/cmake_$tag/consumer"
 
-  # 3. the installed command line (RPATH $ORIGIN/../lib)
+  # 3. the installed command line (RPATH $ORIGIN/../lib), or none
+  if [ "$cli" = --no-cli ]; then
+    check test ! -e "$p/bin/rcpack"
+    echo "$tag: no command line installed (library only)"
+    return 0
+  fi
   out=$("$p/bin/rcpack" phi --lognormal 1,0.5,1 -n 16000)
   echo "$tag: $out"
   case $out in "phi = 0.707259088814 "*) ;; *) echo "FAILED: installed rcpack printed '$out'" >&2; exit 1;; esac
