@@ -32,7 +32,13 @@ set(RCPACK_KERNEL_SOURCES
   # limit: N -> infinity
   libsrc/limit/convergence.cpp
   # design: viscosity (the optimizer, which needs GSL, is below)
-  libsrc/design/viscosity.cpp)
+  libsrc/design/viscosity.cpp
+  # pack3d: the 3-D reference packer (event-driven Lubachevsky-Stillinger, KTS)
+  libsrc/pack3d/grid.cpp
+  libsrc/pack3d/neighbours.cpp
+  libsrc/pack3d/edmd.cpp
+  libsrc/pack3d/packer3d.cpp
+  libsrc/pack3d/analysis.cpp)
 # The composition optimizer (GSL).
 set(RCPACK_DESIGN_SOURCES libsrc/design/design.cpp)
 # capi/: the extern "C" layer, one file per section of the header.
@@ -44,11 +50,16 @@ set(RCPACK_CAPI_SOURCES
   capi/workspace.cpp
   capi/limit.cpp
   capi/design.cpp)
-# cli/: the argument parser (a library of its own: unit-tested and fuzzed)
-# and the commands.
-set(RCPACK_CLI_PARSER_SOURCES cli/cli_args.c cli/cli_text.c)
-set(RCPACK_CLI_SOURCES cli/main.c cli/cli_common.c cli/cmd_design.c cli/cmd_batch.c cli/batch_jobs.c
-  cli/batch_rows.c)
+# cli/: the arguments (a library of its own, no I/O: unit-tested and
+# fuzzed): messages, values, the command and option tables and their take
+# functions, the usage; then the commands, one a file, and what they share
+# (the output writer, the progress line, JSON, distributions, phi and the
+# optimizer), and rcpack batch's input, rows, pool and output.
+set(RCPACK_CLI_PARSER_SOURCES cli/cli_text.c cli/cli_values.c cli/cli_psd_words.c cli/cli_args.c
+  cli/cli_options.c cli/cli_batch_args.c cli/cli_usage.c)
+set(RCPACK_CLI_SOURCES cli/main.c cli/cmd_phi.c cli/cmd_viscosity.c cli/cmd_optimize.c cli/cmd_batch.c
+  cli/cli_output.c cli/cli_progress.c cli/cli_json.c cli/cli_dist.c cli/cli_compute.c
+  cli/batch_jobs.c cli/batch_rows.c cli/batch_pool.c cli/batch_output.c)
 
 # Absolute paths: list(TRANSFORM ... PREPEND).
 foreach(var RCPACK_KERNEL_SOURCES RCPACK_DESIGN_SOURCES RCPACK_CAPI_SOURCES RCPACK_CLI_PARSER_SOURCES
