@@ -11,8 +11,9 @@
 #include <stdint.h>
 
 #include "cli_args.h"
+#include "cli_text.h"
 
-enum batch_format { BATCH_JSONL = 0, BATCH_CSV = 1 };
+enum batch_format { BATCH_JSONL = CLI_FORMAT_JSONL, BATCH_CSV = CLI_FORMAT_CSV };
 
 /* What a job that names neither n nor tol gets (batch -n, --tol): as for
  * rcpack phi, the limit to tol (1e-4 unless given), with n its cap; -n
@@ -41,10 +42,9 @@ struct batch_input {
 /* Splits and parses the input (bytes, len; NUL bytes are an error of their
  * line). Returns 0 and fills *in (free with batch_input_free), or, for an
  * input that cannot be read as jobs at all (a CSV header naming an unknown
- * column, out of memory), 2 with a one-line message in err. */
-#define BATCH_ERROR_SIZE 512
+ * column, out of memory), 2 with a one-line message added to err. */
 int batch_parse(const char *bytes, size_t len, enum batch_format format, const struct batch_defaults *defaults,
-                struct batch_input *in, char err[BATCH_ERROR_SIZE]);
+                struct batch_input *in, struct cli_text *err);
 
 void batch_input_free(struct batch_input *in);
 
@@ -59,7 +59,7 @@ void batch_input_free(struct batch_input *in);
  * batch_parse, an id equal to an earlier one is refused. Returns 0, or 2
  * with a message in err (out of memory, or a plan that does not fit the
  * jobs: *in is then as it was, or emptied). No I/O. */
-int batch_expand_columns(struct batch_input *in, const char *plan, size_t len, char err[BATCH_ERROR_SIZE]);
+int batch_expand_columns(struct batch_input *in, const char *plan, size_t len, struct cli_text *err);
 
 /* 1 if the job is to be expanded: no error, and a component with "columns": "each" (*component set). */
 int batch_job_expands(const struct batch_job *job, size_t *component);
@@ -78,7 +78,8 @@ enum batch_format batch_guess_format(const char *name, const char *bytes, size_t
  * for a quote left open or text after a closing quote. */
 int batch_split_csv(const char *line, char *buf, char **fields, int max);
 
-/* Most components a job takes. */
+/* Most components a job takes; most bytes of an id. */
 #define BATCH_MAX_COMPONENTS 1024
+#define BATCH_MAX_ID 256
 
 #endif

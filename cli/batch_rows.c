@@ -12,6 +12,7 @@
 #include <cjson/cJSON.h>
 
 #include "cli_common.h"
+#include "cli_values.h"
 #include "rcpack.h"
 
 const char batch_csv_columns[] = "id,line,status,phi,err,n_used,mode,shares,warnings,message";
@@ -35,138 +36,143 @@ static void csv_field(FILE *out, const char *s) {
     fputc('"', out);
 }
 
-/* The row of a job: status "ok", "not_converged", "bad_job" (the line or
- * its distribution is not valid) or "failed" (the computation failed). */
-static void write_row(FILE *out, enum batch_format format, const struct batch_job *job, const char *status,
-                      const struct phi_result *r, const char *message, const double *shares, int k) {
-    char phi[32] = "", err[32] = "", n_used[24] = "";
-    const char *mode = NULL;
-    if (r) {
-        snprintf(phi, sizeof phi, "%s", num(r->phi).s);
-        if (r->limit && !isinf(r->err)) snprintf(err, sizeof err, "%s", num(r->err).s);
-        snprintf(n_used, sizeof n_used, "%lld", (long long)r->n);
-        mode = shares ? "optimize" : r->limit ? "limit" : "fixed";
-    }
-    if (format == BATCH_CSV) {
-        csv_field(out, job->id);
-        fprintf(out, ",%lld,%s,%s,%s,%s,%s,", (long long)job->line, status, phi, err, n_used, mode ? mode : "");
-        for (int i = 0; shares && i < k; ++i) fprintf(out, "%s%s", i ? ";" : "", num(shares[i]).s);
-        fputc(',', out);
-        if (r && r->n_warnings) {
-            size_t len = 0;
-            for (int i = 0; i < r->n_warnings; ++i) len += strlen(r->warnings[i]) + 3;
-            char *all = malloc(len + 1);
-            if (all) {
-                all[0] = '\0';
-                for (int i = 0; i < r->n_warnings; ++i) {
-                    if (i) strcat(all, " | ");
-                    strcat(all, r->warnings[i]);
-                }
-                csv_field(out, all);
-                free(all);
-            }
-        }
-        fputc(',', out);
-        csv_field(out, message);
-        fputc('\n', out);
-        return;
-    }
+/* What a row says of a job: its status, and what it computed (r: phi, err,
+ * n_used, warnings; shares of an optimize job), or why it did not. */
+struct row {
+    const char *status; /* "ok", "not_converged", "bad_job" (the line or its distribution is not valid), "failed" */
+    const struct phi_result *r;
+    const char *message;
+    const double *shares;
+    size_t k;
+};
+
+/* The warnings, " | "-separated, as one CSV field. */
+static void csv_warnings(FILE *out, const struct phi_result *r) {
+    struct cli_text all = CLI_TEXT_INIT;
+    for (size_t i = 0; i < r->n_warnings; ++i) cli_text_add(&all, "%s%s", i ? " | " : "", r->warnings[i]);
+    if (r->n_warnings) csv_field(out, cli_text_str(&all));
+    cli_text_free(&all);
+}
+
+static void write_csv_row(FILE *out, const struct batch_job *job, const struct row *w, const char *phi,
+                          const char *err, const char *n_used, const char *mode) {
+    csv_field(out, job->id);
+    fprintf(out, ",%lld,%s,%s,%s,%s,%s,", (long long)job->line, w->status, phi, err, n_used, mode ? mode : "");
+    for (size_t i = 0; w->shares && i < w->k; ++i) fprintf(out, "%s%s", i ? ";" : "", num(w->shares[i]).s);
+    fputc(',', out);
+    if (w->r) csv_warnings(out, w->r);
+    fputc(',', out);
+    csv_field(out, w->message);
+    fputc('\n', out);
+}
+
+static void write_json_row(FILE *out, const struct batch_job *job, const struct row *w, const char *phi,
+                           const char *err, const char *n_used, const char *mode) {
     fputs("{\"id\": ", out);
     json_string(out, job->id);
     fprintf(out, ", \"line\": %lld, \"status\": \"%s\", \"phi\": %s, \"err\": %s, \"n_used\": %s, \"mode\": ",
-            (long long)job->line, status, r ? phi : "null", err[0] ? err : "null", r ? n_used : "null");
+            (long long)job->line, w->status, w->r ? phi : "null", err[0] ? err : "null", w->r ? n_used : "null");
     json_string(out, mode);
     fputs(", \"shares\": ", out);
-    if (shares) {
+    if (w->shares) {
         fputc('[', out);
-        for (int i = 0; i < k; ++i) fprintf(out, "%s%s", i ? ", " : "", num(shares[i]).s);
+        for (size_t i = 0; i < w->k; ++i) fprintf(out, "%s%s", i ? ", " : "", num(w->shares[i]).s);
         fputc(']', out);
     } else {
         fputs("null", out);
     }
     fputs(", ", out);
-    if (r) {
-        json_warnings(out, r);
-    } else {
-        fputs("\"warnings\": []", out);
-    }
+    if (w->r) json_warnings(out, w->r);
+    else fputs("\"warnings\": []", out);
     fputs(", \"message\": ", out);
-    json_string(out, message);
+    json_string(out, w->message);
     fputs("}\n", out);
 }
 
-/* An optimize job (rcp_optimize_shares, as rcpack optimize): 1 if ok. */
-static int run_optimize(FILE *out, enum batch_format output, const struct batch_job *job) {
-    const struct cli_options *o = &job->opt;
-    const int k = (int)o->n_components; /* <= RCPACK_OPT_MAX_COMPONENTS (batch_parse) */
-    double d43[RCPACK_OPT_MAX_COMPONENTS], sigma[RCPACK_OPT_MAX_COMPONENTS], shares[RCPACK_OPT_MAX_COMPONENTS];
-    for (int i = 0; i < k; ++i) {
-        d43[i] = o->components[i].d43;
-        sigma[i] = o->components[i].sigma;
+/* The row of a job, in the output's format. */
+static void write_row(FILE *out, enum batch_format format, const struct batch_job *job, const struct row *w) {
+    struct num phi = {""}, err = {""};
+    char n_used[24] = ""; /* a whole number */
+    const char *mode = NULL;
+    if (w->r) {
+        phi = num(w->r->phi);
+        if (w->r->limit && !isinf(w->r->err)) err = num(w->r->err);
+        snprintf(n_used, sizeof n_used, "%lld", (long long)w->r->n);
+        mode = w->shares ? "optimize" : w->r->limit ? "limit" : "fixed";
     }
-    struct phi_result r;
-    memset(&r, 0, sizeof r);
-    r.n = o->n;
-    int64_t evaluations = 0;
-    double simplex = 0.0;
-    const int s = rcp_optimize_shares(k, d43, sigma, o->lower, o->upper, o->n, shares, &r.phi, &evaluations, &simplex);
-    if (s == RCP_SUCCESS) {
-        write_row(out, output, job, "ok", &r, NULL, shares, k);
-        return 1;
+    if (format == BATCH_CSV) write_csv_row(out, job, w, phi.s, err.s, n_used, mode);
+    else write_json_row(out, job, w, phi.s, err.s, n_used, mode);
+}
+
+/* The row of a job that did not run: its status and why. */
+static void write_refusal(FILE *out, enum batch_format format, const struct batch_job *job, int exit_status,
+                          const char *why) {
+    const struct row w = {exit_status == EXIT_USAGE ? "bad_job" : "failed", NULL, why, NULL, 0};
+    write_row(out, format, job, &w);
+}
+
+/* An optimize job (as rcpack optimize): 1 if ok. */
+static int optimize_job(FILE *out, enum batch_format format, const struct batch_job *job) {
+    struct optimize_result res;
+    struct progress none;
+    memset(&none, 0, sizeof none);
+    struct cli_text msg = CLI_TEXT_INIT;
+    const int status = run_optimize(&job->opt, &none, &res, &msg);
+    if (status == 0) {
+        struct phi_result r;
+        memset(&r, 0, sizeof r);
+        r.phi = res.phi;
+        r.n = job->opt.n;
+        const struct row w = {"ok", &r, NULL, res.shares, job->opt.n_components};
+        write_row(out, format, job, &w);
+    } else {
+        write_refusal(out, format, job, status, cli_text_str(&msg));
     }
-    char msg[CLI_MESSAGE_SIZE];
-    if (s == RCP_EINVAL && (o->lower || o->upper))
-        snprintf(msg, sizeof msg, "lower/upper: %s (lower <= upper for each component, sum of lower <= 1 <= sum of "
-                                  "upper)", rcp_strerror(s));
-    else if (s == RCP_ERANGE || s == RCP_EINVAL)
-        snprintf(msg, sizeof msg, "optimize: %s (sigma <= 6, d43 ratios <= 1e12)", rcp_strerror(s));
-    else
-        snprintf(msg, sizeof msg, "optimize with n %lld: %s", (long long)o->n, rcp_strerror(s));
-    write_row(out, output, job, s == RCP_EUNSUPPORTED || exit_status_of(s) != EXIT_USAGE ? "failed" : "bad_job", NULL,
-              msg, NULL, 0);
-    return 0;
+    cli_text_free(&msg);
+    return status == 0;
+}
+
+/* A phi job (as rcpack phi --json): 1 if ok. */
+static int phi_job(FILE *out, enum batch_format format, const struct batch_job *job) {
+    rcp_dist *d = NULL;
+    struct cli_text msg = CLI_TEXT_INIT;
+    int status = build_distribution(&job->opt, &d, NULL, &msg);
+    int ok = 0;
+    if (status == 0) {
+        struct phi_result r;
+        struct progress none;
+        memset(&none, 0, sizeof none);
+        const int s = compute_phi(d, &job->opt, &none, NULL, &r);
+        if (s != RCP_SUCCESS) {
+            status = phi_failure(&job->opt, s, "phi", exit_status_of(s), &msg);
+        } else if (!r.converged) {
+            r.seconds = 0.0; /* the message names no time: rows do not depend on the run */
+            tol_not_reached(&job->opt, &r, "phi is the best estimate, err its error bar", &msg);
+            const struct row w = {"not_converged", &r, cli_text_str(&msg), NULL, 0};
+            write_row(out, format, job, &w);
+        } else {
+            const struct row w = {"ok", &r, NULL, NULL, 0};
+            write_row(out, format, job, &w);
+            ok = 1;
+        }
+        phi_result_free(&r);
+        rcp_dist_destroy(d);
+    }
+    if (status != 0) write_refusal(out, format, job, status, cli_text_str(&msg));
+    cli_text_free(&msg);
+    return ok;
 }
 
 int batch_run_job(const struct batch_job *job, enum batch_format output, struct batch_row *row) {
     memset(row, 0, sizeof *row);
     FILE *out = open_memstream(&row->text, &row->len);
     if (!out) return -1;
-    char msg[CLI_MESSAGE_SIZE];
-    if (!job->error && job->id && job->opt.action == CLI_OPTIMIZE) {
-        row->ok = run_optimize(out, output, job);
-    } else if (job->error || !job->id) {
-        write_row(out, output, job, "bad_job", NULL, job->error ? job->error : "out of memory", NULL, 0);
-    } else {
-        rcp_dist *d = NULL;
-        const int built = build_distribution_msg(&job->opt, &d, NULL, msg);
-        if (built != 0) {
-            write_row(out, output, job, built == EXIT_USAGE ? "bad_job" : "failed", NULL, msg, NULL, 0);
-        } else {
-            struct phi_result *r = malloc(sizeof *r);
-            struct progress none;
-            memset(&none, 0, sizeof none);
-            const int s = r ? compute_phi(d, &job->opt, &none, NULL, r) : RCP_ENOMEM;
-            if (s != RCP_SUCCESS) {
-                if (s == RCP_EEMPTY)
-                    snprintf(msg, sizeof msg, "every component's volume is 0");
-                else if (job->opt.tol > 0.0)
-                    snprintf(msg, sizeof msg, "phi (the N -> infinity limit to tol %g): %s", job->opt.tol,
-                             rcp_strerror(s));
-                else
-                    snprintf(msg, sizeof msg, "phi at N = %lld: %s", (long long)job->opt.n, rcp_strerror(s));
-                write_row(out, output, job, exit_status_of(s) == EXIT_USAGE ? "bad_job" : "failed", NULL, msg, NULL, 0);
-            } else if (!r->converged) {
-                r->seconds = 0.0; /* the message names no time: rows do not depend on the run */
-                tol_not_reached_text(&job->opt, r, "phi is the best estimate, err its error bar", msg, sizeof msg);
-                write_row(out, output, job, "not_converged", r, msg, NULL, 0);
-            } else {
-                write_row(out, output, job, "ok", r, NULL, NULL, 0);
-                row->ok = 1;
-            }
-            free(r);
-            rcp_dist_destroy(d);
-        }
-    }
+    if (job->error || !job->id)
+        write_refusal(out, output, job, EXIT_USAGE, job->error ? job->error : "out of memory");
+    else if (job->opt.action == CLI_OPTIMIZE)
+        row->ok = optimize_job(out, output, job);
+    else
+        row->ok = phi_job(out, output, job);
     if (fclose(out) != 0 || !row->text || row->len == 0 || row->text[row->len - 1] != '\n') {
         free(row->text);
         memset(row, 0, sizeof *row);
@@ -175,49 +181,58 @@ int batch_run_job(const struct batch_job *job, enum batch_format output, struct 
     return 0;
 }
 
+/* The candidate value columns of a psd file ("columns": "each"), into
+ * *columns (grown as needed). The library status. */
+static int file_columns(const struct cli_component *c, int **columns, int *capacity, int *count,
+                        rcp_psd_info *info) {
+    rcp_psd_options po;
+    cli_psd_options(c, &po);
+    memset(info, 0, sizeof *info);
+    info->struct_size = sizeof *info;
+    for (;;) { /* until columns holds them all */
+        const int s = rcp_psd_file_columns(c->psd_path, &po, *columns, *capacity, count, info);
+        if (s != RCP_SUCCESS || *count <= *capacity) return s;
+        int *bigger = realloc(*columns, (size_t)*count * sizeof *bigger);
+        if (!bigger) return RCP_ENOMEM;
+        *columns = bigger;
+        *capacity = *count;
+    }
+}
+
+/* The plan's line for one job: "ok K1 K2 ...", or "bad MESSAGE". 0 if out of memory. */
+static int plan_line(FILE *out, const struct cli_component *c, int **columns, int *capacity) {
+    rcp_psd_info info;
+    int count = 0;
+    const int s = file_columns(c, columns, capacity, &count, &info);
+    if (s == RCP_SUCCESS && count > 0) {
+        fputs("ok", out);
+        for (int j = 0; j < count; ++j) fprintf(out, " %d", (*columns)[j]);
+        fputc('\n', out);
+        return 1;
+    }
+    struct cli_text why = CLI_TEXT_INIT;
+    cli_text_add_component(&why, c);
+    cli_text_add(&why, " '%s': ", cli_shown(c->psd_path).s);
+    if (s != RCP_SUCCESS)
+        cli_text_add_psd_refusal(&why, &info, CLI_WORDS_BATCH);
+    else
+        cli_text_add(&why, "\"columns\": \"each\": the file has no value columns (a sample of diameters has none): "
+                           "leave \"columns\" out");
+    fprintf(out, "bad %s\n", cli_text_str(&why));
+    cli_text_free(&why);
+    return s != RCP_ENOMEM;
+}
+
 char *batch_columns_plan(const struct batch_input *in, size_t *len) {
     char *text = NULL;
     *len = 0;
     FILE *out = open_memstream(&text, len);
     if (!out) return NULL;
-    int *columns = NULL;
-    int capacity = 0, ok = 1;
+    int *columns = NULL, capacity = 0, ok = 1;
     for (size_t i = 0; i < in->n_jobs && ok; ++i) {
         size_t k;
-        if (!batch_job_expands(&in->jobs[i], &k)) continue;
-        const struct cli_component *c = &in->jobs[i].opt.components[k];
-        rcp_psd_options po;
-        cli_psd_options(c, &po);
-        rcp_psd_info info;
-        memset(&info, 0, sizeof info);
-        info.struct_size = sizeof info;
-        int count = 0, s;
-        for (;;) { /* until columns holds them all */
-            s = rcp_psd_file_columns(c->psd_path, &po, columns, capacity, &count, &info);
-            if (s != RCP_SUCCESS || count <= capacity) break;
-            int *bigger = realloc(columns, (size_t)count * sizeof *bigger);
-            if (!bigger) {
-                ok = 0;
-                break;
-            }
-            columns = bigger;
-            capacity = count;
-        }
-        if (!ok) break;
-        char name[CLI_SHOWN_SIZE + 32], shown[CLI_SHOWN_SIZE], why[RCPACK_PSD_MESSAGE_SIZE + 8];
-        component_name(c, name, sizeof name);
-        cli_printable(c->psd_path, shown, sizeof shown);
-        if (s != RCP_SUCCESS) {
-            if (s == RCP_ENOMEM) ok = 0;
-            fprintf(out, "bad %s '%s': %s\n", name, shown, cli_printable(info.message, why, sizeof why));
-        } else if (count < 1) {
-            fprintf(out, "bad %s '%s': \"columns\": \"each\": the file has no value columns (a sample of "
-                         "diameters has none): leave \"columns\" out\n", name, shown);
-        } else {
-            fputs("ok", out);
-            for (int j = 0; j < count; ++j) fprintf(out, " %d", columns[j]);
-            fputc('\n', out);
-        }
+        if (batch_job_expands(&in->jobs[i], &k))
+            ok = plan_line(out, &in->jobs[i].opt.components[k], &columns, &capacity);
     }
     free(columns);
     if (fclose(out) != 0 || !ok) {
@@ -236,35 +251,41 @@ unsigned long long batch_fnv1a64(const char *p, size_t n, unsigned long long h) 
     return h;
 }
 
+/* The CSV head: a '#' line that names the run, then the column names. */
+static void csv_head(FILE *out, const int version[3], unsigned long long h, size_t input_len, size_t n_jobs,
+                     const struct batch_defaults *d, unsigned long long psd_hash, size_t psd_files) {
+    fprintf(out, "# rcpack batch %d.%d.%d: input fnv1a64 %016llx, %zu bytes, %zu jobs; jobs without n or tol: tol %s",
+            version[0], version[1], version[2], h, input_len, n_jobs, d->tol > 0.0 ? num(d->tol).s : "none");
+    if (d->n == RCPACK_N_AUTO) fputs(", n auto", out);
+    else fprintf(out, ", n %lld", (long long)d->n);
+    if (psd_files) fprintf(out, "; psd files fnv1a64 %016llx (%zu)", psd_hash, psd_files);
+    fprintf(out, "\n%s\n", batch_csv_columns);
+}
+
+/* The JSON Lines head: an object that names the run. */
+static void jsonl_head(FILE *out, const int version[3], unsigned long long h, size_t input_len, size_t n_jobs,
+                       const struct batch_defaults *d, unsigned long long psd_hash, size_t psd_files) {
+    fprintf(out,
+            "{\"rcpack_batch\": \"%d.%d.%d\", \"input_fnv1a64\": \"%016llx\", \"input_bytes\": %zu, \"jobs\": %zu, "
+            "\"default_tol\": %s, \"default_n\": ",
+            version[0], version[1], version[2], h, input_len, n_jobs, d->tol > 0.0 ? num(d->tol).s : "null");
+    if (d->n == RCPACK_N_AUTO) fputs("\"auto\"", out);
+    else fprintf(out, "%lld", (long long)d->n);
+    if (psd_files) fprintf(out, ", \"psd_fnv1a64\": \"%016llx\", \"psd_files\": %zu", psd_hash, psd_files);
+    fputs("}\n", out);
+}
+
 char *batch_output_head(enum batch_format output, const char *input_bytes, size_t input_len, size_t n_jobs,
                         const struct batch_defaults *d, unsigned long long psd_hash, size_t psd_files) {
     char *text = NULL;
     size_t len = 0;
     FILE *out = open_memstream(&text, &len);
     if (!out) return NULL;
-    int a = 0, b = 0, c = 0;
-    rcp_version(&a, &b, &c);
+    int version[3] = {0, 0, 0};
+    rcp_version(&version[0], &version[1], &version[2]);
     const unsigned long long h = batch_fnv1a64(input_bytes, input_len, BATCH_FNV_START);
-    char psd[64] = "";
-    char tol[32] = "none", n[24] = "auto";
-    if (d->tol > 0.0) snprintf(tol, sizeof tol, "%s", num(d->tol).s);
-    if (d->n != RCPACK_N_AUTO) snprintf(n, sizeof n, "%lld", (long long)d->n);
-    if (output == BATCH_CSV) {
-        if (psd_files) snprintf(psd, sizeof psd, "; psd files fnv1a64 %016llx (%zu)", psd_hash, psd_files);
-        fprintf(out,
-                "# rcpack batch %d.%d.%d: input fnv1a64 %016llx, %zu bytes, %zu jobs; jobs without n or tol: tol %s, "
-                "n %s%s\n%s\n",
-                a, b, c, h, input_len, n_jobs, tol, n, psd, batch_csv_columns);
-    } else {
-        fprintf(out,
-                "{\"rcpack_batch\": \"%d.%d.%d\", \"input_fnv1a64\": \"%016llx\", \"input_bytes\": %zu, \"jobs\": %zu, "
-                "\"default_tol\": %s, \"default_n\": ",
-                a, b, c, h, input_len, n_jobs, d->tol > 0.0 ? tol : "null");
-        if (d->n == RCPACK_N_AUTO) fputs("\"auto\"", out);
-        else fputs(n, out);
-        if (psd_files) fprintf(out, ", \"psd_fnv1a64\": \"%016llx\", \"psd_files\": %zu", psd_hash, psd_files);
-        fputs("}\n", out);
-    }
+    if (output == BATCH_CSV) csv_head(out, version, h, input_len, n_jobs, d, psd_hash, psd_files);
+    else jsonl_head(out, version, h, input_len, n_jobs, d, psd_hash, psd_files);
     if (fclose(out) != 0) {
         free(text);
         return NULL;
@@ -309,9 +330,30 @@ static int row_id_line(const char *row, enum batch_format format, char **id, lon
     return ok && *id;
 }
 
+/* Row `done` of the existing output (row, a line without its '\n') is job
+ * `done` of the input, by id and line: 1 (*ok_row: its status is ok), or 0
+ * with a message. */
+static int row_is_job(const char *row, enum batch_format output, const struct batch_input *in, size_t done,
+                      int *ok_row, struct cli_text *err) {
+    char *id = NULL;
+    long long line = 0;
+    const int read = row_id_line(row, output, &id, &line, ok_row);
+    const int same = read && done < in->n_jobs && line == in->jobs[done].line &&
+                     !strcmp(id, in->jobs[done].id ? in->jobs[done].id : "");
+    free(id);
+    if (same) return 1;
+    if (!read)
+        cli_text_add(err, "its row %zu cannot be read as a row of rcpack batch", done + 1);
+    else if (done >= in->n_jobs)
+        cli_text_add(err, "it has more rows than the input has jobs (%zu)", in->n_jobs);
+    else
+        cli_text_add(err, "its row %zu is not job %zu of the input (line %lld)", done + 1, done + 1,
+                     (long long)in->jobs[done].line);
+    return 0;
+}
+
 int batch_resume_point(const char *text, size_t len, const char *head, enum batch_format output,
-                       const struct batch_input *in, size_t *k, size_t *keep, size_t *failed,
-                       char err[BATCH_ERROR_SIZE]) {
+                       const struct batch_input *in, size_t *k, size_t *keep, size_t *failed, struct cli_text *err) {
     const size_t head_len = strlen(head);
     *failed = 0;
     *k = 0;
@@ -320,44 +362,28 @@ int batch_resume_point(const char *text, size_t len, const char *head, enum batc
     if (len < head_len || memcmp(text, head, head_len) != 0) {
         const int ours = !strncmp(text, "# rcpack batch", len < 14 ? len : 14) ||
                          !strncmp(text, "{\"rcpack_batch\"", len < 15 ? len : 15);
-        snprintf(err, BATCH_ERROR_SIZE, "%s",
-                 ours ? "its first line differs from this run's: it is the output of a run of another input, "
-                        "output format, version of rcpack, or -n/--tol"
-                      : "it is not the output of an rcpack batch run");
+        cli_text_add(err, "%s",
+                     ours ? "its first line differs from this run's: it is the output of a run of another input, "
+                            "output format, version of rcpack, or -n/--tol"
+                          : "it is not the output of an rcpack batch run");
         return 2;
     }
     size_t pos = head_len, done = 0;
-    while (pos < len) {
-        const char *nl = memchr(text + pos, '\n', len - pos);
-        if (!nl) break; /* a row cut short: dropped */
+    /* Each whole row; a row cut short at the end (no '\n') is dropped. */
+    for (const char *nl; pos < len && (nl = memchr(text + pos, '\n', len - pos)); ++done) {
         const size_t n = (size_t)(nl - (text + pos));
         char *row = malloc(n + 1);
         if (!row) {
-            snprintf(err, BATCH_ERROR_SIZE, "out of memory");
+            cli_text_add(err, "out of memory");
             return 2;
         }
         memcpy(row, text + pos, n);
         row[n] = '\0';
-        char *id = NULL;
-        long long line = 0;
         int ok_row = 0;
-        const int ok = row_id_line(row, output, &id, &line, &ok_row);
+        const int ok = row_is_job(row, output, in, done, &ok_row, err);
         free(row);
-        if (!ok || done >= in->n_jobs || line != in->jobs[done].line ||
-            strcmp(id, in->jobs[done].id ? in->jobs[done].id : "") != 0) {
-            if (!ok)
-                snprintf(err, BATCH_ERROR_SIZE, "its row %zu cannot be read as a row of rcpack batch", done + 1);
-            else if (done >= in->n_jobs)
-                snprintf(err, BATCH_ERROR_SIZE, "it has more rows than the input has jobs (%zu)", in->n_jobs);
-            else
-                snprintf(err, BATCH_ERROR_SIZE, "its row %zu is not job %zu of the input (line %lld)", done + 1,
-                         done + 1, (long long)in->jobs[done].line);
-            free(id);
-            return 2;
-        }
-        free(id);
+        if (!ok) return 2;
         pos += n + 1;
-        ++done;
         *failed += !ok_row;
     }
     *k = done;

@@ -46,10 +46,9 @@ unsigned long long batch_fnv1a64(const char *p, size_t n, unsigned long long h);
  * head followed by the rows of the first k jobs, in order (a row's id and
  * line must be the job's). Returns 0 with *k, *keep (the bytes to keep:
  * up to the last complete row; a partial row after it is dropped) and
- * *failed (rows kept whose status is not ok), or 2 with a message. */
+ * *failed (rows kept whose status is not ok), or 2 with a message added to err. */
 int batch_resume_point(const char *text, size_t len, const char *head, enum batch_format output,
-                       const struct batch_input *in, size_t *k, size_t *keep, size_t *failed,
-                       char err[BATCH_ERROR_SIZE]);
+                       const struct batch_input *in, size_t *k, size_t *keep, size_t *failed, struct cli_text *err);
 
 /* The column names of a CSV output (its second line, without '\n'). */
 extern const char batch_csv_columns[];

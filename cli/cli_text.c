@@ -3,6 +3,7 @@
 #include "cli_text.h"
 
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 /* Bytes of the UTF-8 sequence at s (at most n bytes there), 0 if it is not
@@ -60,17 +61,82 @@ int cli_valid_utf8(const char *s) {
     return 1;
 }
 
-void cli_vformat(char *out, size_t size, const char *fmt, va_list ap) {
-    const int n = vsnprintf(out, size, fmt, ap);
-    if (n >= 0 && (size_t)n >= size && size > 1) {
-        /* Cut short: drop a sequence split at the end. */
-        size_t len = strlen(out), i = len;
-        while (i > 0 && ((unsigned char)out[i - 1] & 0xC0) == 0x80) --i;
-        if (i > 0 && (unsigned char)out[i - 1] >= 0xC0 && utf8_length((unsigned char *)out + i - 1, len - i + 1) == 0)
-            out[i - 1] = '\0';
+/* ---- the growing message ---- */
+
+/* Room for n more bytes and a NUL: 1, or 0 (t->failed set). */
+static int reserve(struct cli_text *t, size_t n) {
+    if (t->failed) return 0;
+    if (t->len + n + 1 <= t->cap) return 1;
+    size_t cap = t->cap ? t->cap : 128;
+    while (cap < t->len + n + 1) cap *= 2;
+    char *s = realloc(t->s, cap);
+    if (!s) {
+        t->failed = 1;
+        return 0;
     }
-    unprintable_to_question_marks(out, size);
+    t->s = s;
+    t->cap = cap;
+    return 1;
 }
+
+void cli_text_vadd(struct cli_text *t, const char *fmt, va_list ap) {
+    va_list again;
+    va_copy(again, ap);
+    const int n = vsnprintf(NULL, 0, fmt, ap);
+    if (n >= 0 && reserve(t, (size_t)n)) {
+        vsnprintf(t->s + t->len, (size_t)n + 1, fmt, again);
+        unprintable_to_question_marks(t->s + t->len, (size_t)n);
+        t->len += (size_t)n;
+    }
+    va_end(again);
+}
+
+void cli_text_add(struct cli_text *t, const char *fmt, ...) {
+    va_list ap;
+    va_start(ap, fmt);
+    cli_text_vadd(t, fmt, ap);
+    va_end(ap);
+}
+
+void cli_text_add_bytes(struct cli_text *t, const char *s, size_t n) {
+    n = strnlen(s, n);
+    if (!reserve(t, n)) return;
+    memcpy(t->s + t->len, s, n);
+    t->s[t->len + n] = '\0';
+    unprintable_to_question_marks(t->s + t->len, n);
+    t->len += n;
+}
+
+const char *cli_text_str(const struct cli_text *t) {
+    if (t->failed) return "out of memory";
+    return t->s ? t->s : "";
+}
+
+int cli_text_empty(const struct cli_text *t) { return !t->failed && t->len == 0; }
+
+void cli_text_clear(struct cli_text *t) {
+    t->len = 0;
+    t->failed = 0;
+    if (t->s) t->s[0] = '\0';
+}
+
+void cli_text_free(struct cli_text *t) {
+    free(t->s);
+    t->s = NULL;
+    t->len = t->cap = 0;
+    t->failed = 0;
+}
+
+char *cli_text_take(struct cli_text *t) {
+    const char *s = cli_text_str(t);
+    const size_t n = strlen(s) + 1;
+    char *out = malloc(n);
+    if (out) memcpy(out, s, n);
+    cli_text_clear(t);
+    return out;
+}
+
+/* ---- values and paths shown in a message ---- */
 
 const char *cli_printable(const char *text, char *buf, size_t size) {
     const size_t n = strlen(text);
@@ -86,4 +152,10 @@ struct cli_quoted cli_quote(const char *v) {
     struct cli_quoted q;
     cli_printable(v, q.s, 41);
     return q;
+}
+
+struct cli_shown cli_shown(const char *path) {
+    struct cli_shown s;
+    cli_printable(path, s.s, sizeof s.s);
+    return s;
 }

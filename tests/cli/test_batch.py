@@ -12,6 +12,9 @@
   cli_batch_bad        bad jobs get rows naming their line (the batch runs on);
                        a bad input, output or --resume: exit 2, nothing touched
   cli_batch_progress   the progress line on a terminal only
+  cli_batch_outputs    -o through a symlink (new, --overwrite, --resume): the
+                       file it names is written, the link kept, as rcpack phi
+                       --rods does (test_cli.py Outputs)
   cli_batch_mpi_identical  2 MPI ranks give the bytes of 1 process, jobs
                        expanded into columns too (needs MPIEXEC; run only
                        when rcpack is built with MPI)
@@ -149,8 +152,13 @@ class Values(unittest.TestCase):
                 bad += 1
                 self.assertEqual(q.returncode, 2, q.stderr)
                 self.assertEqual(row["status"], "bad_job", row)
-                reason = q.stderr.decode().split("': ", 1)[1].strip()  # the reader's own words
-                self.assertTrue(row["message"].endswith(reason), (row["message"], reason))
+                reason = q.stderr.decode().split("': ", 1)[1].strip()
+                # the reader's own words, then each its spelling of the option that would decide
+                words = reason.split(" with --psd-", 1)[0]
+                self.assertTrue(row["message"].endswith(reason) if words == reason else
+                                words + ' with "' in row["message"], (row["message"], reason))
+                self.assertNotIn("--psd-", row["message"])
+                self.assertNotIn("RCP_", row["message"])
         self.assertGreater(bad, 5)
         self.assertGreater(len(rows) - bad, 5)
 
@@ -499,7 +507,7 @@ class Bad(unittest.TestCase):
         expect = {1: '"column" and "columns": give one', 2: '"columns" must be "each"', 3: '"columns" must be "each"',
                   4: 'components[1]: "columns": "each" again', 5: '"column" must be', 6: '"column" must be',
                   7: '"column" must be', 8: '"decimal" must be "point" or "comma"', 9: "none.csv",
-                  10: "components[0] (psd) '%s': " % garbage, 11: "--psd-column", 12: "Sample C",
+                  10: "components[0] (psd) '%s': " % garbage, 11: '"column": NAME or INDEX', 12: "Sample C",
                   17: "no value columns (a sample of diameters has none)"}
         for line, words in expect.items():
             (row,) = by_line[line]
@@ -513,6 +521,38 @@ class Bad(unittest.TestCase):
         self.assertIn("id 'x#4' is the id of line 13 too", by_line[14][0]["message"])
         self.assertEqual([r["status"] for r in by_line[15] + by_line[16]], ["ok", "bad_job", "ok"])
         self.assertIn("id 'y#3' is the id of line 15 too", by_line[16][0]["message"])
+
+    def test_refusals_name_the_jobs_fields(self):
+        """A file the reader refuses for want of an option: the row says
+        which field of the job decides it, in the batch's words (never the
+        command line's --psd-format, nor the C API's RCP_PSD_*)."""
+        one_column = write("one_column.txt", "3\n1.5\n2\n")
+        cases = [
+            ("psd/bad_size_volume_ambiguous.csv",
+             'Say so with "format": "lower-edges" or "format": "upper-edges"'),
+            ("psd/bad_no_header_two_columns.csv",
+             'say which with "format": KIND (classes, lower-edges, upper-edges, undersize, oversize or sample)'),
+            ("psd/bad_thousands_undecided.csv", 'say which with "decimal": "point" or "decimal": "comma"'),
+            ("psd/two_samples.csv", 'choose one with "column": NAME or INDEX'),
+            ("psd/mastersizer3000_records.csv", 'choose one with "column": NAME or INDEX'),
+            (one_column, 'or say so with "format": "sample"'),
+        ]
+        # each as a job, and (but the files of several samples, which expand) as a job of each sample
+        jobs = [("r%d" % i, {"kind": "psd", "path": f}, w) for i, (f, w) in enumerate(cases)]
+        jobs += [("e%d" % i, {"kind": "psd", "path": f, "columns": "each"}, w) for i, (f, w) in enumerate(cases)
+                 if "samples" not in f and "records" not in f]
+        lines = [json.dumps({"id": i, "n": 1000, "components": [c]}) for i, c, _ in jobs]
+        p = run(["batch", write("refusals.jsonl", "\n".join(lines) + "\n"), "--output-format", "jsonl",
+                 "--psd-dir", DATA])
+        self.assertEqual(p.returncode, 1, p.stderr)
+        rows = {r["id"]: r for r in map(json.loads, p.stdout.decode().splitlines()[1:])}
+        self.assertEqual(len(rows), len(jobs))
+        for i, _, words in jobs:
+            row = rows[i]
+            self.assertEqual(row["status"], "bad_job", row)
+            self.assertTrue(row["message"].endswith(words), (row["message"], words))
+            self.assertNotIn("--psd-", row["message"])
+            self.assertNotIn("RCP_", row["message"])
 
     def test_nul_escapes_and_utf8(self):
         lines = [
@@ -638,6 +678,84 @@ class Bad(unittest.TestCase):
                             [[jobs, jobs], "a second INPUT"], [[jobs, "--tol", "-1"], "--tol '-1'"],
                             [[jobs, "-o", path("x.csv"), "--resume", "--overwrite"], "give one"]):
             self.assert_refused(args, words)
+
+
+class Outputs(unittest.TestCase):
+    """-o goes through the one writer every command uses: a symlink is
+    written through, never replaced, whether the run starts the file,
+    replaces it (--overwrite: a temporary beside the file, renamed onto it)
+    or continues it (--resume)."""
+
+    def setUp(self):
+        self.links, self.real = path("out_links"), path("out_real")
+        for d in (self.links, self.real):
+            shutil.rmtree(d, ignore_errors=True)
+            os.makedirs(d)
+        self.jobs = write("outputs.jsonl", random_jobs(6, seed=21, n=2000))
+        self.other = write("outputs_other.jsonl", random_jobs(4, seed=22, n=2000))
+        self.full = {}
+        for name, jobs in (("jobs", self.jobs), ("other", self.other)):
+            p = run(["batch", jobs, "-o", path("outputs_%s.csv" % name), "--overwrite"])
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.full[name] = read("outputs_%s.csv" % name)
+
+    def target(self):
+        with open(os.path.join(self.real, "out.csv"), "rb") as f:
+            return f.read()
+
+    def check_link(self, link):
+        self.assertTrue(os.path.islink(link), "the link was replaced")
+        self.assertEqual(os.readlink(link), os.path.join("..", "out_real", "out.csv"))
+        self.assertEqual([n for d in (self.links, self.real) for n in os.listdir(d) if ".rcpack-" in n], [])
+
+    def test_new_overwrite_and_resume_write_through_a_symlink(self):
+        link = os.path.join(self.links, "out.csv")
+        os.symlink(os.path.join("..", "out_real", "out.csv"), link)  # its file not there yet
+        p = run(["batch", self.jobs, "-o", link])  # a new file: the one the link names
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.check_link(link)
+        self.assertEqual(self.target(), self.full["jobs"])
+        # there now, it is refused without --resume or --overwrite, and kept
+        p = run(["batch", self.other, "-o", link])
+        self.assertEqual(p.returncode, 2, p.stderr)
+        self.assertIn(b"--resume continues it, --overwrite replaces it", p.stderr)
+        self.assertEqual(self.target(), self.full["jobs"])
+        # --overwrite replaces the file, not the link, and keeps its mode
+        os.chmod(os.path.join(self.real, "out.csv"), 0o640)
+        p = run(["batch", self.other, "-o", link, "--overwrite"])
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.check_link(link)
+        self.assertEqual(self.target(), self.full["other"])
+        self.assertEqual(os.stat(os.path.join(self.real, "out.csv")).st_mode & 0o777, 0o640)
+        # --resume continues the file through the link
+        lines = self.full["jobs"].splitlines(True)
+        with open(os.path.join(self.real, "out.csv"), "wb") as f:
+            f.write(b"".join(lines[:4]))  # the head and 2 rows
+        p = run(["batch", self.jobs, "-o", link, "--resume"])
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.check_link(link)
+        self.assertEqual(self.target(), self.full["jobs"])
+        # a --resume that is refused leaves the file as it was
+        p = run(["batch", self.other, "-o", link, "--resume"])
+        self.assertEqual(p.returncode, 2, p.stderr)
+        self.assertIn(b"first line differs", p.stderr)
+        self.check_link(link)
+        self.assertEqual(self.target(), self.full["jobs"])
+
+    def test_overwrite_through_a_chain_of_links_and_dash(self):
+        first = os.path.join(self.links, "first.csv")
+        os.symlink(os.path.join("..", "out_real", "out.csv"), first)
+        second = os.path.join(self.links, "second.csv")
+        os.symlink("first.csv", second)
+        with open(os.path.join(self.real, "out.csv"), "wb") as f:
+            f.write(b"not a batch output\n")
+        p = run(["batch", self.jobs, "-o", second, "--overwrite"])
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertTrue(os.path.islink(first) and os.path.islink(second))
+        self.assertEqual(self.target(), self.full["jobs"])
+        p = run(["batch", self.jobs, "-o", "-", "--overwrite"])  # stdout: nothing to replace
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertEqual(p.stdout, self.full["jobs"])
 
 
 class Progress(unittest.TestCase):

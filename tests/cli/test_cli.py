@@ -10,9 +10,13 @@
                   automatic cap on N; about 30 s)
   cli_progress    the progress line: shown on a terminal (via script(1)) for a
                   run over a second, never when stderr is not a terminal
+  cli_outputs     --rods and --positions through the one output writer: a
+                  symlink is written through (its file replaced, the link
+                  kept), "-" is stdout, a file another run is writing is refused
 
 Usage: test_cli.py RCPACK_EXECUTABLE WORKDIR [TestCase ...]   (python3 stdlib)
 """
+import fcntl
 import json
 import re
 import math
@@ -526,6 +530,94 @@ class Design(unittest.TestCase):
         p = run(["viscosity", "--phi", "0.5", "--phi-max", "0.64"])
         self.assertEqual(p.stdout.decode().splitlines()[0], "phi_max = 0.64 (given), [eta] = 2.5")
         self.assertEqual(p.stdout.decode().splitlines()[2].split()[0], "0.5")
+
+
+class Outputs(unittest.TestCase):
+    """The files phi writes (--rods, --positions) go through the one writer
+    every command uses: a symlink is written through - the file it names is
+    replaced (by a temporary beside that file, renamed onto it), the link is
+    kept - as rcpack batch -o does (test_batch.py Outputs)."""
+
+    RUN = ["phi", "--mono", "1,1", "-n", "3"]
+
+    def setUp(self):
+        self.links = path("links")
+        self.real = path("real")  # another directory: the temporary is made beside the file, not the link
+        for d in (self.links, self.real):
+            shutil.rmtree(d, ignore_errors=True)
+            os.makedirs(d)
+
+    def temporaries(self):
+        return [n for d in (self.links, self.real) for n in os.listdir(d) if "rcpack-" in n]
+
+    def written(self, name):
+        with open(os.path.join(self.real, name)) as f:
+            return f.read()
+
+    def test_each_file_is_written_through_its_symlink(self):
+        for option, first in (("--rods", "# rcpack rods"), ("--positions", "# rcpack positions")):
+            with self.subTest(option):
+                target = os.path.join(self.real, option[2:] + ".txt")
+                with open(target, "w") as f:
+                    f.write("old\n")
+                os.chmod(target, 0o640)
+                link = os.path.join(self.links, option[2:])
+                os.symlink(os.path.join("..", "real", option[2:] + ".txt"), link)  # relative to the link
+                chain = os.path.join(self.links, option[2:] + "-chain")
+                os.symlink(link, chain)  # a link to the link
+                for name in (link, chain):
+                    with open(target, "w") as f:
+                        f.write("old\n")
+                    p = run(self.RUN + [option, name])
+                    self.assertEqual(p.returncode, 0, p.stderr)
+                    self.assertTrue(os.path.islink(link) and os.path.islink(chain), "a link was replaced")
+                    self.assertTrue(self.written(option[2:] + ".txt").startswith(first))
+                    self.assertEqual(stat.S_IMODE(os.stat(target).st_mode), 0o640)
+                    self.assertEqual(self.temporaries(), [])
+                # a link to a file not there yet: the file is made, the link kept
+                dangling = os.path.join(self.links, option[2:] + "-new")
+                os.symlink(os.path.join(self.real, option[2:] + "-new.txt"), dangling)
+                p = run(self.RUN + [option, dangling])
+                self.assertEqual(p.returncode, 0, p.stderr)
+                self.assertTrue(os.path.islink(dangling))
+                self.assertTrue(self.written(option[2:] + "-new.txt").startswith(first))
+                # a run that fails leaves the file as it was, through the link too
+                with open(target, "w") as f:
+                    f.write("precious\n")
+                p = run(["phi", "--lognormal", "1,7,1", "-n", "3", option, link])
+                self.assertEqual(p.returncode, 2, p.stderr)
+                self.assertEqual(self.written(option[2:] + ".txt"), "precious\n")
+                self.assertTrue(os.path.islink(link))
+                self.assertEqual(self.temporaries(), [])
+
+    def test_a_link_and_its_file_are_one_file(self):
+        target = os.path.join(self.real, "one.txt")
+        os.symlink(target, os.path.join(self.links, "one"))
+        p = run(self.RUN + ["--rods", target, "--positions", os.path.join(self.links, "one")])
+        self.assertEqual(p.returncode, 2)
+        self.assertIn("--rods and --positions name the same file", p.stderr.decode())
+        self.assertFalse(os.path.exists(target))
+
+    def test_dash_is_stdout(self):
+        p = run(self.RUN + ["--rods", "-"], cwd=self.real)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        lines = p.stdout.decode().splitlines()
+        self.assertTrue(lines[0].startswith("# rcpack rods (Eq. 24): N = 3"), lines)
+        self.assertEqual(len(lines), 1 + 3 + 1)  # the rods, then the result
+        self.assertTrue(lines[-1].startswith("phi = "))
+        self.assertEqual(os.listdir(self.real), [])  # no file named '-'
+
+    def test_a_file_being_written_is_refused(self):
+        target = os.path.join(self.real, "locked.txt")
+        with open(target, "w") as f:
+            f.write("being written\n")
+            f.flush()
+            fcntl.flock(f, fcntl.LOCK_EX)  # as a running rcpack holds it
+            p = run(self.RUN + ["--rods", target])
+            self.assertEqual(p.returncode, 2, p.stderr)
+            self.assertIn("another rcpack phi run is writing it", p.stderr.decode())
+        self.assertEqual(self.written("locked.txt"), "being written\n")
+        self.assertEqual(self.temporaries(), [])
 
 
 class Progress(unittest.TestCase):

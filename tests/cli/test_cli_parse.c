@@ -1,14 +1,17 @@
-/* cli_parse() of the command line, driven directly: a table of cases, then
- * 200,000 random argument vectors built from option names, numbers and
- * garbage (a deterministic mini-fuzzer; built with ASan and UBSan when the
- * compiler has them). Every call must return 0 with consistent options or 2
- * with a one-line message - never crash, leak or overrun. */
+/* cli_parse() of the command line, driven directly: a table of cases (every
+ * verb, rcpack batch included), then 200,000 random argument vectors built
+ * from option names, numbers and garbage (a deterministic mini-fuzzer;
+ * built with ASan and UBSan when the compiler has them). Every call must
+ * return 0 with consistent options or 2 with a one-line message - never
+ * crash, leak or overrun. Then the messages built from the header: the
+ * reader's refusals in each front end's words, the supported range. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "cli_args.h"
+#include "cli_values.h"
 #include "rcpack.h"
 
 static int failures = 0;
@@ -24,16 +27,27 @@ static int failures = 0;
 
 /* Checks the contract of cli_parse for one call; returns its status. */
 static int parse_checked(int argc, char **argv, struct cli_options *opt) {
-    char err[CLI_ERROR_SIZE];
-    memset(err, 'Z', sizeof err);
-    const int rc = cli_parse(argc, argv, opt, err);
+    struct cli_text err = CLI_TEXT_INIT;
+    const int rc = cli_parse(argc, argv, opt, &err);
     CHECK(rc == 0 || rc == 2, "rc %d", rc);
     if (rc == 2) {
-        const char *nul = memchr(err, '\0', sizeof err);
-        const size_t len = nul ? (size_t)(nul - err) : sizeof err;
-        CHECK(nul && len > 0, "message length %zu", len);
-        CHECK(strchr(err, '\n') == NULL, "newline in '%s'", err);
-        CHECK(opt->components == NULL && opt->n_components == 0, "options not cleared");
+        const char *msg = cli_text_str(&err);
+        CHECK(strlen(msg) > 0 && strlen(msg) == err.len, "message length %zu", strlen(msg));
+        CHECK(strchr(msg, '\n') == NULL, "newline in '%s'", msg);
+        CHECK(opt->components == NULL && opt->n_components == 0 && !opt->batch.psd_dir, "options not cleared");
+    } else {
+        CHECK(cli_text_empty(&err), "a message on success: '%s'", cli_text_str(&err));
+    }
+    cli_text_free(&err);
+    if (rc == 2) {
+    } else if (opt->action == CLI_BATCH) {
+        const struct cli_batch_options *b = &opt->batch;
+        CHECK(b->input && !(b->resume && b->overwrite) && (!b->resume || b->output), "batch: input, output");
+        CHECK(b->threads >= 0 && b->threads <= CLI_MAX_THREADS, "batch: threads %d", b->threads);
+        CHECK(opt->n_components == 0 && !opt->rods_path, "batch: foreign options");
+        CHECK((opt->tol > 0) == (!opt->have_n || opt->have_tol), "batch: limit or fixed N");
+    } else if (opt->action == CLI_HELP) {
+        CHECK(opt->usage && opt->usage[0], "help without a text");
     } else if (opt->action == CLI_OPTIMIZE) {
         CHECK(opt->n_components > 0 && opt->n_components <= RCPACK_OPT_MAX_COMPONENTS, "optimize: %zu components",
               opt->n_components);
@@ -85,7 +99,7 @@ static int parse_checked(int argc, char **argv, struct cli_options *opt) {
 }
 
 struct expected {
-    const char *args[8];
+    const char *args[10];
     int rc;
     long long n;
     size_t components;
@@ -128,8 +142,34 @@ static const struct expected table[] = {
     {{"phi", "--lognormal"}, 2, 0, 0, "--lognormal: missing value"},
     {{"phi", "--mono", "1,1", "-n9", "--rods", "a", "--positions", "a"}, 2, 0, 0, "same file"},
     {{"phi", "--mono", "1,-0"}, 0, RCPACK_N_AUTO, 1, NULL}, /* -0 is >= 0 */
-    {{"nope"}, 2, 0, 0, "unknown command 'nope'"},
+    {{"nope"}, 2, 0, 0, "unknown command 'nope' (expected phi, optimize, viscosity or batch; try 'rcpack --help')"},
+    {{"--mono"}, 2, 0, 0, "'--mono': expected a command first: phi, optimize, viscosity or batch"},
     {{NULL}, 2, 0, 0, "missing command"},
+    {{"phi", "--mono", "1,1", "--bogus"}, 2, 0, 0, "unknown option '--bogus' (try 'rcpack --help')"},
+    {{"phi", "--mono", "1,1", "stray"}, 2, 0, 0, "unexpected argument 'stray' (try 'rcpack --help')"},
+    {{"phi", "--mono", "1,1", "-o", "x"}, 2, 0, 0, "-o is not an option of 'phi' (try 'rcpack --help')"},
+    {{"phi", "--lognormal", "1,7,1"}, 0, RCPACK_N_AUTO, 1, NULL}, /* the supported range: the library's */
+    {{"phi", "--phi", "0.5"}, 2, 0, 0, "--phi is not an option of 'phi'"},
+    {{"viscosity", "--phi", "0.5", "--phi", "0.6", "--phi-max", "0.6"}, 2, 0, 0,
+     "--phi given twice (give a list: --phi 0.3,0.4,0.5)"},
+    /* batch: the same table of options, its own checks; every message prefixed and hinted */
+    {{"batch", "in.jsonl"}, 0, RCPACK_N_AUTO, 0, NULL},
+    {{"batch", "-", "-n", "1e6", "-j2", "-o", "-", "--output-format=jsonl"}, 0, 1000000, 0, NULL},
+    {{"batch", "in.jsonl", "-o", "out.csv", "--resume", "--tol=1e-3", "--psd-dir", "d", "--no-progress"}, 0,
+     RCPACK_N_AUTO, 0, NULL},
+    {{"batch"}, 2, 0, 0, "batch: no INPUT given ('-' reads stdin) (try 'rcpack batch --help')"},
+    {{"batch", "a", "b"}, 2, 0, 0, "batch: a second INPUT 'b' (one input a run) (try 'rcpack batch --help')"},
+    {{"batch", "a", "--frobnicate"}, 2, 0, 0, "batch: unknown option '--frobnicate' (try 'rcpack batch --help')"},
+    {{"batch", "a", "--psd", "x"}, 2, 0, 0, "batch: --psd is not an option of 'batch' (try 'rcpack batch --help')"},
+    {{"batch", "a", "-j", "0"}, 2, 0, 0, "batch: -j '0': expected a whole number of threads from 1 to 4096"},
+    {{"batch", "a", "-n", "5", "-n", "6"}, 2, 0, 0, "batch: -n given twice (try 'rcpack batch --help')"},
+    {{"batch", "a", "-o", "x", "--output", "y"}, 2, 0, 0, "batch: --output given twice"},
+    {{"batch", "a", "--tol", "-1"}, 2, 0, 0, "batch: --tol '-1': must be > 0"},
+    {{"batch", "a", "--resume"}, 2, 0, 0, "batch: --resume needs -o OUTPUT (a file to continue)"},
+    {{"batch", "a", "-o", "x", "--resume", "--overwrite"}, 2, 0, 0, "batch: --resume and --overwrite: give one"},
+    {{"batch", "a", "--output-format", "xml"}, 2, 0, 0, "batch: --output-format 'xml': expected csv or jsonl"},
+    {{"batch", "a", "--resume=yes", "-o", "x"}, 2, 0, 0, "batch: --resume takes no value (got 'yes')"},
+    {{"batch", "a", "--json"}, 2, 0, 0, "batch: --json is not an option of 'batch'"},
 };
 
 static unsigned long long rng_state = 0x9E3779B97F4A7C15ULL;
@@ -149,29 +189,106 @@ static const char *const pool[] = {
     "--psd=in.csv", "--psd=in.csv,2", "--psd-format", "undersize", "--psd-unit", "mm", "--psd-column",
     "--psd-column=3", "Sample A (%)", "--psd-decimal", "comma", "point", "--psd-decimal=point", "optimize", "viscosity", "--tol", "--tol=1e-6", "1e-6", "--range", "1,10,3", "--range=1,10,65",
     "--lower", "--upper", "0.5,0.6", "0.1,0.2,0.3", "--phi", "--phi=0.5,0.6", "--phi-max", "0.64", "--intrinsic",
-    "2.5", "--mono=3", "--lognormal=1,0.5", "1,0.5", "--phi-max=0.64",
+    "2.5", "--mono=3", "--lognormal=1,0.5", "1,0.5", "--phi-max=0.64", "batch", "-o", "-o-", "--output=x",
+    "--resume", "--overwrite", "-j", "-j3", "--threads=0", "--psd-dir", "--input-format=csv", "--output-format",
+    "jsonl", "--no-progress", "in.jsonl", "-",
 };
 #define POOL (sizeof pool / sizeof pool[0])
+
+/* A refusal of the reader as the library writes it (version 3: its words,
+ * message_base bytes, then the C API's spelling), rendered in a front end's
+ * words: want, and nothing of another front end's. */
+static void check_refusal(const char *base, int decide_by, const int *values, int n, enum cli_words words,
+                          const char *want) {
+    rcp_psd_info info;
+    memset(&info, 0, sizeof info);
+    info.struct_size = sizeof info;
+    snprintf(info.message, sizeof info.message, "%s with format RCP_PSD_LOWER_EDGES", base);
+    info.message_base = (int)strlen(base);
+    info.decide_by = decide_by;
+    info.n_decide_values = n;
+    for (int i = 0; i < n; ++i) info.decide_values[i] = values[i];
+    struct cli_text t = CLI_TEXT_INIT;
+    cli_text_add_psd_refusal(&t, &info, words);
+    const char *got = cli_text_str(&t);
+    CHECK(!strcmp(got, want), "refusal: '%s', want '%s'", got, want);
+    if (!strstr(want, "RCP_")) CHECK(!strstr(got, "RCP_"), "the C API's words in '%s'", got);
+    CHECK(!strstr(got, words == CLI_WORDS_BATCH ? "--psd-" : "\": "), "another front end's words in '%s'", got);
+    cli_text_free(&t);
+}
+
+/* The messages built from the header: refusals in each front end's words,
+ * the supported range, the names of formats and units, the component check. */
+static void check_messages(void) {
+    const int edges[] = {RCP_PSD_LOWER_EDGES, RCP_PSD_UPPER_EDGES}, sample[] = {RCP_PSD_SAMPLE};
+    const int all[] = {RCP_PSD_CLASSES, RCP_PSD_LOWER_EDGES, RCP_PSD_UPPER_EDGES, RCP_PSD_UNDERSIZE, RCP_PSD_OVERSIZE,
+                       RCP_PSD_SAMPLE};
+    const int um[] = {RCP_UNIT_UM}, marks[] = {'.', ','}, unknown[] = {99};
+    const enum cli_words cl = CLI_WORDS_COMMAND_LINE, batch = CLI_WORDS_BATCH;
+    check_refusal("edge? Say so", RCP_PSD_DECIDE_FORMAT, edges, 2, cl,
+                  "edge? Say so with --psd-format lower-edges or --psd-format upper-edges");
+    check_refusal("edge? Say so", RCP_PSD_DECIDE_FORMAT, edges, 2, batch,
+                  "edge? Say so with \"format\": \"lower-edges\" or \"format\": \"upper-edges\"");
+    check_refusal("or say so", RCP_PSD_DECIDE_FORMAT, sample, 1, cl, "or say so with --psd-format sample");
+    check_refusal("or say so", RCP_PSD_DECIDE_FORMAT, sample, 1, batch, "or say so with \"format\": \"sample\"");
+    check_refusal("say which", RCP_PSD_DECIDE_FORMAT, all, 6, cl,
+                  "say which with --psd-format KIND (classes, lower-edges, upper-edges, undersize, oversize or "
+                  "sample)");
+    check_refusal("say which", RCP_PSD_DECIDE_FORMAT, all, 6, batch,
+                  "say which with \"format\": KIND (classes, lower-edges, upper-edges, undersize, oversize or sample)");
+    check_refusal("say so", RCP_PSD_DECIDE_UNIT, um, 1, cl, "say so with --psd-unit um");
+    check_refusal("say so", RCP_PSD_DECIDE_UNIT, um, 1, batch, "say so with \"unit\": \"um\"");
+    check_refusal("say which", RCP_PSD_DECIDE_DECIMAL, marks, 2, cl,
+                  "say which with --psd-decimal point or --psd-decimal comma");
+    check_refusal("say which", RCP_PSD_DECIDE_DECIMAL, marks, 2, batch,
+                  "say which with \"decimal\": \"point\" or \"decimal\": \"comma\"");
+    check_refusal("choose one", RCP_PSD_DECIDE_COLUMN, NULL, 0, cl, "choose one with --psd-column NAME or INDEX");
+    check_refusal("choose one", RCP_PSD_DECIDE_COLUMN, NULL, 0, batch, "choose one with \"column\": NAME or INDEX");
+    /* What the front ends cannot spell: the library's message as it is. */
+    check_refusal("say so", RCP_PSD_DECIDE_FORMAT, unknown, 1, cl, "say so with format RCP_PSD_LOWER_EDGES");
+    check_refusal("line 2: not a number", RCP_PSD_DECIDE_NONE, NULL, 0, batch,
+                  "line 2: not a number with format RCP_PSD_LOWER_EDGES");
+    struct cli_text t = CLI_TEXT_INIT;
+    cli_text_add_supported_range(&t);
+    CHECK(!strcmp(cli_text_str(&t), " (sigma <= 6, d43 ratios <= 1e12)"), "supported range '%s'", cli_text_str(&t));
+    cli_text_clear(&t);
+    cli_text_add_format_names(&t);
+    cli_text_add(&t, "; ");
+    cli_text_add_unit_names(&t);
+    CHECK(!strcmp(cli_text_str(&t), "auto, classes, lower-edges, upper-edges, undersize, oversize or sample; nm, um, "
+                                    "mm, phi or none"),
+          "names '%s'", cli_text_str(&t));
+    cli_text_clear(&t);
+    cli_text_add(&t, "a\tb\nc \xff");
+    CHECK(!strcmp(cli_text_str(&t), "a?b?c ?"), "one printable line: '%s'", cli_text_str(&t));
+    cli_text_free(&t);
+    const struct cli_component bad[] = {{.d43 = 0.0}, {.d43 = 1.0, .sigma = -1.0}, {.d43 = 1.0, .volume = -0.5},
+                                        {.psd_path = "f", .volume = NAN}, {.d43 = 2.0, .sigma = 0.5, .volume = 1.0}};
+    const enum cli_field want[] = {CLI_FIELD_D43, CLI_FIELD_SIGMA, CLI_FIELD_VOLUME, CLI_FIELD_VOLUME, CLI_FIELD_NONE};
+    for (int i = 0; i < 5; ++i) CHECK(cli_component_check(&bad[i]) == want[i], "component check %d", i);
+}
 
 int main(void) {
     struct cli_options opt;
     for (size_t t = 0; t < sizeof table / sizeof table[0]; ++t) {
         const struct expected *e = &table[t];
-        char *argv[10] = {"rcpack"};
+        char *argv[12] = {"rcpack"};
         int argc = 1;
-        while (argc - 1 < 8 && e->args[argc - 1]) {
+        while (argc - 1 < 10 && e->args[argc - 1]) {
             argv[argc] = (char *)e->args[argc - 1];
             ++argc;
         }
-        char err[CLI_ERROR_SIZE];
-        const int rc = cli_parse(argc, argv, &opt, err);
+        struct cli_text err = CLI_TEXT_INIT;
+        const int rc = cli_parse(argc, argv, &opt, &err);
         CHECK(rc == e->rc, "case %zu: rc %d", t, rc);
         if (rc == 0) {
             CHECK(opt.n == e->n, "case %zu: n %lld", t, (long long)opt.n);
             CHECK(opt.n_components == e->components, "case %zu: %zu components", t, opt.n_components);
         } else if (e->message_part) {
-            CHECK(strstr(err, e->message_part) != NULL, "case %zu: message '%s'", t, err);
+            CHECK(strstr(cli_text_str(&err), e->message_part) != NULL, "case %zu: message '%s'", t,
+                  cli_text_str(&err));
         }
+        cli_text_free(&err);
         cli_free(&opt);
     }
     /* A --lognormal or --mono component has psd_path NULL even when its slot
@@ -259,6 +376,8 @@ int main(void) {
         }
         if (iter % 3 == 0 && argc > 1) argv[1] = iter % 9 == 0 ? "phi" : iter % 9 == 3 ? "optimize" : "viscosity";
         if (iter % 9 == 6 && argc > 2) argv[2] = "--phi=0.3,0.5"; /* viscosity needs it */
+        if (iter % 6 == 1 && argc > 1) argv[1] = "batch";
+        if (iter % 12 == 1 && argc > 2) argv[2] = "in.jsonl"; /* batch needs it */
         if (parse_checked(argc, argv, &opt) == 0) {
             ++accepted;
             ++by_action[opt.action];
@@ -267,9 +386,12 @@ int main(void) {
         }
         cli_free(&opt);
     }
-    printf("table: %zu cases; fuzz: %d accepted (%d optimize, %d viscosity), %d rejected\n",
-           sizeof table / sizeof table[0], accepted, by_action[CLI_OPTIMIZE], by_action[CLI_VISCOSITY], rejected);
+    printf("table: %zu cases; fuzz: %d accepted (%d optimize, %d viscosity, %d batch), %d rejected\n",
+           sizeof table / sizeof table[0], accepted, by_action[CLI_OPTIMIZE], by_action[CLI_VISCOSITY],
+           by_action[CLI_BATCH], rejected);
     CHECK(accepted > 100 && rejected > 100, "the fuzzer should reach both outcomes");
-    CHECK(by_action[CLI_OPTIMIZE] > 10 && by_action[CLI_VISCOSITY] > 10, "the fuzzer should reach every command");
+    CHECK(by_action[CLI_OPTIMIZE] > 10 && by_action[CLI_VISCOSITY] > 10 && by_action[CLI_BATCH] > 10,
+          "the fuzzer should reach every command");
+    check_messages();
     return failures == 0 ? 0 : 1;
 }

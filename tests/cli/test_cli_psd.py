@@ -201,6 +201,29 @@ class CliPsd(unittest.TestCase):
         self.assertEqual(phi("--psd-format", "sample", "--psd", col, "-n", "100")["components"][0]["read"]["format"],
                          "sample")
 
+    def test_refusals_name_the_command_lines_options(self):
+        """A file the reader refuses for want of an option: the message says
+        which option decides it, as the command line takes it (never the C
+        API's RCP_PSD_*, nor a batch job's "format" field)."""
+        cases = [
+            ("bad_size_volume_ambiguous.csv", "Say so with --psd-format lower-edges or --psd-format upper-edges"),
+            ("bad_no_header_two_columns.csv",
+             "say which with --psd-format KIND (classes, lower-edges, upper-edges, undersize, oversize or sample)"),
+            ("bad_thousands_undecided.csv", "say which with --psd-decimal point or --psd-decimal comma"),
+            ("two_samples.csv", "choose one with --psd-column NAME or INDEX"),
+            ("mastersizer3000_records.csv", "choose one with --psd-column NAME or INDEX"),
+            (write("one_column.txt", "3\n1.5\n2\n"), "or say so with --psd-format sample"),
+        ]
+        for name, words in cases:
+            for command, extra in (("phi", []), ("viscosity", ["--phi", "0.5"])):
+                with self.subTest(name, command=command):
+                    p = run(*(extra + ["--psd", os.path.join(PSD, name)]), command=command)
+                    self.assertEqual(p.returncode, 2, p.stderr)
+                    self.assertEqual(p.stderr.count("\n"), 1, p.stderr)
+                    self.assertTrue(p.stderr.endswith(words + "\n"), (p.stderr, words))
+                    self.assertNotIn("RCP_", p.stderr)
+                    self.assertNotIn('"format"', p.stderr)
+
     def test_units_and_volumes_mix(self):
         mm = write("mm.csv", "Lower (mm),Upper (mm),%\n0.001,0.002,20\n0.002,0.004,30\n0.004,0.008,50\n")
         bare = write("bare.csv", "10,20,40\n20,40,60\n")

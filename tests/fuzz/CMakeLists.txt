@@ -33,8 +33,9 @@ target_include_directories(fuzz_cli PRIVATE ${RCPACK_TOP}/cli)
 # and its --resume check.
 find_package(cJSON REQUIRED)
 find_package(Threads REQUIRED)
-add_executable(fuzz_batch fuzz_batch.cpp ${LIB_SOURCES} ${RCPACK_CLI_PARSER_SOURCES} ${RCPACK_TOP}/cli/cli_common.c
-               ${RCPACK_TOP}/cli/batch_jobs.c ${RCPACK_TOP}/cli/batch_rows.c)
+set(FUZZ_BATCH_SOURCES cli_progress.c cli_json.c cli_dist.c cli_compute.c batch_jobs.c batch_rows.c)
+list(TRANSFORM FUZZ_BATCH_SOURCES PREPEND "${RCPACK_TOP}/cli/")
+add_executable(fuzz_batch fuzz_batch.cpp ${LIB_SOURCES} ${RCPACK_CLI_PARSER_SOURCES} ${FUZZ_BATCH_SOURCES})
 target_include_directories(fuzz_batch PRIVATE ${RCPACK_TOP}/include ${RCPACK_TOP}/libsrc ${RCPACK_TOP}/capi
                            ${RCPACK_TOP}/cli ${GSL_INCLUDE_DIRS} ${CJSON_INCLUDE_DIRS})
 target_compile_definitions(fuzz_batch PRIVATE RCPACK_HAVE_GSL=1)

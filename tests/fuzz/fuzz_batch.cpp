@@ -23,13 +23,15 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const size_t len = nul ? static_cast<const char*>(nul) - text : size - 1;
     batch_defaults defaults{1e-4, 0, "dir"};
     batch_input in;
-    char err[BATCH_ERROR_SIZE];
-    std::memset(err, 'x', sizeof err);
-    const int s = batch_parse(text, len, format, &defaults, &in, err);
+    cli_text err = CLI_TEXT_INIT;
+    const int s = batch_parse(text, len, format, &defaults, &in, &err);
     if (s != 0) {
-        if (s != 2 || !std::memchr(err, '\0', sizeof err) || std::strchr(err, '\n') || !err[0]) std::abort();
+        const char* msg = cli_text_str(&err);
+        if (s != 2 || std::strchr(msg, '\n') || !msg[0]) std::abort();
+        cli_text_free(&err);
         return 0;
     }
+    if (!cli_text_empty(&err)) std::abort();
     for (size_t i = 0; i < in.n_jobs; ++i) {
         const batch_job& j = in.jobs[i];
         if (i && j.line <= in.jobs[i - 1].line) std::abort();
@@ -49,9 +51,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         std::string old = head;
         old.append(static_cast<const char*>(nul) + 1, text + size - 1 - (static_cast<const char*>(nul) + 1));
         size_t k = 0, keep = 0, failed = 0;
-        const int r = batch_resume_point(old.data(), old.size(), head, format, &in, &k, &keep, &failed, err);
-        if (r == 0 && (k > in.n_jobs || keep > old.size() || failed > k)) std::abort();
-        if (r != 0 && (r != 2 || !std::memchr(err, '\0', sizeof err))) std::abort();
+        const int r = batch_resume_point(old.data(), old.size(), head, format, &in, &k, &keep, &failed, &err);
+        if (r == 0 && (k > in.n_jobs || keep > old.size() || failed > k || !cli_text_empty(&err))) std::abort();
+        if (r != 0 && (r != 2 || cli_text_empty(&err) || std::strchr(cli_text_str(&err), '\n'))) std::abort();
+        cli_text_free(&err);
     }
     std::free(head);
     batch_input_free(&in);

@@ -1,6 +1,7 @@
-// libFuzzer harness for the command line's argument parser (cli/cli_args.c):
-// the input is split at NUL bytes into argv. The parser must accept or give
-// status 2 with a one-line message, and never crash, leak or overrun.
+// libFuzzer harness for the command line's argument parser (cli/cli_args.c,
+// every verb, rcpack batch included): the input is split at NUL bytes into
+// argv. The parser must accept or give status 2 with a one-line message, and
+// never crash, leak or overrun.
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -28,17 +29,21 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     argv.push_back(nullptr);
     cli_options opt;
     std::memset(&opt, 0, sizeof opt);
-    char err[CLI_ERROR_SIZE];
-    std::memset(err, 'x', sizeof err);
-    const int s = cli_parse(static_cast<int>(args.size()), argv.data(), &opt, err);
+    cli_text err = CLI_TEXT_INIT;
+    const int s = cli_parse(static_cast<int>(args.size()), argv.data(), &opt, &err);
+    const char* msg = cli_text_str(&err);
     if (s == 0) {
         if (opt.action == CLI_PHI && opt.n_components > 0 && !opt.components) std::abort();
+        if (opt.action == CLI_BATCH && !opt.batch.input) std::abort();
+        if (msg[0] != '\0') std::abort();  // nothing said on success
         cli_free(&opt);
     } else {
         if (s != 2) std::abort();
-        if (!std::memchr(err, '\0', sizeof err)) std::abort();   // terminated
-        if (std::strchr(err, '\n')) std::abort();                 // one line
-        if (err[0] == '\0') std::abort();                         // says something
+        if (std::strlen(msg) != err.len && !err.failed) std::abort();  // no NUL inside
+        if (std::strchr(msg, '\n')) std::abort();                     // one line
+        if (msg[0] == '\0') std::abort();                             // says something
+        if (opt.components || opt.batch.psd_dir) std::abort();        // nothing kept
     }
+    cli_text_free(&err);
     return 0;
 }
