@@ -12,6 +12,8 @@
 set -eu
 src=$1 work=$2 cc=${3:-cc}
 rm -rf "$work" && mkdir -p "$work"
+# Absolute paths: the install test configures consumers in other folders.
+src=$(cd "$src" && pwd) work=$(cd "$work" && pwd)
 build=$work/build
 t0=$(date +%s)
 cmake -S "$src" -B "$build" -DCMAKE_BUILD_TYPE=Release \
