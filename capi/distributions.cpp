@@ -1,7 +1,7 @@
 // extern "C" layer of section 2 of rcpack.h, distributions: the handle,
 // every component kind, and the rods each component expects. Argument
-// checks and status codes; the kernels are libsrc/distribution/distribution.cpp (the
-// mixture), libsrc/shape*.cpp (the component kinds beyond the lognormal) and
+// checks and status codes; the kernels are libsrc/distribution/distribution.cpp
+// (the mixture), libsrc/distribution/shape*.cpp (the component kinds) and
 // libsrc/limit/convergence.cpp (surface shares).
 #include "capi_util.hpp"  // rcpack.h (exported), code(), guarded()
 
@@ -18,7 +18,7 @@ namespace {
 using rcpack::Status;
 using rcpack_capi::guarded;
 
-// Validates the volume before the (possibly costly) shape is made; adds it.
+// Validates the volume before the (possibly costly) kind is made; adds it.
 template <class Make>
 int add_shape(rcp_dist* d, double volume, Make&& make) {
     if (!std::isfinite(volume) || !(volume >= 0.0)) return RCP_EINVAL;
@@ -45,7 +45,7 @@ void rcp_dist_destroy(rcp_dist* d) { delete d; }
 
 int rcp_dist_add_lognormal(rcp_dist* d, double d43, double sigma, double volume) {
     if (!d) return RCP_ENULL;
-    return guarded([&] { return d->add(rcpack::Component{d43, sigma, volume}); });
+    return add_shape(d, volume, [&](rcpack::ShapePtr& s) { return rcpack::make_lognormal(d43, sigma, s); });
 }
 
 int rcp_dist_add_mono(rcp_dist* d, double diameter, double volume) {

@@ -11,6 +11,7 @@ set(RCPACK_KERNEL_SOURCES
   libsrc/distribution/component.cpp
   libsrc/distribution/distribution.cpp
   libsrc/distribution/shape.cpp
+  libsrc/distribution/shape_lognormal.cpp
   libsrc/distribution/shape_classes.cpp
   libsrc/distribution/shape_sample.cpp
   libsrc/distribution/shape_rosin_rammler.cpp
@@ -18,7 +19,6 @@ set(RCPACK_KERNEL_SOURCES
   # psd: size-distribution texts
   libsrc/psd/psd_text.cpp
   # rods: the rod CDF and its quantiles
-  libsrc/rods/lognormal_rod_cdf.cpp
   libsrc/rods/rod_cdf.cpp
   libsrc/rods/quantile.cpp
   libsrc/rods/mono_quantile.cpp

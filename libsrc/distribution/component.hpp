@@ -1,10 +1,10 @@
-// A component of a size distribution: lognormal (sigma > 0) or monodisperse
-// (sigma == 0, exactly; docs/algorithm.md section 1), with its occluded volume;
-// or any other Shape (shape.hpp: a measured table, a sample, a
-// power law, Rosin-Rammler, a truncated Gaussian). For a shape, d43 is its
-// volume-weighted mean diameter and sigma = sqrt(ln(d43/d32)) its equivalent
-// log-width, so that v e^(sigma^2) / d43 = v / d32 is its surface weight
-// (Eq. 15) exactly as for a lognormal; the rod CDF is the shape's own.
+// A component of a size distribution: its kind (shape.hpp: lognormal,
+// monodisperse, a measured table, a sample, a power law, Rosin-Rammler, a
+// truncated Gaussian) with its occluded volume. d43 is the kind's
+// volume-weighted mean diameter and sigma = sqrt(ln(d43/d32)) its log-width
+// (a lognormal's own sigma; an equivalent one for the other kinds), so that
+// v e^(sigma^2) / d43 = v / d32 is its surface weight (Eq. 15); the rod CDF
+// is the kind's.
 #pragma once
 
 #include "distribution/shape.hpp"
@@ -16,20 +16,19 @@ struct Component {
     double d43;     // volume-weighted mean diameter (Eq. 3), > 0
     double sigma;   // log-width, sqrt(ln(d43/d32)) (Eq. 13); 0 = monodisperse
     double volume;  // occluded volume, any positive scale (Eq. 15)
-    ShapePtr shape = nullptr;  // null: lognormal / monodisperse by d43 and sigma
-
-    bool mono() const { return !shape && sigma == 0.0; }
-    // Smallest and largest size of the component (d43 for a lognormal).
-    double size_lo() const { return shape ? shape->size_lo() : d43; }
-    double size_hi() const { return shape ? shape->size_hi() : d43; }
+    // The kind. A component stated by d43 and sigma alone (lists of
+    // lognormals: the composition design, tests) has none yet: it is the
+    // lognormal of that d43 and sigma, made by validate (Distribution::add).
+    ShapePtr shape = nullptr;
 };
 
-// Checks the values of one component: d43 > 0, sigma >= 0, volume >= 0, all
-// finite (invalid_value), and sigma <= kSigmaMax (out_of_range). For a
-// shape, only the volume (the shape was checked when it was made).
-Status validate(const Component& c);
+// Checks the volume (finite, >= 0: invalid_value) and gives a component
+// stated by d43 and sigma its kind (make_lognormal: invalid_value,
+// out_of_range, out_of_memory); a component with a kind is otherwise as
+// its kind was checked when it was made.
+Status validate(Component& c) noexcept;
 
-// The component of a shape with occluded volume v.
+// The component of a kind with occluded volume v.
 Component shape_component(ShapePtr shape, double volume);
 
 // Largest lognormal width the kernels are verified for.

@@ -11,9 +11,10 @@ namespace rcpack {
 
 class Distribution {
 public:
-    // Validates c, and that its d43 (its sizes, for a shape) is within
-    // kDiameterRatioMax of every component already present; may report
-    // out_of_memory.
+    // Validates c (validate: gives a component stated by d43 and sigma its
+    // lognormal kind), and that its d43 (its sizes, for the kinds other than
+    // the lognormal) is within kDiameterRatioMax of every component already
+    // present; may report out_of_memory. Every component kept has its kind.
     Status add(const Component& c) noexcept;
 
     const std::vector<Component>& components() const { return components_; }

@@ -1,10 +1,11 @@
-// The component kinds beyond the lognormal (rcpack.h section 2): a measured
-// table of size classes, an empirical sample, and parametric laws (power law,
-// Rosin-Rammler, Gaussian truncated at 0). Shape is the interface every such
-// kind implements, one file each (shape_*.cpp); it is one component of a
-// mixture and knows
-// its rod CDF (Eq. 25 with its own P(D)), F and Q = 1 - F each evaluated
-// directly, the density dF/dL, brackets, and the kinks of F.
+// The kinds of component (rcpack.h section 2): lognormal and monodisperse
+// (its sigma = 0 limit), a measured table of size classes, an empirical
+// sample, and parametric laws (power law, Rosin-Rammler, Gaussian truncated
+// at 0). Shape is the interface every kind implements, one file each
+// (shape_*.cpp); it is one component of a mixture and knows its rod CDF
+// (Eq. 25 with its own P(D)), F and Q = 1 - F each evaluated directly, the
+// density dF/dL, brackets, the kinks of F, and its surface weight. The rods
+// (rods/rod_cdf.hpp) see every kind through it alone.
 //
 // Lengths: a shape keeps its sizes in units of 2^exp2() (a power of two near
 // its largest size), so that nothing it computes over- or underflows; the
@@ -30,34 +31,64 @@ class Shape {
 public:
     virtual ~Shape() = default;
 
+    // What the kind adds to its mixture's rod CDF at L >= 0 (in units of
+    // 2^exp2()), each part times w (its surface weight in the mixture,
+    // normalised; 1 for the kind alone), formed by the kind: F (lower) or Q
+    // (upper), dF/dL, and d2F/dx2, d3F/dx3 in x = ln L, NaN where the kind
+    // does not give them (then the quantile solver takes no Halley step);
+    // and an interval (smooth_lo, smooth_hi) about L where F is analytic
+    // (L itself is its lower end at a kink). The mixture sums the same
+    // struct over its components (RodCdf::Eval).
     struct Eval {
-        double value;    // F (lower) or Q (upper)
-        double density;  // dF/dL
+        double value, density;
+        double d2x, d3x;
+        double smooth_lo, smooth_hi;
     };
-    // L >= 0 in units of 2^exp2().
-    virtual Eval eval(double L, bool upper) const = 0;
+    virtual Eval eval(double L, bool upper, double w) const = 0;
+
+    // F (lower) or Q (upper) alone in long double, for the quantile
+    // solver's last step where F is flat (rods/quantile.hpp): given by the
+    // kinds with has_long_double() (lognormal, monodisperse); NaN otherwise.
+    virtual bool has_long_double() const { return false; }
+    virtual long double value_ld(double L, bool upper) const;
 
     // L with F(L) <= p (lower_bound) and Q(L) <= q (upper_bound), 0 < p, q < 1.
     virtual double lower_bound(double p) const;
     virtual double upper_bound(double q) const;
+    // mu2, the mean D^2 by number (in units of 2^exp2(), squared), for the
+    // kinds whose bound F(L) <= L^2 / mu2 (Eq. 25) the mixture sums into its
+    // lower bound (lognormal, monodisperse); 0 for the others, whose own
+    // lower_bound the mixture takes instead.
+    virtual double mu2() const { return 0.0; }
 
-    // Lengths where F is not analytic (class edges, dmin/dmax, sample
-    // diameters), ascending, in units of 2^exp2().
+    // Lengths where F is not analytic (monodisperse diameters, class edges,
+    // dmin/dmax, sample diameters), ascending, in units of 2^exp2().
     virtual std::size_t kink_count() const { return 0; }
     virtual void kinks(std::vector<double>&) const {}
 
-    // True if F is A + B L^2 between consecutive kinks (a sample): then
-    // points() lists (diameter, surface share) whose Eq. 30 is this F.
+    // True if F is A + B L^2 between consecutive kinks (monodisperse,
+    // samples): then points() lists (diameter, surface share) whose Eq. 30
+    // is this F, so that the rods have closed forms (rods/mono_quantile.hpp).
     virtual bool piecewise_quadratic() const { return false; }
     virtual void points(std::vector<std::pair<double, double>>&) const {}
 
+    // The surface weight of volume v, v / d32 with d32 in units of 2^e
+    // (Eq. 15): its logarithm (the mixture normalises the weights in logs,
+    // so that neither tiny volumes nor extreme diameters under- or
+    // overflow), and the weight itself in long double (value_ld's weights).
+    virtual double log_surface_weight(double v, int e) const;
+    virtual long double surface_weight_ld(double v, int e) const;
+
     int exp2() const { return exp2_; }
     // In the caller's units: volume-weighted mean diameter (Eq. 3), d32, and
-    // the smallest and largest size that matter (for the ratio checks).
+    // the smallest and largest size that matter (for the ratio checks; d43
+    // for the lognormal). log_width: sigma = sqrt(ln(d43/d32)) (Eq. 13; the
+    // lognormal's own sigma).
     double d43() const { return d43_; }
     double d32() const { return d32_; }
     double size_lo() const { return lo_; }
     double size_hi() const { return hi_; }
+    virtual double log_width() const;
 
 protected:
     int exp2_ = 0;
@@ -67,7 +98,6 @@ protected:
 
 using ShapePtr = std::shared_ptr<const Shape>;
 
-// Largest sizes ratio inside one shape (as between components).
 // Supported parameter ranges (out_of_range beyond):
 constexpr double kRosinRammlerUniformityMin = 1.1;
 constexpr double kRosinRammlerUniformityMax = 30.0;
@@ -75,6 +105,12 @@ constexpr double kPowerLawExponentMax = 10.0;  // |q|
 constexpr double kGaussianMeanOverSdMax = 1e6;
 constexpr double kShareSumTolerance = 0.005;
 constexpr std::int64_t kMaxPoints = std::int64_t(1) << 40;
+
+// Lognormal by volume-weighted mean diameter d43 (> 0, finite) and
+// log-width sigma (>= 0, finite: invalid_value; <= kSigmaMax, component.hpp:
+// out_of_range); sigma == 0 exactly is the monodisperse kind of diameter d43
+// (docs/algorithm.md section 1). Statuses also out_of_memory.
+Status make_lognormal(double d43, double sigma, ShapePtr& out) noexcept;
 
 // Measured classes: edges[0..m] (> 0, finite, strictly increasing), shares
 // per class (>= 0, finite, summing to 1 within kShareSumTolerance; scaled

@@ -16,6 +16,7 @@ namespace rcpack {
 
 using shape_detail::finite_positive;
 using shape_detail::guard;
+using shape_detail::without_derivatives;
 
 namespace {
 
@@ -43,13 +44,14 @@ public:
     static Status build(std::vector<double> edges, std::vector<double> shares, std::vector<double> q,
                         ShapePtr& out);
 
-    Eval eval(double L, bool upper) const override {
+    Eval eval(double L, bool upper, double w) const override {
         const std::size_t m = c_.size();
-        if (!(L < e_[m])) return {upper ? 0.0 : 1.0, 0.0};
+        if (!(L < e_[m])) return without_derivatives(upper ? 0.0 : w, 0.0, e_[m]);
         if (L < e_[0]) {
             const LD e0 = e_[0], Ll = L;
             const LD v = upper ? G_[0] + (e0 - Ll) * (e0 + Ll) * Va_[0] : Ll * Ll * Va_[0];
-            return {static_cast<double>(v / S_), static_cast<double>(2.0L * Ll * Va_[0] / S_)};
+            return without_derivatives(w * static_cast<double>(v / S_),
+                                       w * static_cast<double>(2.0L * Ll * Va_[0] / S_), 0.0, e_[0]);
         }
         const std::size_t k = static_cast<std::size_t>(std::upper_bound(e_.begin(), e_.end(), L) - e_.begin()) - 1;
         const LD a = e_[k], b = e_[k + 1], Ll = L, c = c_[k], q = q_[k];
@@ -61,7 +63,7 @@ public:
             v = Sb_[k] + c * (power_integral(q - 1.0L, a, Ll) + Ll * Ll * power_integral(q - 3.0L, Ll, b)) +
                 Ll * Ll * Va_[k + 1];
         }
-        return {static_cast<double>(v / S_), static_cast<double>(dens)};
+        return without_derivatives(w * static_cast<double>(v / S_), w * static_cast<double>(dens), e_[k], e_[k + 1]);
     }
 
     double lower_bound(double p) const override {  // F(L) <= L^2 Va[0] / Sb[m]

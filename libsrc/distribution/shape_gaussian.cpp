@@ -14,6 +14,7 @@ namespace rcpack {
 
 using shape_detail::finite_positive;
 using shape_detail::guard;
+using shape_detail::without_derivatives;
 
 namespace {
 
@@ -44,14 +45,14 @@ public:
         ref_ = static_cast<double>(mean_ + sd_);
     }
 
-    Eval eval(double L, bool upper) const override {
-        if (!(L > 0.0)) return {upper ? 1.0 : 0.0, 0.0};
+    Eval eval(double L, bool upper, double w) const override {
+        if (!(L > 0.0)) return without_derivatives(upper ? w : 0.0, 0.0);
         const LD W = static_cast<LD>(L) / sd_;
         const LD zeta = (static_cast<LD>(L) - mean_) / sd_;
         const special::NormalPsi p = special::normal_psi(zeta);
         const double dens = static_cast<double>(2.0L * W * p.p0 / (sd_ * n2_));
-        if (upper) return {static_cast<double>((2.0L * W * p.p1 + p.p2) / n2_), dens};
-        return {static_cast<double>((I2(zeta, W) + W * W * p.p0) / n2_), dens};
+        if (upper) return without_derivatives(w * static_cast<double>((2.0L * W * p.p1 + p.p2) / n2_), w * dens);
+        return without_derivatives(w * static_cast<double>((I2(zeta, W) + W * W * p.p0) / n2_), w * dens);
     }
 
 private:

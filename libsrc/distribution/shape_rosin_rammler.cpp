@@ -14,6 +14,7 @@ namespace rcpack {
 
 using shape_detail::finite_positive;
 using shape_detail::guard;
+using shape_detail::without_derivatives;
 
 namespace {
 
@@ -37,15 +38,18 @@ public:
         ref_ = x_;
     }
 
-    Eval eval(double L, bool upper) const override {
-        if (!(L > 0.0)) return {upper ? 1.0 : 0.0, 0.0};
+    Eval eval(double L, bool upper, double w) const override {
+        if (!(L > 0.0)) return without_derivatives(upper ? w : 0.0, 0.0);
         const LD r = static_cast<LD>(L) / x_;
         const LD tau = std::exp(k_ * std::log(r));
         const LD beta = r * r * gamma3_(tau) / g1_;
         const double dens = static_cast<double>(2.0L * beta / L);
-        if (!upper) return {static_cast<double>(boost::math::gamma_p(a1_, tau, detail::NoThrow()) + beta), dens};
+        if (!upper) {
+            const LD p = boost::math::gamma_p(a1_, tau, detail::NoThrow()) + beta;
+            return without_derivatives(w * static_cast<double>(p), w * dens);
+        }
         const LD q = boost::math::gamma_q(a1_, tau, detail::NoThrow()) - beta;
-        return {q > 0.0L ? static_cast<double>(q) : 0.0, dens};
+        return without_derivatives(w * (q > 0.0L ? static_cast<double>(q) : 0.0), w * dens);
     }
 
 private:

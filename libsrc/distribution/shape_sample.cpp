@@ -13,6 +13,7 @@ using LD = long double;
 
 using shape_detail::finite_positive;
 using shape_detail::guard;
+using shape_detail::without_derivatives;
 
 namespace {
 
@@ -27,12 +28,15 @@ class Sample final : public Shape {
 public:
     static Status build(std::int64_t n, const double* d, const double* w, ShapePtr& out);
 
-    Eval eval(double L, bool upper) const override {
+    Eval eval(double L, bool upper, double w) const override {
         const std::size_t m = D_.size();
         const std::size_t k = static_cast<std::size_t>(std::upper_bound(D_.begin(), D_.end(), L) - D_.begin());
         const double dens = 2.0 * L * N_[k];
-        if (upper) return {k < m ? G_[k] + (D_[k] - L) * (D_[k] + L) * N_[k] : 0.0, dens};
-        return {P_[k] + L * L * N_[k], dens};
+        const double lo = k > 0 ? D_[k - 1] : 0.0, hi = k < m ? D_[k] : HUGE_VAL;
+        // d2F/dx2 and d3F/dx3 (4 and 8 L^2 N[k]) not given: mixed with the
+        // smooth kinds, the solver's Halley steps would change these rods.
+        const double v = upper ? (k < m ? G_[k] + (D_[k] - L) * (D_[k] + L) * N_[k] : 0.0) : P_[k] + L * L * N_[k];
+        return without_derivatives(w * v, w * dens, lo, hi);
     }
     double lower_bound(double p) const override { return 0.5 * std::sqrt(p / N_[0]); }
     double upper_bound(double) const override { return D_.back(); }

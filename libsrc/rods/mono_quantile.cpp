@@ -8,7 +8,7 @@ namespace rcpack {
 
 Status MonoQuantile::build(const RodCdf& cdf, MonoQuantile& out) noexcept {
     try {
-        std::vector<std::pair<double, double>> parts = cdf.mono_parts();  // (D, w)
+        std::vector<std::pair<double, double>> parts = cdf.points();  // (D, w)
         std::sort(parts.begin(), parts.end());
         MonoQuantile q;
         std::vector<double> w;

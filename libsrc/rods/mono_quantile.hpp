@@ -1,5 +1,5 @@
 // Closed-form rods for a mixture of monodisperse components and samples
-// (Eq. 30; a sample is a list of monodisperse points, RodCdf::mono_parts):
+// (Eq. 30; a sample is a list of monodisperse points, RodCdf::points):
 // on each interval between diameters F is A + B L^2 (and Q is C - B L^2), so
 // every quantile is one square root. No erfc, no iteration. Building is
 // O(m log m) for m distinct diameters (a sort, then prefix and suffix sums),
@@ -16,7 +16,7 @@ namespace rcpack {
 
 class MonoQuantile {
 public:
-    // cdf.all_mono() must hold.
+    // cdf.piecewise_quadratic() must hold.
     static Status build(const RodCdf& cdf, MonoQuantile& out) noexcept;
 
     // The quantile for s = (2j + 1) / (2n), exact integers a = 2j + 1 and

@@ -106,7 +106,7 @@ Status solve_quantile(const RodCdf& cdf, bool upper, double s, double lo, double
         // (newton == x: a step below half an ulp from a bracket end; done, as
         // in halley_finish, if F(x) is within rounding of the target and F is
         // known analytic up to the next double: where the rod CDF reports its
-        // smooth interval with its derivatives, not for other shapes.)
+        // smooth interval with its derivatives, where every kind gives them.)
         const bool zero_step = newton == x && std::fabs(e.d2x) < HUGE_VAL && zero_step_is_root(e, g, s, x);
         const bool newton_ok = dg > 0.0 && ((newton > lo && newton < hi) || zero_step) &&
                                2.0 * std::fabs(x - newton) <= std::fabs(dx_old);

@@ -2,8 +2,9 @@
 // F(L), its upper tail Q(L) = 1 - F(L) and its density dF/dL, each evaluated
 // directly (no 1 - F), on a length scale normalised by a power of two so that
 // nothing overflows whatever the caller's units (docs/algorithm.md section 1).
-// Components of other shapes (shape.hpp) are evaluated by their
-// Shape, in its own power-of-two units, shifted exactly.
+// Every component is evaluated by its kind (distribution/shape.hpp), in the
+// kind's own power-of-two units, shifted exactly; each property of the
+// mixture is that of its kinds (every kind has it, or their sum).
 #pragma once
 
 #include <utility>
@@ -29,27 +30,23 @@ public:
 
     // F (or Q) and dF/dL in one pass (they share the erfc evaluations), with,
     // for the quantile solver's last step, d2F/dx2 and d3F/dx3 in x = ln L
-    // and the interval (smooth_lo, smooth_hi) around L where F is analytic.
-    // Other shapes do not provide the derivatives: d2x is NaN.
-    struct Eval {
-        double value, density;
-        double d2x, d3x;
-        double smooth_lo, smooth_hi;
-    };
+    // (NaN unless every kind gives them: lognormal and monodisperse) and the
+    // interval (smooth_lo, smooth_hi) around L where F is analytic: the sum
+    // over the components of what their kinds add (Shape::Eval).
+    using Eval = Shape::Eval;
     Eval eval(double L, bool upper_tail) const;
 
-    // F or Q alone in long double, where every component is a lognormal or
-    // monodisperse (has_long_double; other shapes are evaluated in double
-    // only).
-    bool has_long_double() const { return shapes_.empty(); }
+    // F or Q alone in long double, where every kind has it (has_long_double:
+    // lognormal and monodisperse components only).
+    bool has_long_double() const { return long_double_; }
     long double value_ld(double L, bool upper_tail) const;
 
-    // True if F is piecewise A + B L^2 (monodisperse components and
-    // samples only): then mono_parts() lists (diameter, surface weight) of
-    // every monodisperse component and every sample point, and F is Eq. 30
-    // of that list.
-    bool all_mono() const;
-    std::vector<std::pair<double, double>> mono_parts() const;
+    // True if F is piecewise A + B L^2 (every kind is: monodisperse
+    // components and samples only): then points() lists (diameter, surface
+    // weight) of every monodisperse component and every sample point, and F
+    // is Eq. 30 of that list.
+    bool piecewise_quadratic() const;
+    std::vector<std::pair<double, double>> points() const;
 
     // Lengths where F is not analytic: monodisperse diameters, class edges,
     // power-law ends, sample diameters (unsorted, may repeat); their count.
@@ -62,18 +59,15 @@ public:
 
 private:
     struct Term {
-        bool mono;
-        double weight;  // surface share, v / d32, normalised to sum 1
-        double d;       // mono: diameter; lognormal: number median D0 (Eq. 12)
-        double sigma;
-        double two_sigma2;  // 2 sigma^2: mu2 = D0^2 exp(2 sigma^2)
-        const Shape* shape;  // other shapes: L in its units is ldexp(L, shift)
-        int shift;
-        long double weight_ld, d_ld;  // weight and d in long double (value_ld)
+        const Shape* kind;  // L in its units is L * up; its lengths times down are ours
+        double weight;      // surface share, v / d32, normalised to sum 1
+        double up, down;    // 2^shift and 2^-shift, shift = exponent of scale() - kind->exp2()
+        long double weight_ld;  // the weight in long double (value_ld)
     };
-    std::vector<ShapePtr> shapes_;  // keeps the shapes of terms_ alive
+    std::vector<ShapePtr> kinds_;  // keeps the kinds of terms_ alive
     std::vector<Term> terms_;
     double scale_ = 1.0;
+    bool long_double_ = false;
 };
 
 }  // namespace rcpack

@@ -23,7 +23,7 @@ Status RodGenerator::create(const RodCdf& cdf, std::int64_t n, RodGenerator& out
     } catch (const std::bad_alloc&) {
         return Status::out_of_memory;
     }
-    if (cdf.all_mono()) {
+    if (cdf.piecewise_quadratic()) {
         g.mode_ = Mode::mono;
         if (const Status s = MonoQuantile::build(cdf, t->mono); s != Status::ok) return s;
     } else if (use_table && n >= kTableMinRods && cdf.kink_count() <= kTableMaxKinks) {

@@ -1,6 +1,6 @@
-// White-box: every component kind beyond the lognormal's F, Q = 1 - F and dF/dL
-// against direct numerical quadrature of Eq. 25 (Boost tanh_sinh, exp_sinh,
-// Gauss-Kronrod, in long double), the brackets of RodCdf, and rods of
+// White-box: every component kind's F, Q = 1 - F and dF/dL against direct
+// numerical quadrature of Eq. 25 (Boost tanh_sinh, exp_sinh, Gauss-Kronrod)
+// or Eq. 30, the long double values, the brackets of RodCdf, and rods of
 // mixtures of all kinds against exact per-rod solves.
 #include <gtest/gtest.h>
 
@@ -88,7 +88,7 @@ double rel(double x, LD r) { return r == 0.0 ? std::fabs(x) : static_cast<double
 // Evaluates the shape at L (caller units) and compares with the reference.
 void expect_matches(const rcpack::Shape& s, double L, const Ref& r, const std::string& what) {
     const double Ln = std::ldexp(L, -s.exp2());
-    const rcpack::Shape::Eval f = s.eval(Ln, false), q = s.eval(Ln, true);
+    const rcpack::Shape::Eval f = s.eval(Ln, false, 1.0), q = s.eval(Ln, true, 1.0);
     const double dens = std::ldexp(f.density, -s.exp2());
     // Relative to the value, except where the reference itself is within
     // rounding of 0 (Q at or beyond the largest size).
@@ -106,6 +106,77 @@ std::vector<double> lengths(double lo, double hi) {
     for (double x : {1e-9, 1e-5, 1e-2, 0.1, 0.3, 0.5}) L.push_back(lo * x);
     for (int k = 0; k <= 16; ++k) L.push_back(lo * std::pow(hi / lo, k / 16.0));
     return L;
+}
+
+// The lognormal by number density (Eq. 11): p(D) ~ exp(-ln^2(D/D0) / (2 sigma^2)) / D,
+// D0 = d43 e^(-3.5 sigma^2), integrated over 14 sigma either side of where
+// p and D^2 p carry their mass.
+TEST(PsdKernels, LognormalMatchesQuadrature) {
+    for (double sigma : {0.05, 0.3, 1.0, 2.0}) {
+        const double d43 = 3.0;
+        rcpack::ShapePtr s;
+        ASSERT_EQ(rcpack::make_lognormal(d43, sigma, s), Status::ok);
+        EXPECT_EQ(s->log_width(), sigma);
+        EXPECT_EQ(s->d43(), d43);
+        const LD d0 = d43 * std::exp(-3.5 * sigma * sigma), sg = sigma;
+        Fn p = [&](LD D) -> LD { const LD u = std::log(D / d0) / sg; return std::exp(-0.5 * u * u) / D; };
+        const LD lo = d0 * std::exp(-14.0 * sg), hi = d0 * std::exp(14.0 * sg + 2.0 * sg * sg);
+        std::vector<LD> cuts;
+        for (int j = -14; j <= 18; ++j) cuts.push_back(d0 * std::exp(j * sg));
+        std::vector<double> Ls;
+        for (double t : {-20.0, -4.0, -2.0, -1.0, -0.1, 0.0, 0.3, 1.0, 2.0, 3.0, 5.0})
+            Ls.push_back(static_cast<double>(d0 * std::exp((t + 2.0 * sg) * sg)));
+        for (double L : Ls) {
+            std::vector<LD> c = cuts;
+            c.push_back(L);
+            expect_matches(*s, L, eq25_number(p, lo, hi, c, L), "lognormal sigma=" + std::to_string(sigma));
+        }
+    }
+}
+
+// sigma == 0 exactly is the monodisperse kind: Eq. 30 of one diameter.
+TEST(PsdKernels, MonodisperseIsEq30) {
+    const double D = 0.7;
+    rcpack::ShapePtr s;
+    ASSERT_EQ(rcpack::make_lognormal(D, 0.0, s), Status::ok);
+    EXPECT_TRUE(s->piecewise_quadratic());
+    EXPECT_EQ(s->kink_count(), 1u);
+    EXPECT_EQ(s->log_width(), 0.0);
+    for (double L : {1e-9, 0.1, 0.5, 0.699999, 0.7, 0.8, 5.0}) {
+        const LD l = L, d = D;
+        const Ref r = L < D ? Ref{l * l / (d * d), (d - l) * (d + l) / (d * d), 2 * l / (d * d)} : Ref{1.0, 0.0, 0.0};
+        expect_matches(*s, L, r, "monodisperse");
+    }
+}
+
+// value_ld agrees with eval within eval's accuracy (a few ulps, 1e-14 in
+// the far upper tail where Q is a difference) for the kinds that have it; a
+// mixture has it where every kind does.
+TEST(PsdKernels, LongDoubleWhereEveryKindHasIt) {
+    rcpack::ShapePtr ln, mono, table;
+    ASSERT_EQ(rcpack::make_lognormal(2.0, 0.8, ln), Status::ok);
+    ASSERT_EQ(rcpack::make_lognormal(5.0, 0.0, mono), Status::ok);
+    const double e[] = {1.0, 2.0}, sh[] = {1.0};
+    ASSERT_EQ(rcpack::make_table(1, e, sh, table), Status::ok);
+    EXPECT_TRUE(ln->has_long_double());
+    EXPECT_TRUE(mono->has_long_double());
+    EXPECT_FALSE(table->has_long_double());
+    rcpack::Distribution d;
+    ASSERT_EQ(d.add(rcpack::shape_component(ln, 1.0)), Status::ok);
+    ASSERT_EQ(d.add(rcpack::shape_component(mono, 0.5)), Status::ok);
+    rcpack::RodCdf cdf;
+    ASSERT_EQ(rcpack::RodCdf::build(d, cdf), Status::ok);
+    ASSERT_TRUE(cdf.has_long_double());
+    for (double L : {0.01, 0.3, 1.0, 2.5, 4.9, 5.0, 20.0})
+        for (bool upper : {false, true}) {
+            const double v = upper ? cdf.tail(L / cdf.scale()) : cdf.cdf(L / cdf.scale());
+            const long double w = cdf.value_ld(L / cdf.scale(), upper);
+            EXPECT_LE(std::fabs(static_cast<double>(w) - v), 1e-13 * v + 1e-300) << L << " " << upper;
+        }
+    ASSERT_EQ(d.add(rcpack::shape_component(table, 0.5)), Status::ok);
+    ASSERT_EQ(rcpack::RodCdf::build(d, cdf), Status::ok);
+    EXPECT_FALSE(cdf.has_long_double());
+    EXPECT_TRUE(std::isnan(cdf.value_ld(1.0, false)));
 }
 
 TEST(PsdKernels, TableMatchesQuadrature) {
@@ -320,7 +391,7 @@ TEST(PsdKernels, SampleRodsMatchExactSolves) {
         if (variant == 2) ASSERT_EQ(d.add({0.5, 0.4, 0.5}), Status::ok);
         rcpack::RodCdf cdf;
         ASSERT_EQ(rcpack::RodCdf::build(d, cdf), Status::ok);
-        EXPECT_EQ(cdf.all_mono(), variant < 2);
+        EXPECT_EQ(cdf.piecewise_quadratic(), variant < 2);
         for (std::int64_t n : {std::int64_t(1), std::int64_t(7), std::int64_t(30001)}) {
             const std::vector<double> r = generate(cdf, n, true);
             for (std::int64_t i = 1; i < n; ++i) ASSERT_LE(r[i], r[i - 1]);
