@@ -17,6 +17,7 @@
 #endif
 
 #include <new>
+#include <type_traits>
 
 #include "common/status.hpp"
 
@@ -24,11 +25,15 @@ namespace rcpack_capi {
 
 constexpr int code(rcpack::Status s) { return static_cast<int>(s); }
 
-// Runs f, turning any escaping exception into a status.
+// Runs f (returning a kernel Status or an RCP_* int), turning any escaping
+// exception into a status.
 template <class F>
 int guarded(F&& f) noexcept {
     try {
-        return code(f());
+        if constexpr (std::is_same_v<decltype(f()), rcpack::Status>)
+            return code(f());
+        else
+            return f();
     } catch (const std::bad_alloc&) {
         return RCP_ENOMEM;
     } catch (...) {

@@ -37,7 +37,8 @@ static_assert(code(Status::bad_workspace) == RCP_EWORKSPACE, "status map");
 static_assert(code(Status::bad_format) == RCP_EFORMAT, "status map");
 static_assert(code(Status::ambiguous) == RCP_EAMBIGUOUS, "status map");
 static_assert(code(Status::io_error) == RCP_EIO, "status map");
-static_assert(code(Status::io_error) == rcpack::kLastStatus, "a status added to the kernel needs a line here");
+static_assert(code(Status::cancelled) == RCP_ECANCELLED, "status map");
+static_assert(code(Status::cancelled) == rcpack::kLastStatus, "a status added to the kernel needs a line here");
 
 // Constants and limits.
 static_assert(rcpack::kMaxRods == RCPACK_MAX_RODS, "max rods");
@@ -79,6 +80,7 @@ const char* rcp_strerror(int status) {
         case RCP_EFORMAT: return "the size-distribution text has a malformed row, column or value";
         case RCP_EAMBIGUOUS: return "what the size-distribution text holds is not decided by it: give its format or unit";
         case RCP_EIO: return "the file could not be opened or read";
+        case RCP_ECANCELLED: return "cancelled by the progress callback";
         default: return "unknown status code";
     }
 }

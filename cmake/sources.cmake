@@ -18,6 +18,8 @@ set(RCPACK_KERNEL_SOURCES
   libsrc/distribution/shape_gaussian.cpp
   # psd: size-distribution texts
   libsrc/psd/psd_text.cpp
+  # spheres: the sphere diameters of a 3-D packing (number quantiles)
+  libsrc/spheres/sphere_diameters.cpp
   # rods: the rod CDF and its quantiles
   libsrc/rods/rod_cdf.cpp
   libsrc/rods/quantile.cpp
@@ -49,6 +51,8 @@ set(RCPACK_CAPI_SOURCES
   capi/packing.cpp
   capi/workspace.cpp
   capi/limit.cpp
+  capi/pack3d.cpp
+  capi/spheres.cpp
   capi/design.cpp)
 # cli/: the arguments (a library of its own, no I/O: unit-tested and
 # fuzzed): messages, values, the command and option tables and their take

@@ -11,6 +11,7 @@
  *   1. conventions and status      4. caller workspace
  *   2. distributions               5. the limit N -> infinity
  *   3. rods and packing            6. design and viscosity
+ *                                  7. 3-D packing (the model's check)
  *
  * Names: functions and types rcp_*, enumerators RCP_*, macros RCPACK_*.
  */
@@ -69,7 +70,8 @@ enum {
                                or value: rcp_psd_info names its line and column */
     RCP_EAMBIGUOUS   = -19, /* what a size-distribution text holds is not decided by
                                it: give its format (RCP_PSD_*) or unit (RCP_UNIT_*) */
-    RCP_EIO          = -20  /* a file could not be opened or read */
+    RCP_EIO          = -20, /* a file could not be opened or read */
+    RCP_ECANCELLED   = -21  /* a progress callback asked the call to stop */
 };
 
 /* Constants and limits. */
@@ -484,6 +486,141 @@ int rcp_optimize_shares(int k, const double *d43, const double *sigma, const dou
  * phi < 0, phi_max <= 0 or > 1, or intrinsic_viscosity < 0; RCP_ERANGE for
  * phi >= phi_max (the viscosity diverges there) or a result that overflows. */
 int rcp_kd_viscosity(double phi, double phi_max, double intrinsic_viscosity, double *eta_r);
+
+/* ==== 7. 3-D packing (docs/c-api.md, "3-D packing"; docs/pack3d.md) =====
+ *
+ * The rod-packing estimate is a model; its error bars (section 5) are
+ * numerical only. To see how far it is from packings of real spheres, the
+ * library packs spheres of the same distribution in 3-D by the method the
+ * paper compares with: Lubachevsky-Stillinger growing hard spheres as
+ * generalised to polydisperse spheres by Kansal, Torquato & Stillinger
+ * (J. Chem. Phys. 117, 8212, 2002), event-driven in a periodic cube. The
+ * protocol and its defaults are written down in docs/pack3d.md.
+ * Deterministic: a seed gives the same bytes on every run and thread
+ * count. Thread-safe (const distribution; no global state). */
+
+#define RCPACK_PACK3D_SPHERES_DEFAULT 2000  /* rcpack pack3d's N */
+#define RCPACK_PACK3D_FEW_SPHERES 10        /* fewer spheres in a component: a warning */
+#define RCPACK_PACK3D_PHI_LIMIT 0.74        /* the box size the largest sphere is checked at */
+#define RCPACK_PACK3D_PHI_INIT_MAX 0.5      /* phi_init in (0, this] */
+
+/* Why a packing stopped (rcp_pack3d_result.stop). */
+enum {
+    RCP_PACK3D_JAMMED         = 0, /* reduced pressure above pressure_max */
+    RCP_PACK3D_COLLISION_CAP  = 1, /* max_collisions reached: not jammed */
+    RCP_PACK3D_WALL_CAP       = 2, /* max_wall_seconds reached: not jammed */
+    RCP_PACK3D_TIME_CAP       = 4  /* max_time reached: not jammed */
+};
+
+/* Warnings (bits of rcp_pack3d_result.warnings and of rcp_spheres). */
+#define RCPACK_PACK3D_WARN_FEW_SPHERES 1  /* a component has fewer than RCPACK_PACK3D_FEW_SPHERES */
+#define RCPACK_PACK3D_WARN_FINITE_SIZE 2  /* the largest sphere exceeds a quarter of the box
+                                             at phi = RCPACK_PACK3D_PHI_LIMIT */
+#define RCPACK_PACK3D_WARN_ORDERED 4      /* q6 above 0.1: crystallisation has begun */
+#define RCPACK_PACK3D_WARN_NOT_JAMMED 8   /* stopped by a cap (stop != RCP_PACK3D_JAMMED) */
+
+/* What the progress callback sees, after every pressure window (about N
+ * collisions) of each packing. */
+typedef struct rcp_pack3d_progress {
+    int64_t struct_size;  /* sizeof(rcp_pack3d_progress) of the library */
+    int packing;          /* index among the packings of the call, from 0 */
+    int phase;            /* 0: growth to phi_init, 1: the protocol */
+    uint64_t seed;        /* this packing's seed */
+    int64_t collisions;   /* of this phase */
+    double phi;
+    double reduced_pressure; /* of the last window */
+    double seconds;       /* wall time of this packing */
+} rcp_pack3d_progress;
+
+/* The protocol. The caller sets struct_size = sizeof(rcp_pack3d_options)
+ * and calls rcp_pack3d_defaults, then changes what it wants. */
+typedef struct rcp_pack3d_options {
+    int64_t struct_size;     /* in: sizeof(rcp_pack3d_options) */
+    int64_t spheres;         /* N >= 2 (default RCPACK_PACK3D_SPHERES_DEFAULT) */
+    uint64_t seed;           /* the first packing's seed (default 1); packing k has seed + k */
+    double phi_init;         /* start, in (0, RCPACK_PACK3D_PHI_INIT_MAX] (default 0.2) */
+    double growth_rate;      /* Gamma > 0: growth of the number-mean diameter in units of
+                                sqrt(kT/m) (default: docs/pack3d.md) */
+    double pressure_max;     /* jammed above this reduced pressure, > 1 (default 1e12) */
+    int64_t max_collisions;  /* cap of the protocol's collisions, >= 0; 0: 100000 N */
+    double max_time;         /* cap of the protocol's time, >= 0; 0: none */
+    double max_wall_seconds; /* cap of a packing's wall time, >= 0; 0: none */
+    double renorm_interval;  /* kinetic energy renormalised every this many N collisions,
+                                in (0, 1000] (default 1) */
+    double skin;             /* neighbour-list skin, in (0, 10] (default 0.1) */
+    /* Called from the thread running the packing (concurrently when
+     * several run): non-zero stops every packing of the call, which then
+     * returns RCP_ECANCELLED. NULL: none. */
+    int (*progress)(void *user, const rcp_pack3d_progress *p);
+    void *user;
+} rcp_pack3d_options;
+#define RCPACK_PACK3D_OPTIONS_SIZE_V1 104  /* rcp_pack3d_options up to user */
+
+/* One packing. The caller sets struct_size = sizeof(rcp_pack3d_result). */
+typedef struct rcp_pack3d_result {
+    int64_t struct_size;     /* in: sizeof(rcp_pack3d_result) */
+    uint64_t seed;
+    double phi;              /* the packing fraction reached */
+    double box;              /* side L of the periodic cube, in the units of the diameters */
+    double reduced_pressure; /* p = PV/(NkT) of the last window */
+    int stop;                /* RCP_PACK3D_*: only RCP_PACK3D_JAMMED is a jammed packing */
+    int jammed;              /* 1 if stop == RCP_PACK3D_JAMMED */
+    int64_t collisions;      /* of the protocol (after phi_init) */
+    int64_t collisions_init; /* of the growth to phi_init */
+    double time;             /* protocol time, units sqrt(m/kT) x diameter units */
+    double seconds;          /* wall time */
+    double contacts;         /* mean contact number of the non-rattlers */
+    int64_t rattlers;        /* spheres with fewer than 4 contacts, removed in turn */
+    double q6;               /* bond-orientational order of the contacts of the non-rattlers */
+    double max_overlap;      /* largest overlap of a pair, relative to its contact distance
+                                (<= 0: none) */
+    int64_t warnings;        /* RCPACK_PACK3D_WARN_* */
+    int64_t bytes;           /* memory the packing held */
+} rcp_pack3d_result;
+#define RCPACK_PACK3D_RESULT_SIZE_V1 128  /* rcp_pack3d_result up to bytes */
+
+/* Fill o with the defaults; o->struct_size must be set (else RCP_EINVAL;
+ * RCP_ENULL for NULL). The library writes only what struct_size holds. */
+int rcp_pack3d_defaults(rcp_pack3d_options *o);
+
+/* The n sphere diameters a packing of d uses, by deterministic number
+ * quantiles: component i gets its share of n by number, proportional to
+ * volume_i / (its mean D^3 by number), rounded by largest remainders (so
+ * the counts sum to n), and its spheres at the quantiles (j - 1/2) / n_i,
+ * j = 1..n_i, of its number distribution. diameters: n doubles, largest
+ * first (or NULL); counts: one int64_t per component, in the order added
+ * (or NULL); *warnings (or NULL): RCPACK_PACK3D_WARN_FEW_SPHERES and
+ * RCPACK_PACK3D_WARN_FINITE_SIZE; *n_min (or NULL): the smallest n at
+ * which every component of positive volume has a sphere and the largest
+ * sphere is below half the box side at phi = RCPACK_PACK3D_PHI_LIMIT (the
+ * limit of the minimum-image convention); written on success and on
+ * RCP_EN_RANGE. Statuses: RCP_ENULL (d), RCP_EN_RANGE (n < 2, n >= 2^31,
+ * or n < *n_min: a component would get no sphere, or the box could not
+ * hold the largest), RCP_EEMPTY, RCP_ERANGE (a component whose number
+ * distribution has no finite total: Rosin-Rammler with uniformity <= 3, a
+ * power law with dmin = 0 and q <= 3), RCP_ENOMEM. */
+int rcp_spheres(const rcp_dist *d, int64_t n, double *diameters, int64_t *counts, int64_t *warnings,
+                int64_t *n_min);
+
+/* Pack o->spheres spheres of d (rcp_spheres) in 3-D (o NULL: the
+ * defaults). r->struct_size must be set. positions (3 N doubles: x, y, z of
+ * each sphere in [0, L)) and radii (N final radii), in the units of the
+ * diameters and in the order of rcp_spheres, may each be NULL. A run
+ * stopped by a cap succeeds with r->stop saying so. Statuses: those of
+ * rcp_spheres; RCP_ENULL (r); RCP_EINVAL (a struct_size too small, an
+ * option out of its range, NaN included); RCP_ECANCELLED (the callback);
+ * RCP_ENOTCONV (the random start could not place a sphere). */
+int rcp_pack3d(const rcp_dist *d, const rcp_pack3d_options *o, rcp_pack3d_result *r, double *positions,
+               double *radii);
+
+/* k packings (k >= 1) of d with seeds o->seed, o->seed + 1, ..., on up to
+ * threads threads (>= 1), each giving the bytes rcp_pack3d gives for its
+ * seed. results: k structs, each with struct_size set (all the same);
+ * positions: k * 3 N doubles (packing j at j * 3 N) or NULL; radii: k * N
+ * or NULL. Statuses as rcp_pack3d (the first in seed order; nothing
+ * written unless RCP_SUCCESS); RCP_EINVAL also for k < 1 or threads < 1. */
+int rcp_pack3d_many(const rcp_dist *d, const rcp_pack3d_options *o, int k, int threads,
+                    rcp_pack3d_result *results, double *positions, double *radii);
 
 #ifdef __cplusplus
 }

@@ -36,6 +36,8 @@ rcpack_unit_test(rcpack_convergence_kernel_tests unit/test_convergence_kernel.cp
 rcpack_unit_test(rcpack_normal_tests unit/test_normal.cpp)
 # The 3-D reference packer (libsrc/pack3d): its event engine against brute force, the protocol.
 rcpack_unit_test(rcpack_pack3d_tests unit/test_pack3d_core.cpp unit/test_pack3d_packing.cpp)
+# The number distribution of every component kind against integrals of its density.
+rcpack_unit_test(rcpack_sphere_kernel_tests unit/test_sphere_diameters.cpp)
 # Numerics at the extremes that need no extended reference (the public API,
 # and libsrc/packing/summation.hpp).
 rcpack_api_test(rcpack_numerics_tests unit/test_numerics.cpp)
@@ -58,6 +60,8 @@ target_compile_definitions(rcpack_psd_tests PRIVATE RCPACK_TEST_DATA_DIR="${TEST
 add_test(NAME psd_doc_messages
   COMMAND Python3::Interpreter ${TESTS}/api/check_psd_doc.py $<TARGET_FILE:rcpack_psd_tests>
     ${PROJECT_SOURCE_DIR}/docs/psd-files.md)
+# The sphere diameters of a 3-D packing (rcp_spheres): every kind, mixtures, refusals.
+rcpack_api_test(rcpack_spheres_tests api/test_spheres.cpp)
 # Caller workspace: replaces malloc and mmap in this program to count what
 # the calls allocate (not under sanitizers, which own malloc).
 rcpack_api_test(rcpack_workspace_tests api/test_workspace.cpp)
@@ -68,6 +72,9 @@ endif()
 rcpack_api_test(rcpack_convergence_tests api/test_convergence.cpp)
 target_compile_definitions(rcpack_convergence_tests PRIVATE
   RCPACK_LIMITS_CSV="${TESTS}/reference/convergence_limits.csv")
+# 3-D packing: the options, a quick packing checked as a packing, threads,
+# caps, cancellation, refusals.
+rcpack_api_test(rcpack_pack3d_api_tests api/test_pack3d_api.cpp)
 # Design and viscosity.
 if(RCPACK_HAVE_GSL)
   rcpack_api_test(rcpack_design_tests api/test_design.cpp)
@@ -119,7 +126,7 @@ add_test(NAME fortran_module_up_to_date
     --output ${PROJECT_SOURCE_DIR}/capi/fortran/rcpack.f90 --check)
 add_test(NAME fortran_generator
   COMMAND Python3::Interpreter ${TESTS}/bindings/test_gen_fortran.py ${CMAKE_CURRENT_BINARY_DIR}/gen_fortran_work)
-set(fortran_programs core:test_rcpack openmp:test_openmp:-fopenmp psd:test_psd_columns)
+set(fortran_programs core:test_rcpack openmp:test_openmp:-fopenmp psd:test_psd_columns pack3d:test_pack3d)
 if(RCPACK_HAVE_GSL)
   list(APPEND fortran_programs design:test_design)
 endif()
@@ -164,9 +171,14 @@ if(RCPACK_PYTHON)
     COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_SOURCE_DIR}/python RCPACK_LIBRARY=$<TARGET_FILE:rcpack>
       RCPACK_CLI=$<TARGET_FILE:rcpack_cli> RCPACK_DATA=${TESTS}/data RCPACK_BUILD=${PROJECT_BINARY_DIR}
       PYTHONDONTWRITEBYTECODE=1 ${RCPACK_PYTHON} ${rcpack_py_runner} ${TESTS}/bindings/test_python.py)
+  add_test(NAME python_pack3d
+    COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_SOURCE_DIR}/python RCPACK_LIBRARY=$<TARGET_FILE:rcpack>
+      PYTHONDONTWRITEBYTECODE=1 ${RCPACK_PYTHON} ${rcpack_py_runner} ${TESTS}/bindings/test_python_pack3d.py)
 else()
   add_test(NAME python_package COMMAND ${CMAKE_COMMAND} -E echo "skipped: no Python with numpy (apt-get install python3-numpy)")
   set_tests_properties(python_package PROPERTIES SKIP_REGULAR_EXPRESSION "skipped:")
+  add_test(NAME python_pack3d COMMAND ${CMAKE_COMMAND} -E echo "skipped: no Python with numpy (apt-get install python3-numpy)")
+  set_tests_properties(python_pack3d PROPERTIES SKIP_REGULAR_EXPRESSION "skipped:")
 endif()
 
 # ---- cli: the command line ----------------------------------------------------------

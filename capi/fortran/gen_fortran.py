@@ -59,8 +59,15 @@ DEFAULT_OUTPUT = os.path.join(HERE, "rcpack.f90")
 # (any function) or "function.parameter". rcp_psd_columns writes "the first
 # min(*count, capacity)" to columns: an array the header does not word as
 # "must hold".
-ARRAY_PARAMS = {"rcp_psd_columns.columns", "rcp_psd_file_columns.columns"}
+ARRAY_PARAMS = {"rcp_psd_columns.columns", "rcp_psd_file_columns.columns",
+                # section 7: "diameters: n doubles", "results: k structs", ...
+                "rcp_spheres.diameters", "rcp_spheres.counts", "rcp_pack3d.positions", "rcp_pack3d.radii",
+                "rcp_pack3d_many.results", "rcp_pack3d_many.positions", "rcp_pack3d_many.radii"}
 SCALAR_PARAMS = set()
+# Pointer parameters C accepts as NULL that the header words in a way the
+# rules of optional_params do not read ("positions ... and radii ..., may
+# each be NULL").
+OPTIONAL_PARAMS = {"rcp_pack3d.positions", "rcp_pack3d.radii"}
 
 SCALAR_TYPES = {"int": "c_int", "int64_t": "c_int64_t", "double": "c_double"}
 STRUCTS = set()  # names of the header's bind(C) structs, set by generate()
@@ -124,6 +131,9 @@ class Header:
         self.constants = []   # in order: #defines and enum entries
         self.handles = []     # opaque struct typedef names
         self.structs = []     # (name, [(fortran type, field, dimension or None)], doc)
+        self.field_c_types = {}  # {struct: {field: its C type, as "uint64_t", "int (*)(void *user)"}}
+        self.callbacks = []   # Function: the signature of each function pointer field,
+                              # named <struct>_<field> (an abstract interface)
         self.functions = []
 
 
@@ -279,6 +289,11 @@ def _strip_comments(text):
     return re.sub(r"/\*.*?\*/|//[^\n]*", " ", text, flags=re.S)
 
 
+def _strip_comments_open(text):
+    """Whether text leaves a /* comment open at its end."""
+    return "/*" in re.sub(r"/\*.*?\*/|//[^\n]*", " ", text, flags=re.S)
+
+
 def parse_header(text):
     """Parses rcpack.h (C view: __cplusplus undefined) into a Header."""
     h = Header()
@@ -329,6 +344,16 @@ def parse_header(text):
                 nl = n if nl < 0 else nl
                 if text[end:nl].rstrip().endswith("\\") and nl < n:
                     end = nl + 1
+                    continue
+                # A comment opened on the line and closed on a later one
+                # (`#define A 2  /* ... \n ... */`): the directive ends
+                # with the line that closes it.
+                opened = _strip_comments_open(text[pos:nl])
+                if opened:
+                    close = text.find("*/", nl)
+                    if close < 0:
+                        raise HeaderError("unterminated comment")
+                    end = close + 2
                     continue
                 break
             line = _strip_comments(text[pos + 1:nl].replace("\\\n", " ")).strip()
@@ -453,6 +478,7 @@ def parse_declaration(decl, doc, h, known, add_constant, raw=""):
         if sm.group(1) != sm.group(3):
             raise HeaderError("typedef struct '%s': struct and type names differ" % sm.group(1))
         fields = []
+        c_types = {}
         for f in sm.group(2).split(";"):
             f = f.strip()
             if not f:
@@ -460,6 +486,28 @@ def parse_declaration(decl, doc, h, known, add_constant, raw=""):
             pm = re.match(r"^(?:const\s+)?(int|int64_t|double|char|void)\s*\*\s*([A-Za-z_]\w*)$", f)
             if pm:  # a pointer field (const char *name): type(c_ptr), set with c_loc
                 fields.append(("type(c_ptr)", pm.group(2), None))
+                c_types[pm.group(2)] = " ".join(f.replace("*", " * ").split()[:-1])
+                continue
+            cm = re.match(r"^(int|int64_t|double|void)\s*\(\s*\*\s*([A-Za-z_]\w*)\s*\)\s*\((.*)\)$", f)
+            if cm:  # a function pointer field: type(c_funptr), set with c_funloc
+                name = sm.group(1) + "_" + cm.group(2)
+                params = []
+                for q in cm.group(3).split(","):
+                    qm = re.match(r"^(.*?[\s*])([A-Za-z_]\w*)$", q.strip())
+                    if not qm:
+                        raise HeaderError("struct %s: field '%s': parameter '%s' needs a type and a name"
+                                          % (sm.group(1), cm.group(2), q.strip()))
+                    params.append(Param(CType(qm.group(1)), qm.group(2)))
+                h.callbacks.append(Function(CType(cm.group(1)), name, params, ""))
+                fields.append(("type(c_funptr)", cm.group(2), None))
+                c_types[cm.group(2)] = "%s (*)(%s)" % (cm.group(1), ", ".join(
+                    " ".join(q.split()) for q in cm.group(3).split(",")))
+                continue
+            if re.match(r"^uint64_t\s+[A-Za-z_]\w*$", f):
+                # No unsigned integers in Fortran: the same 64 bits as
+                # integer(c_int64_t), values of 2^63 and above negative.
+                fields.append(("integer(c_int64_t)", f.split()[1], None))
+                c_types[f.split()[1]] = "uint64_t"
                 continue
             fm = re.match(r"^(int|int64_t|double|char)\s+([A-Za-z_]\w*)\s*(?:\[\s*([A-Za-z_]\w*|\d+)\s*\])?$", f)
             if not fm or (fm.group(1) == "char" and fm.group(3) is None):
@@ -476,7 +524,9 @@ def parse_declaration(decl, doc, h, known, add_constant, raw=""):
                     raise HeaderError("struct %s: field '%s' has no elements" % (sm.group(1), f))
             ftype = "character(kind=c_char)" if fm.group(1) == "char" else FORTRAN_TYPE[SCALAR_TYPES[fm.group(1)]]
             fields.append((ftype, fm.group(2), fm.group(3)))
+            c_types[fm.group(2)] = fm.group(1)
         h.structs.append((sm.group(1), fields, doc))
+        h.field_c_types[sm.group(1)] = c_types
         return
     tm = re.match(r"^typedef\s+struct\s+(\w+)\s+(\w+)$", decl)
     if tm:
@@ -529,8 +579,9 @@ def fortran_param(fn, p, handles, as_pointer=False):
     if t.pointers == 1:
         if t.base in handles or t.base == "void":
             return "type(c_ptr), value :: %s" % name, {"c_ptr"}
-        if t.base in STRUCTS:
-            return "type(%s), intent(%s) :: %s" % (t.base, "in" if t.const else "inout", name), {t.base}
+        if t.base in STRUCTS:  # one struct, or an array of them (ARRAY_PARAMS)
+            dim = "(*)" if is_array_out(fn, p) else ""
+            return "type(%s), intent(%s) :: %s%s" % (t.base, "in" if t.const else "inout", name, dim), {t.base}
         if t.base == "char" and t.const:
             return "character(kind=c_char), intent(in) :: %s(*)" % name, {"c_char"}
         if t.base in SCALAR_TYPES:
@@ -615,6 +666,7 @@ def check_names(h):
     """Fortran names: case-insensitive, <= 63 characters, start with a letter."""
     seen = {}
     names = [c.name for c in h.constants] + [f.name for f in h.functions] + [st[0] for st in h.structs] + \
+        [cb.name for cb in h.callbacks] + \
         [sp for f in h.functions if generic(f, h.handles) for sp in specifics(f, h.handles)] + \
         [f.name + "_c" for f in h.functions if generic(f, h.handles) and optional_params(f, h.handles)] + \
         [f.name + "_f" for f in h.functions if f.ret.base == "char"] + ["c_strlen"]
@@ -652,7 +704,9 @@ def optional_params(fn, handles):
     out = []
     for p in ptrs:
         n = re.escape(p.name)
-        if re.search(r"(?<![\w*])\*?%s (?:== NULL|NULL\b|may be NULL\b|\(if not NULL\))" % n, doc):
+        if fn.name + "." + p.name in OPTIONAL_PARAMS or \
+                re.search(r"(?<![\w*])\*?%s (?:== NULL|NULL\b|may be NULL\b|\(if not NULL\)|\(or NULL\))" % n, doc) or \
+                re.search(r"(?<![\w*])\*?%s: [^;:]*?\bor NULL\b" % n, doc):  # "radii: k * N or NULL"
             out.append(p)
     return out
 
@@ -674,7 +728,8 @@ def specifics(fn, handles):
 
 def d_is_array(fn, p, handles):
     t = p.ctype
-    return t.pointers == 1 and t.base in SCALAR_TYPES and (t.const or is_array_out(fn, p))
+    return t.pointers == 1 and ((t.base in SCALAR_TYPES and t.const) or
+                                ((t.base in SCALAR_TYPES or t.base in STRUCTS) and is_array_out(fn, p)))
 
 
 def has_char_param(fn):
@@ -691,10 +746,11 @@ def int64_values(fn):
     return [p for p in fn.params if p.ctype.pointers == 0 and p.ctype.base == "int64_t"]
 
 
-def interface_body(fn, handles, bind, indent, fname=None, pointers=()):
+def interface_body(fn, handles, bind, indent, fname=None, pointers=(), abstract=False):
     """Lines of one interface body (bind=True) or the head of a helper; fname:
     the Fortran name of the specific (default: the C name); pointers: names
-    of the parameters declared type(c_ptr), value."""
+    of the parameters declared type(c_ptr), value; abstract: bind(C) without
+    a name (an abstract interface: a callback's)."""
     res, kinds = fortran_result(fn, handles)
     decls = []
     for p in fn.params:
@@ -706,7 +762,7 @@ def interface_body(fn, handles, bind, indent, fname=None, pointers=()):
     if bind:
         kw = "function" if res else "subroutine"
         fname = fname or fn.name
-        head = "%s%s %s(%s) bind(C, name=\"%s\")" % (indent, kw, fname, args, fn.name)
+        head = "%s%s %s(%s) bind(C%s)" % (indent, kw, fname, args, "" if abstract else ", name=\"%s\"" % fn.name)
         if res:
             head += " result(%s)" % result_name(fn)
         lines += wrap(head, indent)
@@ -742,7 +798,7 @@ def generate(h, header_name, module="rcpack"):
     w("! Compile: gfortran -c %s.f90; link your program with -l%s." % (module, module))
     w("module %s" % module)
     w("  use, intrinsic :: iso_c_binding, only: c_int, c_int64_t, c_double, c_ptr, c_char, &")
-    w("      c_size_t, c_associated, c_f_pointer, c_loc, c_null_ptr")
+    w("      c_size_t, c_associated, c_f_pointer, c_loc, c_null_ptr, c_funptr, c_null_funptr")
     w("  implicit none")
     w("  private :: c_strlen")
     w("")
@@ -759,9 +815,25 @@ def generate(h, header_name, module="rcpack"):
     for name, fields, doc in h.structs:
         out.extend(comment_lines(doc, "  "))
         w("  type, bind(C) :: %s" % name)
+        c_types = h.field_c_types.get(name, {})
         for ftype, field, dim in fields:
-            w("    %s :: %s%s" % (ftype, field, "(%s)" % dim if dim else ""))
+            decl = "    %s :: %s%s" % (ftype, field, "(%s)" % dim if dim else "")
+            if c_types.get(field) == "uint64_t":
+                decl = "%-44s ! uint64_t in C: values >= 2**63 read as negative" % decl
+            elif ftype == "type(c_funptr)":
+                decl = "%-44s ! %s: c_funloc of a bind(C) function of interface %s_%s, or " \
+                       "c_null_funptr" % (decl, c_types[field], name, field)
+            out.extend(wrap_comment(decl))
         w("  end type %s" % name)
+    if h.callbacks:
+        w("")
+        w("  ! ---- Callbacks: the interface of each function pointer field")
+        w("  ! <struct>_<field>, for procedure(<struct>_<field>) declarations.")
+        w("  abstract interface")
+        for cb in h.callbacks:
+            lines, _ = interface_body(cb, h.handles, True, "    ", abstract=True)
+            out.extend(lines)
+        w("  end interface")
     w("")
     w("  ! ---- Functions")
     w("  interface")
@@ -809,7 +881,7 @@ def generate(h, header_name, module="rcpack"):
             lines, _ = interface_body(fn, h.handles, True, "    ", fn.name + "_c", opts)
             out.extend(lines)
         w("  end interface")
-        w("  private :: %s" % ", ".join(fn.name + "_c" for fn in bodies))
+        out.extend(wrap("  private :: %s" % ", ".join(fn.name + "_c" for fn in bodies), "  "))
         w("")
     w("contains")
     for fn in h.functions:

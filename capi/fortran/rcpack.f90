@@ -15,7 +15,7 @@
 ! Compile: gfortran -c rcpack.f90; link your program with -lrcpack.
 module rcpack
   use, intrinsic :: iso_c_binding, only: c_int, c_int64_t, c_double, c_ptr, c_char, &
-      c_size_t, c_associated, c_f_pointer, c_loc, c_null_ptr
+      c_size_t, c_associated, c_f_pointer, c_loc, c_null_ptr, c_funptr, c_null_funptr
   implicit none
   private :: c_strlen
 
@@ -74,6 +74,7 @@ module rcpack
                                                      ! decided by it: give its format (RCP_PSD_*) or
                                                      ! unit (RCP_UNIT_*)
   integer(c_int), parameter :: RCP_EIO = -20         ! a file could not be opened or read
+  integer(c_int), parameter :: RCP_ECANCELLED = -21  ! a progress callback asked the call to stop
   ! Constants and limits.
   real(c_double), parameter :: RCPACK_GAP_FRACTION = 0.7654_c_double
   integer(c_int64_t), parameter :: RCPACK_MAX_RODS = 1099511627776_c_int64_t
@@ -131,6 +132,33 @@ module rcpack
   integer(c_int), parameter :: RCP_PSD_DECIDE_COLUMN = 3 ! rcp_psd_options.column or column_name:
                                                          ! one of the candidates
   integer(c_int), parameter :: RCP_PSD_DECIDE_DECIMAL = 4 ! rcp_psd_options.decimal_mark
+  ! ==== 7. 3-D packing (docs/c-api.md, "3-D packing"; docs/pack3d.md) =====
+  !
+  ! The rod-packing estimate is a model; its error bars (section 5) are
+  ! numerical only. To see how far it is from packings of real spheres, the
+  ! library packs spheres of the same distribution in 3-D by the method the
+  ! paper compares with: Lubachevsky-Stillinger growing hard spheres as
+  ! generalised to polydisperse spheres by Kansal, Torquato & Stillinger
+  ! (J. Chem. Phys. 117, 8212, 2002), event-driven in a periodic cube. The
+  ! protocol and its defaults are written down in docs/pack3d.md.
+  ! Deterministic: a seed gives the same bytes on every run and thread
+  ! count. Thread-safe (const distribution; no global state).
+  integer(c_int), parameter :: RCPACK_PACK3D_SPHERES_DEFAULT = 2000
+  integer(c_int), parameter :: RCPACK_PACK3D_FEW_SPHERES = 10
+  real(c_double), parameter :: RCPACK_PACK3D_PHI_LIMIT = 0.74_c_double
+  real(c_double), parameter :: RCPACK_PACK3D_PHI_INIT_MAX = 0.5_c_double
+  ! Why a packing stopped (rcp_pack3d_result.stop).
+  integer(c_int), parameter :: RCP_PACK3D_JAMMED = 0 ! reduced pressure above pressure_max
+  integer(c_int), parameter :: RCP_PACK3D_COLLISION_CAP = 1 ! max_collisions reached: not jammed
+  integer(c_int), parameter :: RCP_PACK3D_WALL_CAP = 2 ! max_wall_seconds reached: not jammed
+  integer(c_int), parameter :: RCP_PACK3D_TIME_CAP = 4 ! max_time reached: not jammed
+  ! Warnings (bits of rcp_pack3d_result.warnings and of rcp_spheres).
+  integer(c_int), parameter :: RCPACK_PACK3D_WARN_FEW_SPHERES = 1
+  integer(c_int), parameter :: RCPACK_PACK3D_WARN_FINITE_SIZE = 2
+  integer(c_int), parameter :: RCPACK_PACK3D_WARN_ORDERED = 4
+  integer(c_int), parameter :: RCPACK_PACK3D_WARN_NOT_JAMMED = 8
+  integer(c_int), parameter :: RCPACK_PACK3D_OPTIONS_SIZE_V1 = 104
+  integer(c_int), parameter :: RCPACK_PACK3D_RESULT_SIZE_V1 = 128
 
   ! ---- Structures (bind(C): the layout of the C struct)
   ! What the reader found. The caller sets struct_size = sizeof(rcp_psd_info)
@@ -178,6 +206,69 @@ module rcpack
     integer(c_int) :: decimal_mark
     type(c_ptr) :: column_name
   end type rcp_psd_options
+  ! What the progress callback sees, after every pressure window (about N
+  ! collisions) of each packing.
+  type, bind(C) :: rcp_pack3d_progress
+    integer(c_int64_t) :: struct_size
+    integer(c_int) :: packing
+    integer(c_int) :: phase
+    integer(c_int64_t) :: seed               ! uint64_t in C: values >= 2**63 read as negative
+    integer(c_int64_t) :: collisions
+    real(c_double) :: phi
+    real(c_double) :: reduced_pressure
+    real(c_double) :: seconds
+  end type rcp_pack3d_progress
+  ! The protocol. The caller sets struct_size = sizeof(rcp_pack3d_options)
+  ! and calls rcp_pack3d_defaults, then changes what it wants.
+  type, bind(C) :: rcp_pack3d_options
+    integer(c_int64_t) :: struct_size
+    integer(c_int64_t) :: spheres
+    integer(c_int64_t) :: seed               ! uint64_t in C: values >= 2**63 read as negative
+    real(c_double) :: phi_init
+    real(c_double) :: growth_rate
+    real(c_double) :: pressure_max
+    integer(c_int64_t) :: max_collisions
+    real(c_double) :: max_time
+    real(c_double) :: max_wall_seconds
+    real(c_double) :: renorm_interval
+    real(c_double) :: skin
+    type(c_funptr) :: progress               ! int (*)(void *user, const rcp_pack3d_progress *p):
+                                             ! c_funloc of a bind(C) function of interface
+                                             ! rcp_pack3d_options_progress, or c_null_funptr
+    type(c_ptr) :: user
+  end type rcp_pack3d_options
+  ! One packing. The caller sets struct_size = sizeof(rcp_pack3d_result).
+  type, bind(C) :: rcp_pack3d_result
+    integer(c_int64_t) :: struct_size
+    integer(c_int64_t) :: seed               ! uint64_t in C: values >= 2**63 read as negative
+    real(c_double) :: phi
+    real(c_double) :: box
+    real(c_double) :: reduced_pressure
+    integer(c_int) :: stop
+    integer(c_int) :: jammed
+    integer(c_int64_t) :: collisions
+    integer(c_int64_t) :: collisions_init
+    real(c_double) :: time
+    real(c_double) :: seconds
+    real(c_double) :: contacts
+    integer(c_int64_t) :: rattlers
+    real(c_double) :: q6
+    real(c_double) :: max_overlap
+    integer(c_int64_t) :: warnings
+    integer(c_int64_t) :: bytes
+  end type rcp_pack3d_result
+
+  ! ---- Callbacks: the interface of each function pointer field
+  ! <struct>_<field>, for procedure(<struct>_<field>) declarations.
+  abstract interface
+    function rcp_pack3d_options_progress(user, p) bind(C) result(res)
+      import :: c_int, c_ptr, rcp_pack3d_progress
+      implicit none
+      type(c_ptr), value :: user
+      type(rcp_pack3d_progress), intent(in) :: p
+      integer(c_int) :: res
+    end function rcp_pack3d_options_progress
+  end interface
 
   ! ---- Functions
   interface
@@ -428,6 +519,15 @@ module rcpack
       real(c_double), intent(inout) :: eta_r
       integer(c_int) :: res
     end function rcp_kd_viscosity
+
+    ! Fill o with the defaults; o->struct_size must be set (else RCP_EINVAL;
+    ! RCP_ENULL for NULL). The library writes only what struct_size holds.
+    function rcp_pack3d_defaults(o) bind(C, name="rcp_pack3d_defaults") result(res)
+      import :: c_int, rcp_pack3d_options
+      implicit none
+      type(rcp_pack3d_options), intent(inout) :: o
+      integer(c_int) :: res
+    end function rcp_pack3d_defaults
 
     ! strlen(3), for the string helpers.
     function c_strlen(s) bind(C, name="strlen") result(n)
@@ -697,6 +797,51 @@ module rcpack
   end interface rcp_optimize_shares
   private :: rcp_optimize_shares_c64, rcp_optimize_shares_int
 
+  ! The n sphere diameters a packing of d uses, by deterministic number
+  ! quantiles: component i gets its share of n by number, proportional to
+  ! volume_i / (its mean D^3 by number), rounded by largest remainders (so
+  ! the counts sum to n), and its spheres at the quantiles (j - 1/2) / n_i,
+  ! j = 1..n_i, of its number distribution. diameters: n doubles, largest
+  ! first (or NULL); counts: one int64_t per component, in the order added
+  ! (or NULL); *warnings (or NULL): RCPACK_PACK3D_WARN_FEW_SPHERES and
+  ! RCPACK_PACK3D_WARN_FINITE_SIZE; *n_min (or NULL): the smallest n at
+  ! which every component of positive volume has a sphere and the largest
+  ! sphere is below half the box side at phi = RCPACK_PACK3D_PHI_LIMIT (the
+  ! limit of the minimum-image convention); written on success and on
+  ! RCP_EN_RANGE. Statuses: RCP_ENULL (d), RCP_EN_RANGE (n < 2, n >= 2^31,
+  ! or n < *n_min: a component would get no sphere, or the box could not
+  ! hold the largest), RCP_EEMPTY, RCP_ERANGE (a component whose number
+  ! distribution has no finite total: Rosin-Rammler with uniformity <= 3, a
+  ! power law with dmin = 0 and q <= 3), RCP_ENOMEM.
+  interface rcp_spheres
+    module procedure rcp_spheres_c64, rcp_spheres_int
+  end interface rcp_spheres
+  private :: rcp_spheres_c64, rcp_spheres_int
+
+  ! Pack o->spheres spheres of d (rcp_spheres) in 3-D (o NULL: the
+  ! defaults). r->struct_size must be set. positions (3 N doubles: x, y, z of
+  ! each sphere in [0, L)) and radii (N final radii), in the units of the
+  ! diameters and in the order of rcp_spheres, may each be NULL. A run
+  ! stopped by a cap succeeds with r->stop saying so. Statuses: those of
+  ! rcp_spheres; RCP_ENULL (r); RCP_EINVAL (a struct_size too small, an
+  ! option out of its range, NaN included); RCP_ECANCELLED (the callback);
+  ! RCP_ENOTCONV (the random start could not place a sphere).
+  interface rcp_pack3d
+    module procedure rcp_pack3d_opt
+  end interface rcp_pack3d
+  private :: rcp_pack3d_opt
+
+  ! k packings (k >= 1) of d with seeds o->seed, o->seed + 1, ..., on up to
+  ! threads threads (>= 1), each giving the bytes rcp_pack3d gives for its
+  ! seed. results: k structs, each with struct_size set (all the same);
+  ! positions: k * 3 N doubles (packing j at j * 3 N) or NULL; radii: k * N
+  ! or NULL. Statuses as rcp_pack3d (the first in seed order; nothing
+  ! written unless RCP_SUCCESS); RCP_EINVAL also for k < 1 or threads < 1.
+  interface rcp_pack3d_many
+    module procedure rcp_pack3d_many_opt
+  end interface rcp_pack3d_many
+  private :: rcp_pack3d_many_opt
+
   interface
     function rcp_version_c(major, minor, patch) bind(C, name="rcp_version") result(res)
       import :: c_int, c_ptr
@@ -744,8 +889,44 @@ module rcpack
       type(c_ptr), value :: simplex_size
       integer(c_int) :: res
     end function rcp_optimize_shares_c
+    function rcp_spheres_c(d, n, diameters, counts, warnings, n_min) bind(C, &
+        name="rcp_spheres") result(res)
+      import :: c_int, c_int64_t, c_ptr
+      implicit none
+      type(c_ptr), value :: d
+      integer(c_int64_t), value :: n
+      type(c_ptr), value :: diameters
+      type(c_ptr), value :: counts
+      type(c_ptr), value :: warnings
+      type(c_ptr), value :: n_min
+      integer(c_int) :: res
+    end function rcp_spheres_c
+    function rcp_pack3d_c(d, o, r, positions, radii) bind(C, name="rcp_pack3d") result(res)
+      import :: c_int, c_ptr, rcp_pack3d_result
+      implicit none
+      type(c_ptr), value :: d
+      type(c_ptr), value :: o
+      type(rcp_pack3d_result), intent(inout) :: r
+      type(c_ptr), value :: positions
+      type(c_ptr), value :: radii
+      integer(c_int) :: res
+    end function rcp_pack3d_c
+    function rcp_pack3d_many_c(d, o, k, threads, results, positions, radii) bind(C, &
+        name="rcp_pack3d_many") result(res)
+      import :: c_int, c_ptr, rcp_pack3d_options, rcp_pack3d_result
+      implicit none
+      type(c_ptr), value :: d
+      type(rcp_pack3d_options), intent(in) :: o
+      integer(c_int), value :: k
+      integer(c_int), value :: threads
+      type(rcp_pack3d_result), intent(inout) :: results(*)
+      type(c_ptr), value :: positions
+      type(c_ptr), value :: radii
+      integer(c_int) :: res
+    end function rcp_pack3d_many_c
   end interface
-  private :: rcp_version_c, rcp_dist_add_sample_c, rcp_phi_converged_plan_c, rcp_optimize_shares_c
+  private :: rcp_version_c, rcp_dist_add_sample_c, rcp_phi_converged_plan_c, &
+      rcp_optimize_shares_c, rcp_spheres_c, rcp_pack3d_c, rcp_pack3d_many_c
 
 contains
 
@@ -1020,6 +1201,97 @@ contains
     res = rcp_optimize_shares_c(k, d43, p_sigma, p_lower, p_upper, int(n, c_int64_t), shares_out, &
         phi_out, p_evaluations, p_simplex_size)
   end function rcp_optimize_shares_int
+
+  ! rcp_spheres with optional diameters, counts, warnings, n_min.
+  function rcp_spheres_c64(d, n, diameters, counts, warnings, n_min) result(res)
+    implicit none
+    type(c_ptr), value :: d
+    integer(c_int64_t), value :: n
+    real(c_double), intent(inout), optional, target :: diameters(*)
+    integer(c_int64_t), intent(inout), optional, target :: counts(*)
+    integer(c_int64_t), intent(inout), optional, target :: warnings
+    integer(c_int64_t), intent(inout), optional, target :: n_min
+    integer(c_int) :: res
+    type(c_ptr) :: p_diameters
+    type(c_ptr) :: p_counts
+    type(c_ptr) :: p_warnings
+    type(c_ptr) :: p_n_min
+    p_diameters = c_null_ptr
+    if (present(diameters)) p_diameters = c_loc(diameters(1))
+    p_counts = c_null_ptr
+    if (present(counts)) p_counts = c_loc(counts(1))
+    p_warnings = c_null_ptr
+    if (present(warnings)) p_warnings = c_loc(warnings)
+    p_n_min = c_null_ptr
+    if (present(n_min)) p_n_min = c_loc(n_min)
+    res = rcp_spheres_c(d, n, p_diameters, p_counts, p_warnings, p_n_min)
+  end function rcp_spheres_c64
+
+  ! rcp_spheres with default-integer n; optional diameters, counts, warnings, n_min.
+  function rcp_spheres_int(d, n, diameters, counts, warnings, n_min) result(res)
+    implicit none
+    type(c_ptr), value :: d
+    integer, intent(in) :: n
+    real(c_double), intent(inout), optional, target :: diameters(*)
+    integer(c_int64_t), intent(inout), optional, target :: counts(*)
+    integer(c_int64_t), intent(inout), optional, target :: warnings
+    integer(c_int64_t), intent(inout), optional, target :: n_min
+    integer(c_int) :: res
+    type(c_ptr) :: p_diameters
+    type(c_ptr) :: p_counts
+    type(c_ptr) :: p_warnings
+    type(c_ptr) :: p_n_min
+    p_diameters = c_null_ptr
+    if (present(diameters)) p_diameters = c_loc(diameters(1))
+    p_counts = c_null_ptr
+    if (present(counts)) p_counts = c_loc(counts(1))
+    p_warnings = c_null_ptr
+    if (present(warnings)) p_warnings = c_loc(warnings)
+    p_n_min = c_null_ptr
+    if (present(n_min)) p_n_min = c_loc(n_min)
+    res = rcp_spheres_c(d, int(n, c_int64_t), p_diameters, p_counts, p_warnings, p_n_min)
+  end function rcp_spheres_int
+
+  ! rcp_pack3d with optional o, positions, radii.
+  function rcp_pack3d_opt(d, o, r, positions, radii) result(res)
+    implicit none
+    type(c_ptr), value :: d
+    type(rcp_pack3d_options), intent(in), optional, target :: o
+    type(rcp_pack3d_result), intent(inout) :: r
+    real(c_double), intent(inout), optional, target :: positions(*)
+    real(c_double), intent(inout), optional, target :: radii(*)
+    integer(c_int) :: res
+    type(c_ptr) :: p_o
+    type(c_ptr) :: p_positions
+    type(c_ptr) :: p_radii
+    p_o = c_null_ptr
+    if (present(o)) p_o = c_loc(o)
+    p_positions = c_null_ptr
+    if (present(positions)) p_positions = c_loc(positions(1))
+    p_radii = c_null_ptr
+    if (present(radii)) p_radii = c_loc(radii(1))
+    res = rcp_pack3d_c(d, p_o, r, p_positions, p_radii)
+  end function rcp_pack3d_opt
+
+  ! rcp_pack3d_many with optional positions, radii.
+  function rcp_pack3d_many_opt(d, o, k, threads, results, positions, radii) result(res)
+    implicit none
+    type(c_ptr), value :: d
+    type(rcp_pack3d_options), intent(in) :: o
+    integer(c_int), value :: k
+    integer(c_int), value :: threads
+    type(rcp_pack3d_result), intent(inout) :: results(*)
+    real(c_double), intent(inout), optional, target :: positions(*)
+    real(c_double), intent(inout), optional, target :: radii(*)
+    integer(c_int) :: res
+    type(c_ptr) :: p_positions
+    type(c_ptr) :: p_radii
+    p_positions = c_null_ptr
+    if (present(positions)) p_positions = c_loc(positions(1))
+    p_radii = c_null_ptr
+    if (present(radii)) p_radii = c_loc(radii(1))
+    res = rcp_pack3d_many_c(d, o, k, threads, results, p_positions, p_radii)
+  end function rcp_pack3d_many_opt
 
   ! rcp_strerror as a Fortran string ('' for a NULL result).
   function rcp_strerror_f(status) result(str)

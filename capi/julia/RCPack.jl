@@ -549,6 +549,195 @@ function psd_text_columns(text::AbstractString; format::Integer=RCP_PSD_AUTO, un
     end
 end
 
+# ---- 3-D packing (section 7 of rcpack.h) ----
+export spheres, pack3d, pack3d_many, Pack3dCancelled
+
+const RCP_ECANCELLED = Cint(-21)
+const RCPACK_PACK3D_SPHERES_DEFAULT = Cint(2000)
+const RCPACK_PACK3D_FEW_SPHERES = Cint(10)
+const RCPACK_PACK3D_PHI_LIMIT = Cdouble(0.74)
+const RCPACK_PACK3D_PHI_INIT_MAX = Cdouble(0.5)
+const RCP_PACK3D_JAMMED = Cint(0)
+const RCP_PACK3D_COLLISION_CAP = Cint(1)
+const RCP_PACK3D_WALL_CAP = Cint(2)
+const RCP_PACK3D_TIME_CAP = Cint(4)
+const RCPACK_PACK3D_WARN_FEW_SPHERES = Cint(1)
+const RCPACK_PACK3D_WARN_FINITE_SIZE = Cint(2)
+const RCPACK_PACK3D_WARN_ORDERED = Cint(4)
+const RCPACK_PACK3D_WARN_NOT_JAMMED = Cint(8)
+const RCPACK_PACK3D_OPTIONS_SIZE_V1 = Cint(104)
+const RCPACK_PACK3D_RESULT_SIZE_V1 = Cint(128)
+
+# The C struct rcp_pack3d_progress, field for field: what the progress
+# callback sees (seed is the C uint64_t).
+struct rcp_pack3d_progress
+    struct_size::Int64
+    packing::Cint
+    phase::Cint
+    seed::UInt64
+    collisions::Int64
+    phi::Cdouble
+    reduced_pressure::Cdouble
+    seconds::Cdouble
+end
+
+# The C struct rcp_pack3d_options, field for field (isbits: passed by Ref);
+# progress is the C function pointer, user its first argument.
+struct rcp_pack3d_options
+    struct_size::Int64
+    spheres::Int64
+    seed::UInt64
+    phi_init::Cdouble
+    growth_rate::Cdouble
+    pressure_max::Cdouble
+    max_collisions::Int64
+    max_time::Cdouble
+    max_wall_seconds::Cdouble
+    renorm_interval::Cdouble
+    skin::Cdouble
+    progress::Ptr{Cvoid}
+    user::Ptr{Cvoid}
+end
+
+# The C struct rcp_pack3d_result, field for field (isbits: a Vector of them
+# is the C array rcp_pack3d_many writes).
+struct rcp_pack3d_result
+    struct_size::Int64
+    seed::UInt64
+    phi::Cdouble
+    box::Cdouble
+    reduced_pressure::Cdouble
+    stop::Cint
+    jammed::Cint
+    collisions::Int64
+    collisions_init::Int64
+    time::Cdouble
+    seconds::Cdouble
+    contacts::Cdouble
+    rattlers::Int64
+    q6::Cdouble
+    max_overlap::Cdouble
+    warnings::Int64
+    bytes::Int64
+end
+rcp_pack3d_result() = rcp_pack3d_result(Int64(RCPACK_PACK3D_RESULT_SIZE_V1), 0, NaN, NaN, NaN, 0, 0, 0, 0, NaN,
+                                        NaN, NaN, 0, NaN, NaN, 0, 0)
+
+const PACK3D_STOPS = Dict(RCP_PACK3D_JAMMED => "jammed", RCP_PACK3D_COLLISION_CAP => "collision-cap",
+                          RCP_PACK3D_WALL_CAP => "wall-cap", RCP_PACK3D_TIME_CAP => "time-cap")
+const PACK3D_WARNINGS = ((RCPACK_PACK3D_WARN_FEW_SPHERES, "few-spheres"), (RCPACK_PACK3D_WARN_FINITE_SIZE, "finite-size"),
+                         (RCPACK_PACK3D_WARN_ORDERED, "ordered"), (RCPACK_PACK3D_WARN_NOT_JAMMED, "not-jammed"))
+warning_names(bits::Integer) = String[name for (bit, name) in PACK3D_WARNINGS if bits & bit != 0]
+
+"""The spheres a 3-D packing of `d` (with `k` components, all added, in
+order) uses with n spheres (rcp_spheres): (diameters, largest first; counts,
+one per component; warnings, names; n_min, the smallest n the distribution
+can be packed with). An n below n_min throws RCPackError(RCP_EN_RANGE)."""
+function spheres(d::Dist, n::Integer, k::Integer)
+    2 <= n < 2^31 || throw(RCPackError(:rcp_spheres, RCP_EN_RANGE))
+    diameters = Vector{Cdouble}(undef, n)
+    counts = Vector{Int64}(undef, max(k, 1))
+    bits, n_min = Ref{Int64}(0), Ref{Int64}(0)
+    check(:rcp_spheres, ccall((:rcp_spheres, librcpack), Cint, (Ptr{Cvoid}, Int64, Ptr{Cdouble}, Ptr{Int64}, Ref{Int64}, Ref{Int64}), d, Int64(n), diameters, counts, bits, n_min))
+    return (diameters=diameters, counts=counts[1:k], warnings=warning_names(bits[]), n_min=n_min[])
+end
+
+# The progress callback's C side: user points to the caller's
+# Any[function, nothing] (kept alive by it), the function is called with
+# the rcp_pack3d_progress; true stops the call. An exception stops it too,
+# kept in the second slot for the caller to throw (none may cross C).
+function progress_trampoline(user::Ptr{Cvoid}, p::Ptr{rcp_pack3d_progress})::Cint
+    state = unsafe_pointer_to_objref(user)::Vector{Any}
+    state[2] === nothing || return Cint(1)
+    try
+        return state[1](unsafe_load(p)) === true ? Cint(1) : Cint(0)
+    catch e
+        state[2] = e
+        return Cint(1)
+    end
+end
+
+"""Thrown when a progress callback stopped a packing (RCP_ECANCELLED)."""
+struct Pack3dCancelled <: Exception end
+
+# The options: the library's defaults, then each keyword that is not nothing.
+function pack3d_options(spheres::Integer, seed::Integer, progress_ptr::Ptr{Cvoid}, user::Ptr{Cvoid}; kw...)
+    o = Ref(rcp_pack3d_options(Int64(RCPACK_PACK3D_OPTIONS_SIZE_V1), 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, C_NULL, C_NULL))
+    check(:rcp_pack3d_defaults, ccall((:rcp_pack3d_defaults, librcpack), Cint, (Ref{rcp_pack3d_options},), o))
+    v = o[]
+    get_or(name, default) = (x = get(kw, name, nothing); x === nothing ? default : x)
+    o[] = rcp_pack3d_options(v.struct_size, Int64(spheres), UInt64(seed), get_or(:phi_init, v.phi_init),
+                             get_or(:growth_rate, v.growth_rate), get_or(:pressure_max, v.pressure_max),
+                             Int64(get_or(:max_collisions, v.max_collisions)), get_or(:max_time, v.max_time),
+                             get_or(:max_wall_seconds, v.max_wall_seconds),
+                             get_or(:renorm_interval, v.renorm_interval), get_or(:skin, v.skin), progress_ptr, user)
+    return o
+end
+
+pack3d_fields(r::rcp_pack3d_result) =
+    (phi=r.phi, box=r.box, seed=r.seed, reduced_pressure=r.reduced_pressure,
+     stop=get(PACK3D_STOPS, r.stop, string("stop ", r.stop)), jammed=r.jammed != 0, collisions=r.collisions,
+     collisions_init=r.collisions_init, time=r.time, seconds=r.seconds, contacts=r.contacts,
+     rattlers=r.rattlers, q6=r.q6, max_overlap=r.max_overlap, warnings=warning_names(r.warnings), bytes=r.bytes)
+
+"""k packings of `spheres` spheres of `d` in 3-D (rcp_pack3d_many; the
+protocol of docs/pack3d.md) with seeds seed, seed + 1, ..., on up to
+`threads` threads: a vector of k named tuples (phi, box, seed, stop,
+jammed, collisions, contacts, rattlers, q6, warnings, ...; positions a
+3 x N matrix of centres in [0, box), radii N). Packing j is what `pack3d`
+gives for seed + j - 1. Keywords phi_init, growth_rate, pressure_max,
+max_collisions, max_time, max_wall_seconds, renorm_interval, skin: the
+fields of rcp_pack3d_options (nothing: the library's default).
+`progress` (a function of an rcp_pack3d_progress returning true to stop;
+then Pack3dCancelled is thrown) only with threads = 1: the library calls it
+from the threads running the packings, and a Julia function may be called
+only from the thread running Julia."""
+function pack3d_many(d::Dist, k::Integer; spheres::Integer=RCPACK_PACK3D_SPHERES_DEFAULT, seed::Integer=1,
+                     threads::Integer=1, positions::Bool=true, progress=nothing, kw...)
+    2 <= spheres < 2^31 || throw(RCPackError(:rcp_pack3d_many, RCP_EN_RANGE))
+    1 <= k < 2^31 && 1 <= threads < 2^31 || throw(RCPackError(:rcp_pack3d_many, RCP_EINVAL))
+    progress === nothing || threads == 1 ||
+        throw(ArgumentError("progress is offered with threads = 1 only (a Julia function called from a library thread)"))
+    cb = progress === nothing ? C_NULL : @cfunction(progress_trampoline, Cint, (Ptr{Cvoid}, Ptr{rcp_pack3d_progress}))
+    results = [rcp_pack3d_result() for _ in 1:k]
+    pos = positions ? Array{Cdouble}(undef, 3, spheres, k) : nothing
+    radii = Matrix{Cdouble}(undef, spheres, k)
+    state = Any[progress, nothing]
+    s = GC.@preserve state begin
+        user = progress === nothing ? C_NULL : pointer_from_objref(state)
+        o = pack3d_options(spheres, seed, cb, user; kw...)
+        ccall((:rcp_pack3d_many, librcpack), Cint, (Ptr{Cvoid}, Ref{rcp_pack3d_options}, Cint, Cint, Ptr{rcp_pack3d_result}, Ptr{Cdouble}, Ptr{Cdouble}), d, o, Cint(k), Cint(threads), results, pos === nothing ? Ptr{Cdouble}(C_NULL) : pos, radii)
+    end
+    state[2] === nothing || throw(state[2])
+    s == RCP_ECANCELLED && throw(Pack3dCancelled())
+    check(:rcp_pack3d_many, s)
+    return [merge(pack3d_fields(results[j]), (positions=pos === nothing ? nothing : pos[:, :, j], radii=radii[:, j]))
+            for j in 1:k]
+end
+
+"""One packing of `spheres` spheres of `d` in 3-D (rcp_pack3d): a named
+tuple as those of `pack3d_many` (positions 3 x N). A packing stopped by a
+cap is returned, its stop saying so and jammed false. `progress`: as for
+`pack3d_many` (the packing runs on the calling thread)."""
+function pack3d(d::Dist; spheres::Integer=RCPACK_PACK3D_SPHERES_DEFAULT, seed::Integer=1, positions::Bool=true,
+                progress=nothing, kw...)
+    2 <= spheres < 2^31 || throw(RCPackError(:rcp_pack3d, RCP_EN_RANGE))
+    cb = progress === nothing ? C_NULL : @cfunction(progress_trampoline, Cint, (Ptr{Cvoid}, Ptr{rcp_pack3d_progress}))
+    r = Ref(rcp_pack3d_result())
+    pos = positions ? Matrix{Cdouble}(undef, 3, spheres) : nothing
+    radii = Vector{Cdouble}(undef, spheres)
+    state = Any[progress, nothing]
+    s = GC.@preserve state begin
+        user = progress === nothing ? C_NULL : pointer_from_objref(state)
+        o = pack3d_options(spheres, seed, cb, user; kw...)
+        ccall((:rcp_pack3d, librcpack), Cint, (Ptr{Cvoid}, Ref{rcp_pack3d_options}, Ref{rcp_pack3d_result}, Ptr{Cdouble}, Ptr{Cdouble}), d, o, r, pos === nothing ? Ptr{Cdouble}(C_NULL) : pos, radii)
+    end
+    state[2] === nothing || throw(state[2])
+    s == RCP_ECANCELLED && throw(Pack3dCancelled())
+    check(:rcp_pack3d, s)
+    return merge(pack3d_fields(r[]), (positions=pos, radii=radii))
+end
+
 """The library's message for a status."""
 strerror(status::Integer) =
     unsafe_string(ccall((:rcp_strerror, librcpack), Cstring, (Cint,), status))

@@ -26,10 +26,11 @@ enum class Status : int {
     bad_format = -18,  // a size-distribution text: a malformed row, column or value
     ambiguous = -19,   // a size-distribution text whose meaning the text does not decide
     io_error = -20,    // a file could not be opened or read
+    cancelled = -21,   // a progress callback asked the call to stop
 };
 
 // The last (most negative) status: capi/status.cpp checks that the public
 // header has every one.
-constexpr int kLastStatus = static_cast<int>(Status::io_error);
+constexpr int kLastStatus = static_cast<int>(Status::cancelled);
 
 }  // namespace rcpack

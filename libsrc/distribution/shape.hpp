@@ -5,7 +5,8 @@
 // (shape_*.cpp); it is one component of a mixture and knows its rod CDF
 // (Eq. 25 with its own P(D)), F and Q = 1 - F each evaluated directly, the
 // density dF/dL, brackets, the kinks of F, and its surface weight. The rods
-// (rods/rod_cdf.hpp) see every kind through it alone.
+// (rods/rod_cdf.hpp) see every kind through it alone; the spheres of a 3-D
+// packing through its number distribution (number_quantile).
 //
 // Lengths: a shape keeps its sizes in units of 2^exp2() (a power of two near
 // its largest size), so that nothing it computes over- or underflows; the
@@ -18,6 +19,7 @@
 // with 1/d32 = int g/D dD, and the component's surface share is v / d32 (Eq. 15).
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <utility>
@@ -79,6 +81,22 @@ public:
     virtual double log_surface_weight(double v, int e) const;
     virtual long double surface_weight_ld(double v, int e) const;
 
+    // The NUMBER distribution, for the spheres of a 3-D packing
+    // (spheres/sphere_diameters.hpp). number_quantile(p), 0 < p < 1: the
+    // diameter (in units of 2^exp2()) below which a fraction p of the
+    // particles by number lie; a sample's is the smallest diameter whose
+    // cumulative number weight reaches p. Each kind evaluates p >= 1/2 from
+    // 1 - p (exact there), so that the upper tail keeps its digits.
+    // number_finite(): the number density has a finite total
+    // (Rosin-Rammler with uniformity <= 3 has not: density ~ D^(k-4) near
+    // 0); number_quantile is then NaN. log_number_per_volume(v, e): the
+    // logarithm of v / mu3, mu3 the mean D^3 by number in units of 2^e
+    // (Eq. 15 by number; in logs like log_surface_weight); -inf for v = 0,
+    // +inf where the total is not finite.
+    virtual double number_quantile(double p) const = 0;
+    bool number_finite() const { return std::isfinite(log_mu3_); }
+    double log_number_per_volume(double v, int e) const;
+
     int exp2() const { return exp2_; }
     // In the caller's units: volume-weighted mean diameter (Eq. 3), d32, and
     // the smallest and largest size that matter (for the ratio checks; d43
@@ -94,6 +112,8 @@ protected:
     int exp2_ = 0;
     double d43_ = 0.0, d32_ = 0.0, lo_ = 0.0, hi_ = 0.0;
     double ref_ = 1.0;  // a typical size in units of 2^exp2(), where bracket searches start
+    // ln mu3 in units of 2^exp2(), cubed; -inf where the number total is not finite.
+    double log_mu3_ = -HUGE_VAL;
 };
 
 using ShapePtr = std::shared_ptr<const Shape>;

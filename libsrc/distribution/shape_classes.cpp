@@ -66,6 +66,36 @@ public:
         return without_derivatives(w * static_cast<double>(v / S_), w * static_cast<double>(dens), e_[k], e_[k + 1]);
     }
 
+    // By number class k holds T_k = c_k I(q_k - 3; a, b) (Va[0] = 1/mu3 in
+    // all); the class holding p is found by the prefix sums Nb of T (p < 1/2)
+    // or the suffix sums Va (p >= 1/2, from 1 - p), and inside it
+    // c I(s; a, D) = y (s = q - 3) is solved in closed form from the class's
+    // lower end, D^s = a^s + s y, or c I(s; D, b) = y from its upper end,
+    // D^s = b^s - s y (D = a e^y, b e^-y at s = 0), each as a power times
+    // log1p, so that no power is subtracted from another.
+    double number_quantile(double p) const override {
+        const std::size_t m = c_.size();
+        const LD total = Va_[0];
+        if (p < 0.5) {
+            const LD t = static_cast<LD>(p) * total;
+            std::size_t k = static_cast<std::size_t>(std::upper_bound(Nb_.begin(), Nb_.end(), t) - Nb_.begin());
+            k = k == 0 ? 0 : std::min(k - 1, m - 1);
+            while (k + 1 < m && c_[k] == 0.0L) ++k;  // an empty class holds no particle
+            const LD a = e_[k], sk = q_[k] - 3.0L, y = (t - Nb_[k]) / c_[k];
+            const LD D = sk == 0.0L ? a * std::exp(y) : a * std::exp(std::log1p(sk * y * std::pow(a, -sk)) / sk);
+            return clamp_to_class(D, k);
+        }
+        const LD t = static_cast<LD>(1.0 - p) * total;  // number above the quantile
+        // The first class k with Va[k + 1] < t (Va is non-increasing).
+        std::size_t k = static_cast<std::size_t>(
+            std::lower_bound(Va_.begin(), Va_.end(), t, [](LD v, LD x) { return v >= x; }) - Va_.begin());
+        k = k == 0 ? 0 : std::min(k - 1, m - 1);
+        while (k > 0 && c_[k] == 0.0L) --k;
+        const LD b = e_[k + 1], sk = q_[k] - 3.0L, y = (t - Va_[k + 1]) / c_[k];
+        const LD D = sk == 0.0L ? b * std::exp(-y) : b * std::exp(std::log1p(-sk * y * std::pow(b, -sk)) / sk);
+        return clamp_to_class(D, k);
+    }
+
     double lower_bound(double p) const override {  // F(L) <= L^2 Va[0] / Sb[m]
         return 0.5 * std::sqrt(p * static_cast<double>(S_ / Va_[0]));
     }
@@ -74,6 +104,12 @@ public:
     void kinks(std::vector<double>& out) const override { out.insert(out.end(), e_.begin(), e_.end()); }
 
 private:
+    // D inside class k (a rounding or log1p of -1 can put it past an end).
+    double clamp_to_class(LD D, std::size_t k) const {
+        const double d = static_cast<double>(D);
+        return d >= e_[k] ? (d <= e_[k + 1] ? d : e_[k + 1]) : e_[k];
+    }
+
     // r_k(L) for e_k <= L <= e_{k+1}.
     LD class_tail(std::size_t k, LD L) const {
         const LD b = e_[k + 1], c = c_[k], q = q_[k];
@@ -90,6 +126,7 @@ private:
 
     std::vector<double> e_, q_;
     std::vector<LD> c_, Sb_, Va_, G_;
+    std::vector<LD> Nb_;  // Nb[k] = sum_{j<k} T_j: the number below e_k, in units of 1/mu3 = Va[0] in all
     LD S_ = 1.0L;
 };
 
@@ -127,6 +164,10 @@ Status PowerClasses::build(std::vector<double> edges, std::vector<double> shares
         s.Va_[k] = s.Va_[k + 1] + s.c_[k] * power_integral(qk - 3.0L, a, b);
         s.G_[k] = s.class_tail(k, a) + s.G_[k + 1] + (b - a) * (b + a) * s.Va_[k + 1];
     }
+    s.Nb_.assign(m + 1, 0.0L);
+    for (std::size_t k = 0; k < m; ++k)
+        s.Nb_[k + 1] = s.Nb_[k] + s.c_[k] * power_integral(s.q_[k] - 3.0L, s.e_[k], s.e_[k + 1]);
+    s.log_mu3_ = static_cast<double>(-std::log(s.Va_[0]));
     s.S_ = s.Sb_[m];
     s.d32_ = std::ldexp(static_cast<double>(1.0L / s.S_), s.exp2_);
     s.d43_ = std::ldexp(static_cast<double>(d43), s.exp2_);

@@ -43,6 +43,57 @@ public:
         d43_ = static_cast<double>(sd * p4 / p3);
         lo_ = hi_ = d43_;
         ref_ = static_cast<double>(mean_ + sd_);
+        // mu3 = sd^3 psi3(-A) / psi0(-A): the truncated normal's moment.
+        n0_ = special::normal_psi(-A_).p0;
+        log_mu3_ = static_cast<double>(3.0L * std::log(sd_) + std::log(p3 / n0_));
+    }
+
+    // The truncated normal's quantile: a fraction p of its mass n0 =
+    // Phi(A) above z = -A. Upper half (from q = 1 - p): Phic(zeta) = q n0,
+    // zeta >= 0 there (the truncation moves the median up), D = mean + sd
+    // zeta without cancellation. Lower half: W = zeta + A = D / sd from the
+    // inverse normal where that does not cancel, else by Newton's method on
+    // P(-A < Z <= W - A) = p n0 in long double (the interval probability is
+    // accurate where it is narrow: W near 0 keeps its digits however small
+    // p is).
+    double number_quantile(double p) const override {
+        if (p >= 0.5) {
+            const double zeta = normal_q_inv(static_cast<double>(static_cast<LD>(1.0 - p) * n0_));
+            return static_cast<double>(mean_ + sd_ * zeta);
+        }
+        const LD target = static_cast<LD>(p) * n0_;
+        const LD lower = special::normal_q_l(A_) + target;  // Phi(zeta)
+        const double zeta0 = lower < 0.5L ? -normal_q_inv(static_cast<double>(lower))
+                                          : normal_q_inv(static_cast<double>(static_cast<LD>(1.0 - p) * n0_));
+        LD W = static_cast<LD>(zeta0) + A_;
+        // The guess's error relative to W, in ulps: the inverse's
+        // (its argument's rounding, min(Phi, Phic) / phi) and the sum's
+        // (max(|zeta|, A)). Within 4 W, it is the answer.
+        const double w0 = static_cast<double>(W);
+        const double u = static_cast<double>(lower);
+        const double err = std::min(u, 1.0 - u) / static_cast<double>(special::normal_pdf_l(zeta0)) +
+                           std::max(std::fabs(zeta0), static_cast<double>(A_));
+        if (w0 > 0.0 && err <= 4.0 * w0) return static_cast<double>(sd_ * W);
+        const LD linear = target / special::normal_pdf_l(A_);  // W where the density is flat
+        if (!(W > 0.0L) || W * (1.0L + A_) < 0.25L) W = linear;
+        // P(-A < Z <= W - A), by its width W where narrow (W - A would round W's digits away).
+        auto prob = [&](LD w) {
+            if (w * (1.0L + std::max(A_, std::fabs(w - A_))) < 1.0L) {
+                auto f = [&](LD t) { return special::normal_pdf_l(w * t - A_); };
+                return w * boost::math::quadrature::gauss<LD, 20>::integrate(f, 0.0L, 1.0L);
+            }
+            return shape_detail::interval_probability_ld(-A_, w - A_);
+        };
+        for (int i = 0; i < 8; ++i) {
+            const LD f = prob(W) - target;
+            const LD step = f / special::normal_pdf_l(W - A_);
+            LD next = W - step;
+            if (!(next > 0.0L)) next = 0.5L * W;
+            const bool done = std::fabs(next - W) <= 1e-18L * W;
+            W = next;
+            if (done) break;
+        }
+        return static_cast<double>(sd_ * W);
     }
 
     Eval eval(double L, bool upper, double w) const override {
@@ -82,6 +133,7 @@ private:
     }
 
     LD mean_ = 0.0L, sd_ = 1.0L, A_ = 0.0L, n2_ = 1.0L, psiA2_ = 0.0L;
+    LD n0_ = 1.0L;  // Phi(A): the parent normal's mass above D = 0
 };
 
 }  // namespace

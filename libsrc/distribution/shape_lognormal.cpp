@@ -33,16 +33,9 @@ double interval_probability(double z, double t) {
     return (0.5 - normal_p(z)) + (0.5 - normal_q(t));  // the interval holds 0
 }
 
-// The same in long double.
-using special::normal_pdf_l;
+// The same in long double: shape_detail.hpp.
+using shape_detail::interval_probability_ld;
 using special::normal_q_l;
-long double interval_probability_ld(long double z, long double t) {
-    const long double w = t - z;
-    if (w * (1.0L + std::fmax(std::fabs(z), std::fabs(t))) < 1.0L)
-        return boost::math::quadrature::gauss<long double, 20>::integrate(normal_pdf_l, z, t);
-    if (t <= 0.0L) return normal_q_l(-t) - normal_q_l(-z);
-    return (0.5L - normal_q_l(-z)) + (0.5L - normal_q_l(t));
-}
 
 // ---- Lognormal (sigma > 0) ---------------------------------------------------
 //
@@ -78,6 +71,15 @@ public:
         d43_ = lo_ = hi_ = d43;
         d32_ = d43 * std::exp(-sigma * sigma);
         ref_ = d0_;
+        // By number the lognormal of median D0: mu3 = D0^3 e^(9 sigma^2 / 2),
+        // ln mu3 = 3 ln d43 - 6 sigma^2.
+        log_mu3_ = 3.0 * std::log(dn) - 6.0 * sigma * sigma;
+    }
+
+    // D0 e^(sigma z), Phi(z) = p (Eq. 12 by number).
+    double number_quantile(double p) const override {
+        const double z = p < 0.5 ? -normal_q_inv(p) : normal_q_inv(1.0 - p);
+        return d0_ * std::exp(sigma_ * z);
     }
 
     Eval eval(double L, bool upper, double w) const override {
@@ -156,7 +158,11 @@ public:
         d_ = std::ldexp(d, -exp2_);
         d43_ = d32_ = lo_ = hi_ = d;
         ref_ = d_;
+        log_mu3_ = 3.0 * std::log(d_);
     }
+
+    // Every quantile is the diameter (nothing evaluated).
+    double number_quantile(double) const override { return d_; }
 
     Eval eval(double L, bool upper, double w) const override {
         if (L < d_) {

@@ -3,6 +3,7 @@
 
 #include <boost/math/special_functions/gamma.hpp>
 #include <cmath>
+#include <limits>
 
 #include "common/normal.hpp"  // detail::NoThrow
 #include "distribution/shape_detail.hpp"
@@ -36,6 +37,28 @@ public:
         d43_ = static_cast<double>(x * boost::math::tgamma(1.0L + 1.0L / k_, detail::NoThrow()));
         lo_ = hi_ = d43_;
         ref_ = x_;
+        // By number (density g / D^3): with tau = (D/x)^k the number CDF is
+        // P(a3, tau), a3 = 1 - 3/k, and 1/mu3 = Gamma(a3) / x^3; no finite
+        // total for k <= 3 (log_mu3_ stays -inf).
+        if (k > 3.0) {
+            a3_ = 1.0L - 3.0L / k;
+            log_mu3_ = static_cast<double>(3.0L * std::log(x_) - boost::math::lgamma(a3_, detail::NoThrow()));
+        }
+    }
+
+    // x tau^(1/k), tau = P^-1(a3, p) (Q^-1(a3, 1 - p) for p >= 1/2); tau in
+    // double (within a few ulps), or in long double where it falls below
+    // the normal doubles (small p with k near 3: tau ~ p^(1/a3)).
+    double number_quantile(double p) const override {
+        if (!number_finite()) return std::numeric_limits<double>::quiet_NaN();
+        const double a3 = static_cast<double>(a3_);
+        if (p >= 0.5) {
+            const double tau = boost::math::gamma_q_inv(a3, 1.0 - p, detail::NoThrow());
+            return static_cast<double>(x_ * std::exp(std::log(static_cast<LD>(tau)) / k_));
+        }
+        LD tau = boost::math::gamma_p_inv(a3, p, detail::NoThrow());
+        if (!(tau >= 0x1p-1000L)) tau = boost::math::gamma_p_inv(static_cast<LD>(a3), static_cast<LD>(p), detail::NoThrow());
+        return static_cast<double>(x_ * std::exp(std::log(tau) / k_));
     }
 
     Eval eval(double L, bool upper, double w) const override {
@@ -56,6 +79,7 @@ private:
     LD k_, a1_;
     special::UpperGamma gamma3_;  // Gamma(1 - 3/k, .)
     LD x_ = 1.0L, g1_ = 1.0L;
+    LD a3_ = 0.0L;  // 1 - 3/k where k > 3
 };
 
 }  // namespace

@@ -38,6 +38,22 @@ public:
         const double v = upper ? (k < m ? G_[k] + (D_[k] - L) * (D_[k] + L) * N_[k] : 0.0) : P_[k] + L * L * N_[k];
         return without_derivatives(w * v, w * dens, lo, hi);
     }
+    // The smallest D_k whose cumulative number weight C[k] = sum_{i<=k} a_i
+    // reaches p of the total (from the suffix sums for p >= 1/2: the weight
+    // above D_k at most 1 - p of the total).
+    double number_quantile(double p) const override {
+        const std::size_t m = D_.size();
+        if (p < 0.5) {
+            const LD t = static_cast<LD>(p) * C_.back();
+            const std::size_t k = static_cast<std::size_t>(std::lower_bound(C_.begin(), C_.end(), t) - C_.begin());
+            return D_[std::min(k, m - 1)];
+        }
+        // Above[k] = C[m-1] - C[k], non-increasing: the first k with Above[k] <= t.
+        const LD t = static_cast<LD>(1.0 - p) * C_.back();
+        const std::size_t k = static_cast<std::size_t>(
+            std::lower_bound(A_.begin(), A_.end(), t, [](LD v, LD x) { return v > x; }) - A_.begin());
+        return D_[std::min(k, m - 1)];
+    }
     double lower_bound(double p) const override { return 0.5 * std::sqrt(p / N_[0]); }
     double upper_bound(double) const override { return D_.back(); }
     std::size_t kink_count() const override { return D_.size(); }
@@ -50,6 +66,7 @@ public:
 
 private:
     std::vector<double> D_, P_, N_, G_, surf_;
+    std::vector<LD> C_, A_;  // number weight up to and including D_k, and above it
 };
 
 Status Sample::build(std::int64_t n, const double* d, const double* w, ShapePtr& out) {
@@ -105,6 +122,15 @@ Status Sample::build(std::int64_t n, const double* d, const double* w, ShapePtr&
         s.N_[i] = static_cast<double>(acc);
         s.G_[i] = static_cast<double>(g);
     }
+    s.C_.resize(m);
+    s.A_.resize(m);
+    LD count = 0.0L, above = 0.0L;
+    for (std::size_t i = 0; i < m; ++i) s.C_[i] = count += pts[i].second;
+    for (std::size_t i = m; i-- > 0;) {
+        s.A_[i] = above;
+        above += pts[i].second;
+    }
+    s.log_mu3_ = static_cast<double>(std::log(mu3 / count));
     s.d32_ = std::ldexp(static_cast<double>(mu3 / mu2), s.exp2_);
     s.d43_ = std::ldexp(static_cast<double>(mu4 / mu3), s.exp2_);
     s.lo_ = pts.front().first;

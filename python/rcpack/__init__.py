@@ -18,6 +18,9 @@ include/rcpack.h.
     [3, 4]
     >>> b = rcpack.read_psd("samples.csv", column="Sample B (%)")  # or column=4
 
+    >>> p = rcpack.Distribution().add_lognormal(1.0, 0.3).pack3d(2000)  # 3-D spheres
+    >>> p.phi, p.jammed, p.positions.shape                # (2000, 3)
+
 Every refused call raises rcpack.Error (a ValueError) with the library's
 status code (.status, negative) and message, and changes nothing.
 The library is found through the environment variable RCPACK_LIBRARY (a
@@ -30,7 +33,8 @@ import os
 
 import numpy as np
 
-__all__ = ["Distribution", "Error", "NotConverged", "PsdInfo", "PsdOptions", "pack", "pack_positions",
+__all__ = ["Distribution", "Error", "NotConverged", "PsdInfo", "PsdOptions", "Packing3D", "Spheres",
+           "Pack3dProgress", "Pack3dOptions", "Pack3dResult", "pack", "pack_positions",
            "optimize_shares", "kd_viscosity", "read_psd", "psd_columns", "psd_text_columns", "phi_lognormal_fit",
            "strerror", "version", "GAP_FRACTION", "MAX_RODS", "N_AUTO", "FORMATS", "UNITS", "DECIMAL_MARKS"]
 
@@ -63,7 +67,7 @@ _lib = _load()
 GAP_FRACTION = 0.7654   #: f of the RP packing
 MAX_RODS = 1 << 40      #: largest number of rods any call accepts
 N_AUTO = 0              #: n_max for phi_converged: the library chooses the cap
-SUCCESS, ENOTCONV = 0, -12
+SUCCESS, ENOTCONV, EN_RANGE, ECANCELLED = 0, -12, -3, -21
 #: The formats of a size-distribution file (RCP_PSD_*), by name.
 FORMATS = {"auto": 0, "classes": 1, "lower-edges": 2, "upper-edges": 3, "undersize": 4, "oversize": 5, "sample": 6}
 #: The units of size (RCP_UNIT_*), by name ("phi": the phi scale, -log2(D / 1 mm)).
@@ -153,6 +157,56 @@ if ctypes.sizeof(PsdInfo) != PSD_INFO_SIZE_V3 or PsdInfo.lines_after.offset != P
                                                        PSD_INFO_SIZE_V3, PSD_OPTIONS_SIZE_V1))
 _P_info, _P_opt = ctypes.POINTER(PsdInfo), ctypes.POINTER(PsdOptions)
 
+# ---- 3-D packing (include/rcpack.h, section 7) --------------------------------
+PACK3D_SPHERES_DEFAULT = 2000                     # RCPACK_PACK3D_SPHERES_DEFAULT
+PACK3D_OPTIONS_SIZE_V1, PACK3D_RESULT_SIZE_V1 = 104, 128  # RCPACK_PACK3D_OPTIONS_SIZE_V1, _RESULT_SIZE_V1
+#: Why a packing stopped (rcp_pack3d_result.stop, RCP_PACK3D_*), by code.
+PACK3D_STOPS = {0: "jammed", 1: "collision-cap", 2: "wall-cap", 4: "time-cap"}
+#: The warnings of a packing or of spheres() (RCPACK_PACK3D_WARN_*), by bit.
+PACK3D_WARNINGS = {1: "few-spheres", 2: "finite-size", 4: "ordered", 8: "not-jammed"}
+
+
+class Pack3dProgress(ctypes.Structure):
+    """What a progress callback of pack3d sees (the C struct
+    rcp_pack3d_progress), after every pressure window (about N collisions)
+    of each packing: packing (its index in the call, from 0), phase (0: the
+    growth to phi_init, 1: the protocol), seed, collisions (of the phase),
+    phi, reduced_pressure (of the last window), seconds (wall time of the
+    packing). Valid only during the call."""
+    _fields_ = [("struct_size", _c_i64), ("packing", _c_int), ("phase", _c_int), ("seed", ctypes.c_uint64),
+                ("collisions", _c_i64), ("phi", _c_dbl), ("reduced_pressure", _c_dbl), ("seconds", _c_dbl)]
+
+
+_PROGRESS = ctypes.CFUNCTYPE(_c_int, _c_p, ctypes.POINTER(Pack3dProgress))
+
+
+class Pack3dOptions(ctypes.Structure):
+    """The protocol of a 3-D packing (the C struct rcp_pack3d_options):
+    Distribution.pack3d fills it from the library's defaults and its
+    keywords."""
+    _fields_ = [("struct_size", _c_i64), ("spheres", _c_i64), ("seed", ctypes.c_uint64), ("phi_init", _c_dbl),
+                ("growth_rate", _c_dbl), ("pressure_max", _c_dbl), ("max_collisions", _c_i64), ("max_time", _c_dbl),
+                ("max_wall_seconds", _c_dbl), ("renorm_interval", _c_dbl), ("skin", _c_dbl),
+                ("progress", _PROGRESS), ("user", _c_p)]
+
+
+class Pack3dResult(ctypes.Structure):
+    """One packing as the library reports it (the C struct rcp_pack3d_result);
+    Packing3D carries the same fields as Python values."""
+    _fields_ = [("struct_size", _c_i64), ("seed", ctypes.c_uint64), ("phi", _c_dbl), ("box", _c_dbl),
+                ("reduced_pressure", _c_dbl), ("stop", _c_int), ("jammed", _c_int), ("collisions", _c_i64),
+                ("collisions_init", _c_i64), ("time", _c_dbl), ("seconds", _c_dbl), ("contacts", _c_dbl),
+                ("rattlers", _c_i64), ("q6", _c_dbl), ("max_overlap", _c_dbl), ("warnings", _c_i64),
+                ("bytes", _c_i64)]
+
+
+if ctypes.sizeof(Pack3dOptions) != PACK3D_OPTIONS_SIZE_V1 or ctypes.sizeof(Pack3dResult) != PACK3D_RESULT_SIZE_V1:
+    raise ImportError("rcpack: the ctypes mirrors of rcp_pack3d_options (%d bytes) and rcp_pack3d_result (%d) do "
+                      "not have the header's sizes (%d, %d)" % (ctypes.sizeof(Pack3dOptions),
+                                                               ctypes.sizeof(Pack3dResult),
+                                                               PACK3D_OPTIONS_SIZE_V1, PACK3D_RESULT_SIZE_V1))
+_P_opt3, _P_res3 = ctypes.POINTER(Pack3dOptions), ctypes.POINTER(Pack3dResult)
+
 
 _SIGNATURES = {
     "rcp_dist_create": (_c_int, [ctypes.POINTER(_c_p)]),
@@ -184,6 +238,10 @@ _SIGNATURES = {
     "rcp_kd_viscosity": (_c_int, [_c_dbl, _c_dbl, _c_dbl, _P_dbl]),
     "rcp_strerror": (ctypes.c_char_p, [_c_int]),
     "rcp_version": (_c_int, [_P_int, _P_int, _P_int]),
+    "rcp_pack3d_defaults": (_c_int, [_P_opt3]),
+    "rcp_spheres": (_c_int, [_c_p, _c_i64, _P_dbl, _P_i64, _P_i64, _P_i64]),
+    "rcp_pack3d": (_c_int, [_c_p, _P_opt3, _P_res3, _P_dbl, _P_dbl]),
+    "rcp_pack3d_many": (_c_int, [_c_p, _P_opt3, _c_int, _c_int, _P_res3, _P_dbl, _P_dbl]),
 }
 for _name, (_res, _args) in _SIGNATURES.items():
     _f = getattr(_lib, _name)
@@ -236,11 +294,11 @@ def _ptr(a, ctype=_c_dbl):
     return a.ctypes.data_as(ctypes.POINTER(ctype)) if a is not None else None
 
 
-def _n(name, n):
+def _n(name, n, what="rods"):
     if isinstance(n, float) and n.is_integer():
         n = int(n)
     if not isinstance(n, (int, np.integer)) or isinstance(n, bool):
-        raise TypeError("%s: the number of rods must be an integer, got %r" % (name, n))
+        raise TypeError("%s: the number of %s must be an integer, got %r" % (name, what, n))
     return int(n)
 
 
@@ -368,12 +426,215 @@ class Distribution:
         _check("rcp_rods", _lib.rcp_rods(self._h, n, _ptr(out)))
         return out
 
+    def spheres(self, n):
+        """The n sphere diameters a 3-D packing of this distribution uses
+        (rcp_spheres: deterministic number quantiles of each component, the
+        component counts by largest remainders): a Spheres with diameters,
+        counts, warnings and n_min. An n below n_min raises Error
+        (RCP_EN_RANGE) with the error's n_min set."""
+        n = _n("spheres", n, "spheres")
+        if n >= 2**31:  # refused by the library too; not allocated here
+            raise Error("rcp_spheres", EN_RANGE, "n = %d: expected 2 <= n < 2**31" % n)
+        diameters = np.empty(max(n, 1), dtype=np.float64)
+        counts = np.zeros(max(self._components, 1), dtype=np.int64)
+        bits, n_min = _c_i64(0), _c_i64(-1)
+        s = _lib.rcp_spheres(self._h, n, _ptr(diameters), _ptr(counts, _c_i64), ctypes.byref(bits),
+                             ctypes.byref(n_min))
+        if s == EN_RANGE and n_min.value > n:
+            e = Error("rcp_spheres", s, "%d spheres are too few for this distribution: it needs at least %d"
+                      % (n, n_min.value))
+            e.n_min = n_min.value
+            raise e
+        _check("rcp_spheres", s)
+        return Spheres(diameters[:n], counts[: self._components], bits.value, n_min.value)
+
+    def pack3d(self, spheres=PACK3D_SPHERES_DEFAULT, packings=None, seed=1, phi_init=None, growth_rate=None,
+               threads=1, positions=True, progress=None, pressure_max=None, max_collisions=None, max_time=None,
+               max_wall_seconds=None, renorm_interval=None, skin=None):
+        """Packs spheres spheres of this distribution (Distribution.spheres)
+        in 3-D by the Lubachevsky-Stillinger / Kansal-Torquato-Stillinger
+        method in a periodic cube (rcp_pack3d; the protocol is that of
+        docs/pack3d.md): returns a Packing3D.
+
+        packings=None gives one packing (seed), its positions of shape
+        (N, 3) and its fields scalars; packings=K (an int >= 1) gives K
+        packings of seeds seed, seed + 1, ..., run on up to threads threads,
+        positions of shape (K, N, 3), each field an array of K; packing k
+        is the same bytes as packings=None with seed + k. positions=False
+        leaves the positions out (None). The keywords phi_init,
+        growth_rate, pressure_max, max_collisions, max_time,
+        max_wall_seconds, renorm_interval and skin set the fields of
+        rcp_pack3d_options (None: the library's default). A run stopped by
+        a cap is returned, its stop saying so and jammed False.
+
+        progress: None, or a callable taking a Pack3dProgress, called after
+        every pressure window of each packing (from the packing's thread,
+        concurrently when several run); a true result stops every packing
+        and pack3d raises Error with status RCP_ECANCELLED (-21); an
+        exception it raises stops them too and is raised by pack3d."""
+        settings = {"phi_init": phi_init, "growth_rate": growth_rate, "pressure_max": pressure_max,
+                    "max_collisions": max_collisions, "max_time": max_time, "max_wall_seconds": max_wall_seconds,
+                    "renorm_interval": renorm_interval, "skin": skin}
+        o = _pack3d_options(spheres, seed, settings)
+        errors = []
+        if progress is not None:
+            if not callable(progress):
+                raise TypeError("pack3d: progress must be callable or None, got %r" % (progress,))
+            o.progress = _progress_callback(progress, errors)  # kept alive by o during the call
+        n = o.spheres
+        if packings is None:
+            k, function = 1, "rcp_pack3d"
+        else:
+            k, function = _n("pack3d", packings, "packings"), "rcp_pack3d_many"
+            threads = _n("pack3d", threads, "threads")
+            if not -2**31 <= k < 2**31 or not -2**31 <= threads < 2**31:  # a C int; the library checks >= 1
+                raise Error(function, -2, "packings = %d, threads = %d: expected 1 to 2**31 - 1" % (k, threads))
+        if n >= 2**31:  # refused by the library too (rcp_spheres); not allocated here
+            raise Error(function, EN_RANGE, "spheres = %d: expected 2 <= spheres < 2**31" % n)
+        rows, cols = max(k, 1), max(n, 1)  # what a refused call is given (k < 1 or n < 2: refused)
+        pos = np.empty((rows, cols, 3), dtype=np.float64) if positions else None
+        radii = np.empty((rows, cols), dtype=np.float64)
+        results = (Pack3dResult * rows)()
+        for r in results:
+            r.struct_size = ctypes.sizeof(Pack3dResult)
+        if packings is None:
+            s = _lib.rcp_pack3d(self._h, ctypes.byref(o), results, _ptr(pos), _ptr(radii))
+        else:
+            s = _lib.rcp_pack3d_many(self._h, ctypes.byref(o), k, threads, results, _ptr(pos), _ptr(radii))
+        if errors:
+            raise errors[0]
+        _check(function, s)
+        if packings is None:
+            return Packing3D(list(results), None if pos is None else pos[0], radii[0], True)
+        return Packing3D(list(results), pos, radii, False)
+
     def component_rods(self, n):
         """The rods each component expects among n (n times its share of
         surface, rounded): an int64 array, one per component in order."""
         out = np.zeros(max(self._components, 1), dtype=np.int64)
         _check("rcp_component_rods", _lib.rcp_component_rods(self._h, _n("component_rods", n), _ptr(out, _c_i64)))
         return out[: self._components]
+
+
+def _warning_names(bits):
+    """The names of the RCPACK_PACK3D_WARN_* bits set in bits, in bit order
+    (an unknown bit as "bit <value>")."""
+    names = [PACK3D_WARNINGS[b] for b in sorted(PACK3D_WARNINGS) if bits & b]
+    rest = bits & ~sum(PACK3D_WARNINGS)
+    return names + ["bit %d" % (1 << i) for i in range(63) if rest >> i & 1]
+
+
+class Spheres:
+    """The spheres a 3-D packing of a distribution uses (Distribution.spheres):
+    diameters (float64, shape (n,), largest first), counts (int64, one per
+    component in the order added), warnings (names: "few-spheres",
+    "finite-size"; warning_bits the RCPACK_PACK3D_WARN_* bits) and n_min
+    (the smallest n the distribution can be packed with)."""
+
+    def __init__(self, diameters, counts, bits, n_min):
+        self.diameters, self.counts, self.warning_bits, self.n_min = diameters, counts, bits, n_min
+        self.warnings = _warning_names(bits)
+
+    def __repr__(self):
+        return "Spheres(n=%d, counts=%s, n_min=%d, warnings=%r)" % (self.diameters.size, list(self.counts),
+                                                                   self.n_min, self.warnings)
+
+
+class Packing3D:
+    """One or several 3-D packings (Distribution.pack3d).
+
+    One packing (packings=None): phi, box (the side L of the periodic cube,
+    in the units of the diameters), seed, reduced_pressure (PV/NkT of the
+    last window), stop ("jammed", "collision-cap", "wall-cap" or "time-cap";
+    stop_code the RCP_PACK3D_* value), jammed (bool: stop == "jammed"),
+    collisions (of the protocol), collisions_init (of the growth to
+    phi_init), time, seconds (wall time), contacts (mean contact number of
+    the non-rattlers), rattlers, q6, max_overlap, warnings (names:
+    "few-spheres", "finite-size", "ordered", "not-jammed"; warning_bits the
+    bits), bytes; positions, float64 of shape (N, 3), each sphere's centre
+    in [0, box) (None with positions=False), and radii, float64 of shape
+    (N,), in the order of Distribution.spheres.
+
+    K packings (packings=K, even 1): each field a numpy array of shape (K,)
+    (stop and warnings lists of K), positions of shape (K, N, 3), radii of
+    shape (K, N); len() is K and [k] gives packing k as one packing."""
+
+    _NUMBERS = (("seed", np.uint64), ("phi", np.float64), ("box", np.float64), ("reduced_pressure", np.float64),
+                ("stop_code", np.int64), ("jammed", bool), ("collisions", np.int64),
+                ("collisions_init", np.int64), ("time", np.float64), ("seconds", np.float64),
+                ("contacts", np.float64), ("rattlers", np.int64), ("q6", np.float64), ("max_overlap", np.float64),
+                ("warning_bits", np.int64), ("bytes", np.int64))
+
+    def __init__(self, results, positions, radii, single):
+        self._single = single
+        values = [{"seed": r.seed, "phi": r.phi, "box": r.box, "reduced_pressure": r.reduced_pressure,
+                   "stop_code": r.stop, "jammed": bool(r.jammed), "collisions": r.collisions,
+                   "collisions_init": r.collisions_init, "time": r.time, "seconds": r.seconds,
+                   "contacts": r.contacts, "rattlers": r.rattlers, "q6": r.q6, "max_overlap": r.max_overlap,
+                   "warning_bits": r.warnings, "bytes": r.bytes} for r in results]
+        if single:
+            for k, v in values[0].items():
+                setattr(self, k, v)
+            self.stop = PACK3D_STOPS.get(self.stop_code, "stop %d" % self.stop_code)
+            self.warnings = _warning_names(self.warning_bits)
+        else:
+            for k, dtype in self._NUMBERS:
+                setattr(self, k, np.array([v[k] for v in values], dtype=dtype))
+            self.stop = [PACK3D_STOPS.get(v["stop_code"], "stop %d" % v["stop_code"]) for v in values]
+            self.warnings = [_warning_names(v["warning_bits"]) for v in values]
+        self.positions, self.radii = positions, radii
+        self._results = results
+
+    def __len__(self):
+        if self._single:
+            raise TypeError("one packing (pack3d with packings=None) has no len()")
+        return len(self._results)
+
+    def __getitem__(self, k):
+        """Packing k of several, as one packing (its arrays views of these)."""
+        if self._single:
+            raise TypeError("one packing (pack3d with packings=None) cannot be indexed")
+        k = range(len(self._results))[k]  # IndexError past the end; negative k from the end
+        return Packing3D([self._results[k]], None if self.positions is None else self.positions[k], self.radii[k],
+                         True)
+
+    def __repr__(self):
+        if self._single:
+            return ("Packing3D(phi=%.6f, spheres=%d, stop=%r, collisions=%d, contacts=%.3f, rattlers=%d, q6=%.3f, "
+                    "warnings=%r)" % (self.phi, self.radii.size, self.stop, self.collisions, self.contacts,
+                                      self.rattlers, self.q6, self.warnings))
+        return "Packing3D(packings=%d, spheres=%d, phi=%s)" % (len(self._results), self.radii.shape[1],
+                                                            np.array2string(self.phi, precision=6))
+
+
+def _pack3d_options(spheres, seed, settings):
+    """The rcp_pack3d_options of pack3d's keywords: the library's defaults,
+    then each keyword that is not None (the library checks the values)."""
+    o = Pack3dOptions(struct_size=ctypes.sizeof(Pack3dOptions))
+    _check("rcp_pack3d_defaults", _lib.rcp_pack3d_defaults(ctypes.byref(o)))
+    o.spheres = _n("pack3d", spheres, "spheres")
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or not 0 <= seed < 2**64:
+        raise ValueError("pack3d: seed must be an integer in [0, 2**64), got %r" % (seed,))
+    o.seed = int(seed)
+    for name, value in settings.items():
+        if value is not None:
+            setattr(o, name, int(value) if name == "max_collisions" else float(value))
+    return o
+
+
+def _progress_callback(progress, errors):
+    """A C progress callback calling progress(Pack3dProgress): a true result
+    stops the call (RCP_ECANCELLED); an exception it raises stops it too
+    and is kept in errors, to be raised by pack3d instead."""
+    def call(user, p):
+        if errors:
+            return 1
+        try:
+            return 1 if progress(p.contents) else 0
+        except BaseException as e:  # noqa: B902  (re-raised by pack3d after the C call)
+            errors.append(e)
+            return 1
+    return _PROGRESS(call)
 
 
 def _options(format, unit, column=None, decimal=None):

@@ -38,6 +38,7 @@ const char* name(int s) {
         case RCP_EFORMAT: return "RCP_EFORMAT";
         case RCP_EAMBIGUOUS: return "RCP_EAMBIGUOUS";
         case RCP_EIO: return "RCP_EIO";
+        case RCP_ECANCELLED: return "RCP_ECANCELLED";
         default: return "other";
     }
 }
@@ -77,6 +78,19 @@ struct Row {
 
 int add_psd(rcp_dist* d, const char* text) {
     return rcp_dist_add_psd(d, text, static_cast<int64_t>(std::strlen(text)), RCP_PSD_AUTO, RCP_UNIT_NONE, 1.0, nullptr);
+}
+
+// rcp_pack3d of two spheres of c.d with options edited by f: positions and
+// radii into the sentinels.
+int pack3d_with(Ctx& c, void (*f)(rcp_pack3d_options&)) {
+    rcp_pack3d_options o;
+    o.struct_size = sizeof o;
+    rcp_pack3d_defaults(&o);
+    o.spheres = 2;
+    f(o);
+    rcp_pack3d_result r;
+    r.struct_size = sizeof r;
+    return rcp_pack3d(c.d, &o, &r, c.rods.data(), c.left.data());
 }
 
 std::vector<Row> rows() {
@@ -197,6 +211,23 @@ std::vector<Row> rows() {
         {"rcp_phi_converged_plan", "NULL d", RCP_ENULL, [](Ctx&) { return rcp_phi_converged_plan(nullptr, 0, nullptr, nullptr, nullptr); }},
         {"rcp_phi_converged_plan", "n_max negative", RCP_EN_RANGE, [](Ctx& c) { return rcp_phi_converged_plan(c.d, -1, nullptr, nullptr, nullptr); }},
         {"rcp_phi_converged_plan", "empty distribution", RCP_EEMPTY, [](Ctx& c) { return rcp_phi_converged_plan(c.empty, 0, nullptr, nullptr, nullptr); }},
+        {"rcp_pack3d_defaults", "NULL options", RCP_ENULL, [](Ctx&) { return rcp_pack3d_defaults(nullptr); }},
+        {"rcp_pack3d_defaults", "struct_size too small", RCP_EINVAL, [](Ctx&) { rcp_pack3d_options o; o.struct_size = 8; return rcp_pack3d_defaults(&o); }},
+        {"rcp_spheres", "NULL d", RCP_ENULL, [](Ctx& c) { return rcp_spheres(nullptr, 8, c.rods.data(), nullptr, nullptr, nullptr); }},
+        {"rcp_spheres", "n < 2", RCP_EN_RANGE, [](Ctx& c) { return rcp_spheres(c.d, 1, c.rods.data(), nullptr, nullptr, nullptr); }},
+        {"rcp_spheres", "too few spheres for a component", RCP_EN_RANGE, [](Ctx& c) { rcp_dist_add_mono(c.empty, 1.0, 1.0); rcp_dist_add_mono(c.empty, 100.0, 1.0); return rcp_spheres(c.empty, 8, c.rods.data(), nullptr, nullptr, nullptr); }},
+        {"rcp_spheres", "empty distribution", RCP_EEMPTY, [](Ctx& c) { return rcp_spheres(c.empty, 8, c.rods.data(), nullptr, nullptr, nullptr); }},
+        {"rcp_spheres", "Rosin-Rammler with no finite number of particles", RCP_ERANGE, [](Ctx& c) { rcp_dist_add_rosin_rammler(c.empty, 1.0, 2.0, 1.0); return rcp_spheres(c.empty, 8, c.rods.data(), nullptr, nullptr, nullptr); }},
+        {"rcp_pack3d", "NULL d or result", RCP_ENULL, [](Ctx& c) { return rcp_pack3d(nullptr, nullptr, nullptr, c.rods.data(), c.left.data()); }},
+        {"rcp_pack3d", "result struct_size too small", RCP_EINVAL, [](Ctx& c) { rcp_pack3d_result r; r.struct_size = 8; return rcp_pack3d(c.d, nullptr, &r, nullptr, nullptr); }},
+        {"rcp_pack3d", "spheres < 2", RCP_EN_RANGE, [](Ctx& c) { return pack3d_with(c, [](rcp_pack3d_options& o) { o.spheres = 1; }); }},
+        {"rcp_pack3d", "phi_init outside (0, RCPACK_PACK3D_PHI_INIT_MAX]", RCP_EINVAL, [](Ctx& c) { return pack3d_with(c, [](rcp_pack3d_options& o) { o.phi_init = 0.6; }); }},
+        {"rcp_pack3d", "growth_rate <= 0 or NaN", RCP_EINVAL, [](Ctx& c) { return pack3d_with(c, [](rcp_pack3d_options& o) { o.growth_rate = kNaN; }); }},
+        {"rcp_pack3d", "pressure_max <= 1 or infinite", RCP_EINVAL, [](Ctx& c) { return pack3d_with(c, [](rcp_pack3d_options& o) { o.pressure_max = kInf; }); }},
+        {"rcp_pack3d", "a cap negative", RCP_EINVAL, [](Ctx& c) { return pack3d_with(c, [](rcp_pack3d_options& o) { o.max_wall_seconds = -1.0; }); }},
+        {"rcp_pack3d", "options struct_size too small", RCP_EINVAL, [](Ctx& c) { return pack3d_with(c, [](rcp_pack3d_options& o) { o.struct_size = 8; }); }},
+        {"rcp_pack3d", "empty distribution", RCP_EEMPTY, [](Ctx& c) { rcp_pack3d_result r; r.struct_size = sizeof r; return rcp_pack3d(c.empty, nullptr, &r, nullptr, nullptr); }},
+        {"rcp_pack3d_many", "k < 1 or threads < 1", RCP_EINVAL, [](Ctx& c) { rcp_pack3d_result r; r.struct_size = sizeof r; return rcp_pack3d_many(c.d, nullptr, 1, 0, &r, nullptr, nullptr); }},
         {"rcp_strerror", "unknown code", RCP_SUCCESS, [](Ctx&) { return rcp_strerror(-12345) && rcp_strerror(99) ? RCP_SUCCESS : RCP_EINVAL; }},
         {"rcp_version", "NULL pointers", RCP_SUCCESS, [](Ctx&) { return rcp_version(nullptr, nullptr, nullptr); }},
     };

@@ -10,7 +10,8 @@ The ccall signatures and constants are read from capi/julia/RCPack.jl and
      values are checked; the Julia structs (rcp_psd_info, rcp_psd_options)
      become ctypes structures laid out from their Julia fields, so that their
      sizes are checked against RCPACK_PSD_*_SIZE_* and the calls pass what
-     RCPack.jl passes (tests/data/psd/two_samples.csv for the value column).
+     RCPack.jl passes (tests/data/psd/two_samples.csv for the value column);
+     the 3-D packing structs likewise, with one small packing through them.
 
 Usage: test_ctypes.py LIBRARY   (python3 stdlib only)
 """
@@ -45,7 +46,7 @@ CTYPES = {
 
 
 # Julia field type -> ctypes type, for the structs of RCPack.jl.
-FIELD_CTYPES = {"Int64": ctypes.c_int64, "Cint": ctypes.c_int, "Cdouble": ctypes.c_double,
+FIELD_CTYPES = {"Int64": ctypes.c_int64, "UInt64": ctypes.c_uint64, "Cint": ctypes.c_int, "Cdouble": ctypes.c_double,
                 "Ptr{UInt8}": ctypes.c_char_p, "Cstring": ctypes.c_char_p, "Ptr{Cvoid}": ctypes.c_void_p}
 
 
@@ -153,7 +154,11 @@ class JuliaMatchesHeader(unittest.TestCase):
             with self.subTest(name):
                 self.assertIn(name, structs, "RCPack.jl lacks struct " + name)
                 want = []
+                c_types = self.h.field_c_types[name]
                 for ftype, field, dim in fields:
+                    if c_types[field] == "uint64_t" or ftype == "type(c_funptr)":
+                        want.append((field, {"UInt64"} if ftype != "type(c_funptr)" else {"Ptr{Cvoid}"}))
+                        continue
                     if dim:
                         size = int(dim) if dim.isdigit() else int(next(c.value for c in self.h.constants if c.name == dim))
                         element = {"character(kind=c_char)": "UInt8", "integer(c_int)": "Cint",
@@ -453,6 +458,45 @@ class LibraryThroughJuliaSignatures(unittest.TestCase):
             for i in range(k):
                 self.assertEqual(self.lib.rcp_dist_add_mono(m, d43[i], mix[i]), 0)
             self.assertGreaterEqual(phi.value, self.phi(m, n) - 1e-12)
+
+    def test_pack3d(self):
+        opt, res = self.struct("rcp_pack3d_options"), self.struct("rcp_pack3d_result")
+        self.assertEqual(ctypes.sizeof(opt), self.const("RCPACK_PACK3D_OPTIONS_SIZE_V1"))
+        self.assertEqual(ctypes.sizeof(res), self.const("RCPACK_PACK3D_RESULT_SIZE_V1"))
+        self.assertEqual(opt.progress.offset, 88)
+        with open(JULIA, encoding="utf-8") as fh:
+            text = fh.read()
+        # The sizes RCPack.jl sets are the header's version 1.
+        self.assertIn("rcp_pack3d_options(Int64(RCPACK_PACK3D_OPTIONS_SIZE_V1)", text)
+        self.assertIn("rcp_pack3d_result(Int64(RCPACK_PACK3D_RESULT_SIZE_V1)", text)
+        d = self.dist()
+        self.assertEqual(self.lib.rcp_dist_add_mono(d, 1.0, 1.0), 0)
+        n = 300
+        diameters, counts = (ctypes.c_double * n)(), (ctypes.c_int64 * 1)()
+        bits, n_min = ctypes.c_int64(-1), ctypes.c_int64(-1)
+        self.assertEqual(self.lib.rcp_spheres(d, n, diameters, counts, ctypes.byref(bits), ctypes.byref(n_min)), 0)
+        self.assertEqual((counts[0], bits.value, list(diameters)), (n, 0, [1.0] * n))
+        o = opt(struct_size=self.const("RCPACK_PACK3D_OPTIONS_SIZE_V1"))
+        self.assertEqual(self.lib.rcp_pack3d_defaults(ctypes.byref(o)), 0)
+        self.assertEqual(o.spheres, self.const("RCPACK_PACK3D_SPHERES_DEFAULT"))
+        o.spheres, o.seed = n, 7
+        r = res(struct_size=self.const("RCPACK_PACK3D_RESULT_SIZE_V1"))
+        positions, radii = (ctypes.c_double * (3 * n))(), (ctypes.c_double * n)()
+        self.assertEqual(self.lib.rcp_pack3d(d, ctypes.byref(o), ctypes.byref(r), positions, radii), 0)
+        self.assertTrue(0.55 < r.phi < 0.70 and r.jammed == 1 and r.stop == self.const("RCP_PACK3D_JAMMED"), r.phi)
+        self.assertEqual(r.seed, 7)
+        self.assertTrue(all(0 <= x < r.box for x in positions))
+        self.assertAlmostEqual(math.fsum(4 / 3 * math.pi * x ** 3 for x in radii) / r.box ** 3 / r.phi, 1.0,
+                               delta=1e-12)
+        # Two packings from seed 6: the second is the one above.
+        many = (res * 2)(*[res(struct_size=ctypes.sizeof(res)) for _ in range(2)])
+        o.seed = 6
+        pos2 = (ctypes.c_double * (6 * n))()
+        self.assertEqual(self.lib.rcp_pack3d_many(d, ctypes.byref(o), 2, 2, many, pos2, None), 0)
+        self.assertEqual((many[1].seed, many[1].phi), (7, r.phi))
+        self.assertEqual(list(pos2[3 * n:]), list(positions))
+        o.growth_rate = float("nan")
+        self.assertEqual(self.lib.rcp_pack3d(d, ctypes.byref(o), ctypes.byref(r), None, None), self.const("RCP_EINVAL"))
 
     def test_version(self):
         v = [ctypes.c_int(-1) for _ in range(3)]
