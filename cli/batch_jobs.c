@@ -146,7 +146,11 @@ static int number_field(const cJSON *obj, const char *name, int required, double
     return 1;
 }
 
-static const char *const job_keys[] = {"id", "task", "components", "n", "tol", "lower", "upper", NULL};
+static const char *const job_keys[] = {"id",      "task",     "components", "n",        "tol",         "lower",
+                                       "upper",   "spheres",  "packings",   "seed",     "phi_init",    "growth_rate",
+                                       NULL};
+/* The fields of a pack3d job only, as rcpack pack3d's options. */
+static const char *const pack3d_keys[] = {"spheres", "packings", "seed", "phi_init", "growth_rate", NULL};
 static const char *const lognormal_keys[] = {"kind", "d43", "sigma", "volume", NULL};
 static const char *const mono_keys[] = {"kind", "d", "volume", NULL};
 static const char *const optimize_lognormal_keys[] = {"kind", "d43", "sigma", NULL};
@@ -313,10 +317,77 @@ static void parse_json_id(const cJSON *root, struct batch_job *job) {
 static void parse_json_task(const cJSON *root, struct batch_job *job) {
     const cJSON *task = cJSON_GetObjectItemCaseSensitive(root, "task");
     if (!task) return;
-    if (!(cJSON_IsString(task) && (!strcmp(task->valuestring, "phi") || !strcmp(task->valuestring, "optimize"))))
-        job_fail(job, "\"task\" must be \"phi\" (the default) or \"optimize\"");
+    if (!(cJSON_IsString(task) && (!strcmp(task->valuestring, "phi") || !strcmp(task->valuestring, "optimize") ||
+                                   !strcmp(task->valuestring, "pack3d"))))
+        job_fail(job, "\"task\" must be \"phi\" (the default), \"optimize\" or \"pack3d\"");
     else if (!strcmp(task->valuestring, "optimize"))
         job->opt.action = CLI_OPTIMIZE;
+    else if (!strcmp(task->valuestring, "pack3d"))
+        job->opt.action = CLI_PACK3D;
+}
+
+/* A whole-number field in [lo, hi] (hi at most 2^53, exact in a double). */
+static int whole_field(const cJSON *root, const char *name, double lo, double hi, double *out, struct batch_job *job) {
+    if (!number_field(root, name, 1, 0.0, out, -1, job)) return 0;
+    if (*out == floor(*out) && *out >= lo && *out <= hi) return 1;
+    job_fail(job, "\"%s\" must be a whole number from %.0f to %.0f", name, lo, hi);
+    return 0;
+}
+
+/* A pack3d job's "spheres", "packings", "seed", "phi_init" and
+ * "growth_rate", checked as rcpack pack3d checks its options (the
+ * defaults: rcpack pack3d's). Another job naming one is refused. A pack3d
+ * job's phi_RP is the limit rcpack pack3d gives, so it takes no "n" or
+ * "tol". */
+static void parse_json_pack3d(const cJSON *root, struct batch_job *job) {
+    struct cli_pack3d_options *p = &job->opt.pack3d;
+    if (job->opt.action != CLI_PACK3D) {
+        for (const char *const *k = pack3d_keys; *k; ++k)
+            if (cJSON_GetObjectItemCaseSensitive(root, *k)) {
+                job_fail(job, "\"%s\": only a pack3d job (\"task\": \"pack3d\") takes it", *k);
+                return;
+            }
+        return;
+    }
+    p->spheres = RCPACK_PACK3D_SPHERES_DEFAULT;
+    p->packings = CLI_DEFAULT_PACKINGS;
+    p->seed = 1;
+    p->threads = 1; /* a job's packings one after another: the pool's threads are the batch's parallelism */
+    double v;
+    for (const char *const *k = (const char *const[]){"n", "tol", NULL}; *k; ++k)
+        if (cJSON_GetObjectItemCaseSensitive(root, *k)) {
+            job_fail(job, "a pack3d job takes no \"%s\" (its phi_RP is the limit to %g, as rcpack pack3d's)", *k,
+                     CLI_DEFAULT_TOL);
+            return;
+        }
+    if (cJSON_GetObjectItemCaseSensitive(root, "spheres")) {
+        if (!whole_field(root, "spheres", 2, (double)CLI_MAX_SPHERES, &v, job)) return;
+        p->spheres = (int64_t)v;
+    }
+    if (cJSON_GetObjectItemCaseSensitive(root, "packings")) {
+        if (!whole_field(root, "packings", 1, CLI_MAX_PACKINGS, &v, job)) return;
+        p->packings = (int)v;
+    }
+    if (cJSON_GetObjectItemCaseSensitive(root, "seed")) {
+        if (!whole_field(root, "seed", 0, 9007199254740992.0, &v, job)) return;
+        p->seed = (uint64_t)v;
+    }
+    if (cJSON_GetObjectItemCaseSensitive(root, "phi_init")) {
+        if (!number_field(root, "phi_init", 1, 0.0, &v, -1, job)) return;
+        if (!(v > 0.0 && v <= RCPACK_PACK3D_PHI_INIT_MAX)) {
+            job_fail(job, "\"phi_init\" must be in (0, %g]", RCPACK_PACK3D_PHI_INIT_MAX);
+            return;
+        }
+        p->phi_init = v;
+    }
+    if (cJSON_GetObjectItemCaseSensitive(root, "growth_rate")) {
+        if (!number_field(root, "growth_rate", 1, 0.0, &v, -1, job)) return;
+        if (!(v > 0.0)) {
+            job_fail(job, "\"growth_rate\" must be > 0");
+            return;
+        }
+        p->growth_rate = v;
+    }
 }
 
 /* "components", and at most one of them with "columns": "each". */
@@ -422,6 +493,7 @@ static void parse_json_job(const char *text, const struct batch_defaults *d, str
     parse_json_task(root, job);
     if (!job->error && check_keys(root, job_keys, -1, job)) {
         parse_json_components(root, d, job);
+        parse_json_pack3d(root, job);
         parse_json_n_tol(root, d, job);
         parse_json_bounds(root, job);
         if (job->opt.action == CLI_OPTIMIZE && cJSON_GetObjectItemCaseSensitive(root, "tol"))

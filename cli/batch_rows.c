@@ -15,7 +15,11 @@
 #include "cli_values.h"
 #include "rcpack.h"
 
-const char batch_csv_columns[] = "id,line,status,phi,err,n_used,mode,shares,warnings,message";
+/* The columns of a CSV output; a pack3d job's three are last, so that the
+ * others keep their places. */
+const char batch_csv_columns[] =
+    "id,line,status,phi,err,n_used,mode,shares,warnings,message,phi_3d,phi_3d_sd,phi_3d_packings";
+enum { CSV_COLUMNS = 13 };
 
 /* A CSV field: quoted if it holds a comma, a quote or a blank at either end
  * (quotes doubled); NULL is the empty field. */
@@ -44,6 +48,7 @@ struct row {
     const char *message;
     const double *shares;
     size_t k;
+    const struct pack3d_outcome *p3; /* a pack3d job's packings (phi, err: its phi_RP), or NULL */
 };
 
 /* The warnings, " | "-separated, as one CSV field. */
@@ -63,7 +68,30 @@ static void write_csv_row(FILE *out, const struct batch_job *job, const struct r
     if (w->r) csv_warnings(out, w->r);
     fputc(',', out);
     csv_field(out, w->message);
+    if (w->p3) {
+        fprintf(out, ",%s,%s,", num(w->p3->mean).s, isfinite(w->p3->sd) ? num(w->p3->sd).s : "");
+        for (int j = 0; j < w->p3->k; ++j) fprintf(out, "%s%s", j ? ";" : "", num(w->p3->results[j].phi).s);
+    } else {
+        fputs(",,,", out);
+    }
     fputc('\n', out);
+}
+
+/* A pack3d job's packings in its JSON row: phi_3D, and each packing's
+ * numbers but its wall time (rows do not depend on the run). */
+static void json_pack3d(FILE *out, const struct pack3d_outcome *p) {
+    fprintf(out, ", \"phi_3d\": %s, \"phi_3d_sd\": %s, \"spheres\": %lld, \"packings\": [", num(p->mean).s,
+            isfinite(p->sd) ? num(p->sd).s : "null", (long long)p->n);
+    for (int j = 0; j < p->k; ++j) {
+        const rcp_pack3d_result *r = &p->results[j];
+        fprintf(out,
+                "%s{\"seed\": %llu, \"phi\": %s, \"collisions\": %lld, \"reduced_pressure\": %s, \"contacts\": %s, "
+                "\"rattlers\": %lld, \"q6\": %s, \"jammed\": %s, \"stop\": \"%s\"}",
+                j ? ", " : "", (unsigned long long)r->seed, num(r->phi).s, (long long)r->collisions,
+                num(r->reduced_pressure).s, num(r->contacts).s, (long long)r->rattlers, num(r->q6).s,
+                r->jammed ? "true" : "false", pack3d_stop_name(r->stop));
+    }
+    fputc(']', out);
 }
 
 static void write_json_row(FILE *out, const struct batch_job *job, const struct row *w, const char *phi,
@@ -86,6 +114,7 @@ static void write_json_row(FILE *out, const struct batch_job *job, const struct 
     else fputs("\"warnings\": []", out);
     fputs(", \"message\": ", out);
     json_string(out, w->message);
+    if (w->p3) json_pack3d(out, w->p3);
     fputs("}\n", out);
 }
 
@@ -98,7 +127,7 @@ static void write_row(FILE *out, enum batch_format format, const struct batch_jo
         phi = num(w->r->phi);
         if (w->r->limit && !isinf(w->r->err)) err = num(w->r->err);
         snprintf(n_used, sizeof n_used, "%lld", (long long)w->r->n);
-        mode = w->shares ? "optimize" : w->r->limit ? "limit" : "fixed";
+        mode = w->p3 ? "pack3d" : w->shares ? "optimize" : w->r->limit ? "limit" : "fixed";
     }
     if (format == BATCH_CSV) write_csv_row(out, job, w, phi.s, err.s, n_used, mode);
     else write_json_row(out, job, w, phi.s, err.s, n_used, mode);
@@ -107,7 +136,7 @@ static void write_row(FILE *out, enum batch_format format, const struct batch_jo
 /* The row of a job that did not run: its status and why. */
 static void write_refusal(FILE *out, enum batch_format format, const struct batch_job *job, int exit_status,
                           const char *why) {
-    const struct row w = {exit_status == EXIT_USAGE ? "bad_job" : "failed", NULL, why, NULL, 0};
+    const struct row w = {exit_status == EXIT_USAGE ? "bad_job" : "failed", NULL, why, NULL, 0, NULL};
     write_row(out, format, job, &w);
 }
 
@@ -123,7 +152,7 @@ static int optimize_job(FILE *out, enum batch_format format, const struct batch_
         memset(&r, 0, sizeof r);
         r.phi = res.phi;
         r.n = job->opt.n;
-        const struct row w = {"ok", &r, NULL, res.shares, job->opt.n_components};
+        const struct row w = {"ok", &r, NULL, res.shares, job->opt.n_components, NULL};
         write_row(out, format, job, &w);
     } else {
         write_refusal(out, format, job, status, cli_text_str(&msg));
@@ -148,14 +177,49 @@ static int phi_job(FILE *out, enum batch_format format, const struct batch_job *
         } else if (!r.converged) {
             r.seconds = 0.0; /* the message names no time: rows do not depend on the run */
             tol_not_reached(&job->opt, &r, "phi is the best estimate, err its error bar", &msg);
-            const struct row w = {"not_converged", &r, cli_text_str(&msg), NULL, 0};
+            const struct row w = {"not_converged", &r, cli_text_str(&msg), NULL, 0, NULL};
             write_row(out, format, job, &w);
         } else {
-            const struct row w = {"ok", &r, NULL, NULL, 0};
+            const struct row w = {"ok", &r, NULL, NULL, 0, NULL};
             write_row(out, format, job, &w);
             ok = 1;
         }
         phi_result_free(&r);
+        rcp_dist_destroy(d);
+    }
+    if (status != 0) write_refusal(out, format, job, status, cli_text_str(&msg));
+    cli_text_free(&msg);
+    return ok;
+}
+
+/* A pack3d job (as rcpack pack3d --json, its packings on this thread): 1 if ok. */
+static int pack3d_job(FILE *out, enum batch_format format, const struct batch_job *job) {
+    rcp_dist *d = NULL;
+    struct cli_text msg = CLI_TEXT_INIT;
+    int status = build_distribution(&job->opt, &d, NULL, &msg);
+    int ok = 0;
+    if (status == 0) {
+        struct pack3d_outcome p;
+        struct progress none;
+        memset(&none, 0, sizeof none);
+        status = pack3d_compute(d, &job->opt, job->opt.pack3d.threads, 0, NULL, NULL, &none, &p, &msg);
+        if (status == 0) {
+            struct phi_result r = p.rp; /* phi, err, n_used: phi_RP's; the warnings: the packings' */
+            r.warnings = p.warnings;
+            r.n_warnings = p.n_warnings;
+            if (!r.converged) {
+                struct cli_options rp = job->opt;
+                rp.tol = CLI_DEFAULT_TOL;
+                rp.have_n = 0;
+                r.seconds = 0.0; /* the message names no time: rows do not depend on the run */
+                tol_not_reached(&rp, &r, "phi is the best estimate of phi_RP, err its error bar", &msg);
+            }
+            const struct row w = {r.converged ? "ok" : "not_converged", &r, r.converged ? NULL : cli_text_str(&msg),
+                                  NULL, 0, &p};
+            write_row(out, format, job, &w);
+            ok = r.converged;
+        }
+        pack3d_outcome_free(&p);
         rcp_dist_destroy(d);
     }
     if (status != 0) write_refusal(out, format, job, status, cli_text_str(&msg));
@@ -171,6 +235,8 @@ int batch_run_job(const struct batch_job *job, enum batch_format output, struct 
         write_refusal(out, output, job, EXIT_USAGE, job->error ? job->error : "out of memory");
     else if (job->opt.action == CLI_OPTIMIZE)
         row->ok = optimize_job(out, output, job);
+    else if (job->opt.action == CLI_PACK3D)
+        row->ok = pack3d_job(out, output, job);
     else
         row->ok = phi_job(out, output, job);
     if (fclose(out) != 0 || !row->text || row->len == 0 || row->text[row->len - 1] != '\n') {
@@ -298,11 +364,11 @@ static int row_id_line(const char *row, enum batch_format format, char **id, lon
     *id = NULL;
     if (format == BATCH_CSV) {
         char *buf = malloc(strlen(row) + 1);
-        char *fields[11];
+        char *fields[CSV_COLUMNS + 1];
         if (!buf) return 0;
-        const int n = batch_split_csv(row, buf, fields, 10);
+        const int n = batch_split_csv(row, buf, fields, CSV_COLUMNS);
         char *end = NULL;
-        int ok = n == 10;
+        int ok = n == CSV_COLUMNS;
         if (ok) {
             *line = strtoll(fields[1], &end, 10);
             ok = end != fields[1] && *end == '\0';

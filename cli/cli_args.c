@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "cli_parse.h"
+#include "rcpack.h"
 
 /* ---- the command table ---- */
 
@@ -24,9 +25,10 @@ struct cli_verb {
     cli_check *check;         /* once every option is read */
 };
 
-/* In this order in messages ("phi, optimize, viscosity or batch"). */
+/* In this order in messages ("phi, pack3d, optimize, viscosity or batch"). */
 static const struct cli_verb verbs[] = {
     {"phi", CLI_PHI, cli_usage, "", " (try 'rcpack --help')", 0, NULL, cli_check_phi},
+    {"pack3d", CLI_PACK3D, cli_usage, "", " (try 'rcpack --help')", 0, NULL, cli_check_pack3d},
     {"optimize", CLI_OPTIMIZE, cli_usage, "", " (try 'rcpack --help')", 0, NULL, cli_check_optimize},
     {"viscosity", CLI_VISCOSITY, cli_usage, "", " (try 'rcpack --help')", 0, NULL, cli_check_viscosity},
     {"batch", CLI_BATCH, cli_batch_usage, "batch: ", " (try 'rcpack batch --help')", 1, cli_take_input,
@@ -41,8 +43,9 @@ enum {
     OPTIMIZE = 1 << CLI_OPTIMIZE,
     VISCOSITY = 1 << CLI_VISCOSITY,
     BATCH = 1 << CLI_BATCH,
-    COMPONENTS = PHI | OPTIMIZE | VISCOSITY,
-    PSD = PHI | VISCOSITY,
+    PACK3D = 1 << CLI_PACK3D,
+    COMPONENTS = PHI | OPTIMIZE | VISCOSITY | PACK3D,
+    PSD = PHI | VISCOSITY | PACK3D,
     ALL = COMPONENTS | BATCH
 };
 
@@ -62,8 +65,8 @@ static const struct cli_option options[] = {
     {"--psd-unit", NULL, 1, PSD, NULL, cli_take_psd_unit},
     {"--psd-column", NULL, 1, PSD, NULL, cli_take_psd_column},
     {"--psd-decimal", NULL, 1, PSD, NULL, cli_take_psd_decimal},
-    {"-n", NULL, 1, ALL, "", cli_take_n},
-    {"--tol", NULL, 1, PSD | BATCH, "", cli_take_tol},
+    {"-n", NULL, 1, PHI | OPTIMIZE | VISCOSITY | BATCH, "", cli_take_n},
+    {"--tol", NULL, 1, PHI | VISCOSITY | BATCH, "", cli_take_tol},
     {"--rods", NULL, 1, PHI, "", cli_take_output_file},
     {"--positions", NULL, 1, PHI, "", cli_take_output_file},
     {"--range", NULL, 1, OPTIMIZE, NULL, cli_take_range},
@@ -76,11 +79,18 @@ static const struct cli_option options[] = {
     {"-o", "--output", 1, BATCH, "", cli_take_output},
     {"--output-format", NULL, 1, BATCH, NULL, cli_take_table_format},
     {"--input-format", NULL, 1, BATCH, NULL, cli_take_table_format},
-    {"-j", "--threads", 1, BATCH, NULL, cli_take_threads},
+    {"-j", "--threads", 1, BATCH | PACK3D, NULL, cli_take_threads},
     {"--resume", NULL, 0, BATCH, NULL, cli_take_resume},
     {"--overwrite", NULL, 0, BATCH, NULL, cli_take_overwrite},
     {"--no-progress", NULL, 0, BATCH, NULL, cli_take_no_progress},
     {"--psd-dir", NULL, 1, BATCH, NULL, cli_take_psd_dir},
+    {"--spheres", NULL, 1, PACK3D, "", cli_take_spheres},
+    {"--packings", NULL, 1, PACK3D, "", cli_take_packings},
+    {"--seed", NULL, 1, PACK3D, "", cli_take_seed},
+    {"--phi-init", NULL, 1, PACK3D, "", cli_take_phi_init},
+    {"--growth-rate", NULL, 1, PACK3D, "", cli_take_growth_rate},
+    {"--config", NULL, 1, PACK3D, "", cli_take_pack3d_file},
+    {"--picture", NULL, 1, PACK3D, "", cli_take_pack3d_file},
     {"--help", "-h", 0, ALL, NULL, cli_take_help},
 };
 #define N_OPTIONS (sizeof options / sizeof options[0])
@@ -194,9 +204,12 @@ static void clear(struct cli_options *opt) {
     opt->intrinsic = 2.5;
     opt->batch.output_format = opt->batch.input_format = CLI_FORMAT_UNSET;
     opt->batch.progress = 1;
+    opt->pack3d.spheres = RCPACK_PACK3D_SPHERES_DEFAULT;
+    opt->pack3d.packings = CLI_DEFAULT_PACKINGS;
+    opt->pack3d.seed = 1;
 }
 
-/* "phi, optimize, viscosity or batch" */
+/* "phi, pack3d, optimize, viscosity or batch" */
 static void add_verb_names(struct cli_text *t) {
     for (size_t i = 0; i < N_VERBS; ++i)
         cli_text_add(t, "%s%s", i == 0 ? "" : i + 1 == N_VERBS ? " or " : ", ", verbs[i].name);

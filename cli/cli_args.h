@@ -15,7 +15,16 @@
 #include "cli_text.h"
 
 /* What to do: a verb of the command table, or print the usage or version. */
-enum cli_action { CLI_PHI = 0, CLI_HELP, CLI_VERSION, CLI_OPTIMIZE, CLI_VISCOSITY, CLI_BATCH, CLI_N_ACTIONS };
+enum cli_action {
+    CLI_PHI = 0,
+    CLI_HELP,
+    CLI_VERSION,
+    CLI_OPTIMIZE,
+    CLI_VISCOSITY,
+    CLI_BATCH,
+    CLI_PACK3D,
+    CLI_N_ACTIONS
+};
 
 /* Whose words a message is in: the command line's options (--psd-format
  * lower-edges, -n) or a batch job's fields ("format": "lower-edges", n). */
@@ -51,6 +60,19 @@ struct cli_batch_options {
     char *psd_dir;             /* --psd-dir, else INPUT's directory (malloc'd); NULL: paths as given */
 };
 
+/* rcpack pack3d's own options (and a batch pack3d job's fields). Zero
+ * phi_init and growth_rate: the library's defaults (rcp_pack3d_defaults). */
+struct cli_pack3d_options {
+    int64_t spheres;           /* --spheres N, 2 .. CLI_MAX_SPHERES; default RCPACK_PACK3D_SPHERES_DEFAULT */
+    int packings;              /* --packings K, 1 .. CLI_MAX_PACKINGS; default CLI_DEFAULT_PACKINGS */
+    uint64_t seed;             /* --seed S (seeds S .. S + K - 1, no wrap-around); default 1 */
+    double phi_init;           /* --phi-init, in (0, RCPACK_PACK3D_PHI_INIT_MAX]; 0: the default */
+    double growth_rate;        /* --growth-rate, > 0 and finite; 0: the default */
+    int threads;               /* -j; 0: not given (every core, as rcpack batch) */
+    const char *config_path;   /* --config FILE (points into argv), holding {seed} if packings > 1; or NULL */
+    const char *picture_path;  /* --picture FILE.png (points into argv); or NULL */
+};
+
 struct cli_options {
     enum cli_action action;
     const char *const *usage;   /* CLI_HELP: the text to print, in parts (NULL-terminated) */
@@ -72,6 +94,7 @@ struct cli_options {
     double intrinsic;           /* viscosity --intrinsic, >= 0; default 2.5 (spheres) */
     int quiet;                  /* warnings only into the result, not on stderr (batch jobs) */
     struct cli_batch_options batch; /* CLI_BATCH */
+    struct cli_pack3d_options pack3d; /* CLI_PACK3D, and a batch pack3d job */
 };
 
 /* optimize: rods per phi_RP evaluation without -n. */
@@ -81,8 +104,15 @@ struct cli_options {
 #define CLI_DEFAULT_TOL 1e-4
 /* Most values a --phi list takes. */
 #define CLI_MAX_PHIS 1000
-/* Most threads rcpack batch -j takes. */
+/* Most threads rcpack batch -j and rcpack pack3d -j take. */
 #define CLI_MAX_THREADS 4096
+/* rcpack pack3d: packings without --packings; the most --spheres (below
+ * 2^31, as rcp_spheres takes) and --packings take. */
+#define CLI_DEFAULT_PACKINGS 3
+#define CLI_MAX_SPHERES 2147483647LL
+#define CLI_MAX_PACKINGS 100000
+/* The placeholder of --config FILE that each packing's seed replaces. */
+#define CLI_SEED_PLACEHOLDER "{seed}"
 
 /* Parses argv[1..argc-1] (argv[1] the verb). On success returns 0 and fills
  * *opt (free with cli_free). On a bad argument returns 2 (the command

@@ -42,7 +42,7 @@ int cli_take_table_format(struct cli_parse *p, const char *name, const char *val
     return CLI_TAKE_OK;
 }
 
-/* -j THREADS */
+/* -j THREADS (batch's jobs at once; pack3d's packings at once) */
 int cli_take_threads(struct cli_parse *p, const char *name, const char *value, struct cli_text *err) {
     char *end;
     errno = 0;
@@ -52,7 +52,7 @@ int cli_take_threads(struct cli_parse *p, const char *name, const char *value, s
                      CLI_MAX_THREADS);
         return CLI_TAKE_BAD;
     }
-    p->opt->batch.threads = (int)v;
+    *(p->opt->action == CLI_PACK3D ? &p->opt->pack3d.threads : &p->opt->batch.threads) = (int)v;
     return CLI_TAKE_OK;
 }
 

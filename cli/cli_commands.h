@@ -12,5 +12,6 @@ int cmd_phi(const struct cli_options *opt);
 int cmd_optimize(const struct cli_options *opt);
 int cmd_viscosity(const struct cli_options *opt);
 int cmd_batch(const struct cli_options *opt);
+int cmd_pack3d(const struct cli_options *opt);
 
 #endif

@@ -1,9 +1,9 @@
 /* What the commands of the rcpack command line share, each piece in its
  * own file: the progress line (cli_progress.c), numbers and JSON
  * (cli_json.c), a distribution from the parsed components and the words
- * that name them (cli_dist.c), and phi and the optimizer run with their
- * failures in the caller's words (cli_compute.c). C11 + POSIX threads;
- * only include/rcpack.h of the library. */
+ * that name them (cli_dist.c), and phi, the optimizer and the 3-D
+ * packings run with their failures in the caller's words (cli_compute.c).
+ * C11 + POSIX threads; only include/rcpack.h of the library. */
 #ifndef RCPACK_CLI_COMMON_H
 #define RCPACK_CLI_COMMON_H
 
@@ -28,10 +28,14 @@ struct progress {
     pthread_cond_t wake;
     int running, done, shown;
     const char *stage;
+    char text[160]; /* progress_text's, shown instead of the stage while not empty */
     struct timespec start;
 };
 void progress_start(struct progress *p);
-void progress_stage(struct progress *p, const char *stage); /* stage: a string literal */
+void progress_stage(struct progress *p, const char *stage); /* stage: a string literal; clears the text */
+/* A stage made as it goes ("packing 2 of 3: ..."), copied (cut to fit).
+ * Thread-safe: any thread may call it, and several at once. */
+void progress_text(struct progress *p, const char *text);
 void progress_stop(struct progress *p);                     /* idempotent */
 
 /* Seconds on the monotonic clock. */
@@ -45,12 +49,18 @@ struct num {
     char s[32];
 };
 struct num num(double v);
+/* "%.17g" of v, every number of rcpack pack3d's JSON to 17 significant
+ * digits; "null" if v is not finite. */
+struct num num17(double v);
 
 /* A JSON string, or null for NULL. */
 void json_string(FILE *out, const char *s);
 /* "[{...}, ...]": the components as parsed (kind, sizes, volume), and for
  * each --psd what was read (infos: one per component, or NULL). */
 void json_components(FILE *out, const struct cli_options *opt, const rcp_psd_info *infos);
+/* The same, with "spheres": counts[i] in component i's object (counts NULL: none). */
+void json_components_counted(FILE *out, const struct cli_options *opt, const rcp_psd_info *infos,
+                             const int64_t *counts);
 /* "\"library_version\": \"a.b.c\"" */
 void json_version(FILE *out);
 
@@ -127,6 +137,47 @@ struct optimize_result {
  * supported range named, or the bounds, in the words of opt->words). */
 int run_optimize(const struct cli_options *opt, struct progress *progress, struct optimize_result *r,
                  struct cli_text *msg);
+
+/* 3-D packings of a distribution (rcp_spheres, rcp_pack3d_many) beside its
+ * phi_RP limit, as rcpack pack3d and a batch pack3d job run them. */
+struct pack3d_outcome {
+    rcp_pack3d_options protocol; /* as run: the library's defaults, then the options */
+    int64_t max_collisions;      /* the collision cap in force (protocol.max_collisions 0: 100000 N) */
+    int64_t n;                   /* spheres */
+    int k, threads;              /* packings, threads used */
+    double *diameters;           /* n, largest first (rcp_spheres) */
+    int64_t *counts;             /* spheres of each component, in the order given */
+    int64_t sphere_warnings;     /* rcp_spheres' RCPACK_PACK3D_WARN_* */
+    int *species;                /* n: the component (from 1) of each sphere, or NULL if that cannot be told
+                                    (pack3d_compute says when) */
+    rcp_pack3d_result *results;  /* k, in seed order */
+    double *positions, *radii;   /* k * 3n and k * n (packing j at j * 3n, j * n), or NULL if not asked */
+    double mean, sd;             /* phi_3D: the packings' mean phi and sample sd (NaN for one packing) */
+    struct phi_result rp;        /* phi_RP: the N -> infinity limit as rcpack phi computes it by default */
+    size_t n_warnings;
+    char **warnings;             /* malloc'd, each malloc'd */
+};
+
+/* The distribution's packings as opt->pack3d says, on up to threads
+ * threads (at most one a packing), with the positions and radii if
+ * keep_positions, the progress of each packing (called from its thread)
+ * through callback if not NULL, and the stages on stage. Warnings (a
+ * component with fewer than RCPACK_PACK3D_FEW_SPHERES spheres, finite size,
+ * q6 above 0.1, a packing stopped by a cap) go into out, and on stderr
+ * unless opt->quiet. Returns 0 (the limit may not have converged:
+ * out->rp.converged), or an exit status with a one-line message in msg, in
+ * the words of opt->words. Free out with pack3d_outcome_free. */
+int pack3d_compute(const rcp_dist *d, const struct cli_options *opt, int threads, int keep_positions,
+                   int (*callback)(void *, const rcp_pack3d_progress *), void *user, struct progress *stage,
+                   struct pack3d_outcome *out, struct cli_text *msg);
+void pack3d_outcome_free(struct pack3d_outcome *out);
+
+/* phi_RP - phi_3D's standard error: the packings' sd / sqrt(k) and the
+ * limit's error bar in quadrature (NaN for one packing or no error bar). */
+double pack3d_difference_error(const struct pack3d_outcome *out);
+
+/* "jammed", "collision_cap", "wall_cap", "time_cap" for RCP_PACK3D_*; "unknown" otherwise. */
+const char *pack3d_stop_name(int stop);
 
 /* Flushes stdout: 0, or EXIT_FAILED after a message if writing failed. */
 int flush_stdout(void);

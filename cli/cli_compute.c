@@ -1,5 +1,5 @@
-/* phi and the optimizer as the commands and batch jobs run them, and their
- * failures in the caller's words (see cli_common.h). */
+/* phi, the optimizer and the 3-D packings as the commands and batch jobs
+ * run them, and their failures in the caller's words (see cli_common.h). */
 #define _POSIX_C_SOURCE 200809L
 
 #include <errno.h>
@@ -205,6 +205,273 @@ int run_optimize(const struct cli_options *opt, struct progress *progress, struc
     const int s = rcp_optimize_shares(k, d43, sigma, opt->lower, opt->upper, opt->n, r->shares, &r->phi,
                                       &r->evaluations, &r->simplex);
     return s == RCP_SUCCESS ? 0 : optimize_failure(opt, s, msg);
+}
+
+static const double pi = 3.14159265358979323846;
+
+/* ---- 3-D packings: their warnings ---- */
+
+static void add_pack3d_warning(struct pack3d_outcome *o, int quiet, struct cli_text *text) {
+    char **more = realloc(o->warnings, (o->n_warnings + 1) * sizeof *more);
+    char *w = more ? cli_text_take(text) : NULL;
+    if (more) o->warnings = more;
+    if (!w) return; /* out of memory: the warning is lost, not the result */
+    o->warnings[o->n_warnings++] = w;
+    if (!quiet) fprintf(stderr, "rcpack: warning: %s\n", w);
+}
+
+/* An option in the words of the front end: --phi-init (option), or
+ * "phi_init" (field). */
+static const char *option_name(const struct cli_options *opt, const char *option, const char *field, char *buf,
+                               size_t size) {
+    if (opt->words == CLI_WORDS_BATCH) snprintf(buf, size, "\"%s\"", field);
+    else snprintf(buf, size, "--%s", option);
+    return buf;
+}
+
+/* A component with spheres but fewer than RCPACK_PACK3D_FEW_SPHERES of
+ * them: named, with its count and the N that would give it that many (in
+ * proportion: the counts are shares of N). */
+static void warn_few_spheres(const struct cli_options *opt, struct pack3d_outcome *o) {
+    char name[24];
+    for (size_t i = 0; i < opt->n_components; ++i) {
+        const int64_t c = o->counts[i];
+        if (c >= RCPACK_PACK3D_FEW_SPHERES || (c == 0 && !(opt->components[i].volume > 0.0))) continue;
+        struct cli_text w = CLI_TEXT_INIT;
+        cli_text_add(&w, "component %zu (", i + 1);
+        cli_text_add_component(&w, &opt->components[i]);
+        cli_text_add(&w, ") has %lld of the %lld spheres, fewer than %d: the packing represents it poorly", (long long)c,
+                     (long long)o->n, RCPACK_PACK3D_FEW_SPHERES);
+        if (c > 0)
+            cli_text_add(&w, "; %s %.0f would give it about %d", option_name(opt, "spheres", "spheres", name, sizeof name),
+                         ceil((double)o->n * RCPACK_PACK3D_FEW_SPHERES / (double)c), RCPACK_PACK3D_FEW_SPHERES);
+        add_pack3d_warning(o, opt->quiet, &w);
+        cli_text_free(&w);
+    }
+}
+
+/* The largest sphere above a quarter of the box side at phi = 0.74. */
+static void warn_finite_size(const struct cli_options *opt, struct pack3d_outcome *o) {
+    double volume = 0.0;
+    for (int64_t i = 0; i < o->n; ++i) volume += pi / 6.0 * o->diameters[i] * o->diameters[i] * o->diameters[i];
+    const double side = cbrt(volume / RCPACK_PACK3D_PHI_LIMIT);
+    char name[24];
+    struct cli_text w = CLI_TEXT_INIT;
+    cli_text_add(&w,
+                 "finite size: the largest sphere (D = %.4g) is above a quarter of the box side at phi %g (L = %.4g): "
+                 "phi_3D depends on the box; raise %s",
+                 o->diameters[0], RCPACK_PACK3D_PHI_LIMIT, side, option_name(opt, "spheres", "spheres", name, sizeof name));
+    add_pack3d_warning(o, opt->quiet, &w);
+    cli_text_free(&w);
+}
+
+/* Each packing that is partly ordered, or that a cap stopped. */
+static void warn_packings(const struct cli_options *opt, struct pack3d_outcome *o) {
+    for (int j = 0; j < o->k; ++j) {
+        const rcp_pack3d_result *r = &o->results[j];
+        struct cli_text w = CLI_TEXT_INIT;
+        if (r->warnings & RCPACK_PACK3D_WARN_ORDERED) {
+            cli_text_add(&w, "packing seed %llu: q6 = %.3f above 0.1: crystallisation has begun (the packing is "
+                             "partly ordered, not random)",
+                         (unsigned long long)r->seed, r->q6);
+            add_pack3d_warning(o, opt->quiet, &w);
+        }
+        if (!r->jammed) {
+            const char *cap = r->stop == RCP_PACK3D_COLLISION_CAP ? "the collision cap (max_collisions)"
+                              : r->stop == RCP_PACK3D_WALL_CAP    ? "the wall-time cap (max_wall_seconds)"
+                              : r->stop == RCP_PACK3D_TIME_CAP    ? "the time cap (max_time)"
+                                                                  : "a cap";
+            cli_text_add(&w, "packing seed %llu: stopped by %s at reduced pressure %.3g, below %.3g: not jammed, its "
+                             "phi is below the jammed one",
+                         (unsigned long long)r->seed, cap, r->reduced_pressure, o->protocol.pressure_max);
+            add_pack3d_warning(o, opt->quiet, &w);
+        }
+        cli_text_free(&w);
+    }
+}
+
+/* ---- 3-D packings: which component each sphere is ---- */
+
+/* rcp_spheres gives the spheres of all components in one list, largest
+ * first, and only the count of each. Component i's spheres are its number
+ * quantiles for its own count, which rcp_spheres of that component alone
+ * gives: if those lists, merged, are the mixture's list bit for bit, each
+ * sphere is labelled by the component whose list holds its diameter (equal
+ * diameters of two components are the same sphere size: either label is
+ * true). When a component's list cannot be had (one sphere; a box too small
+ * for it alone) or the lists do not merge exactly, NULL: then no label is
+ * claimed. */
+static int *component_of_spheres(const struct cli_options *opt, const struct pack3d_outcome *o) {
+    const size_t k = opt->n_components;
+    int *species = malloc((size_t)o->n * sizeof *species);
+    double **lists = calloc(k, sizeof *lists);
+    int64_t *next = calloc(k, sizeof *next);
+    int ok = species && lists && next;
+    for (size_t i = 0; ok && i < k; ++i) {
+        if (o->counts[i] == 0) continue;
+        struct cli_options one = *opt;
+        one.components = &opt->components[i];
+        one.n_components = 1;
+        rcp_dist *d = NULL;
+        struct cli_text ignored = CLI_TEXT_INIT;
+        ok = build_distribution(&one, &d, NULL, &ignored) == 0 && (lists[i] = malloc((size_t)o->counts[i] * sizeof **lists)) &&
+             rcp_spheres(d, o->counts[i], lists[i], NULL, NULL, NULL) == RCP_SUCCESS;
+        cli_text_free(&ignored);
+        rcp_dist_destroy(d);
+    }
+    for (int64_t j = 0; ok && j < o->n; ++j) {
+        size_t i = 0;
+        while (i < k && !(next[i] < o->counts[i] && lists[i][next[i]] == o->diameters[j])) ++i;
+        if (i == k) ok = 0;
+        else species[j] = (int)i + 1, ++next[i];
+    }
+    for (size_t i = 0; lists && i < k; ++i) free(lists[i]);
+    free(lists);
+    free(next);
+    if (ok) return species;
+    free(species);
+    return NULL;
+}
+
+/* ---- 3-D packings ---- */
+
+/* rcp_spheres refused: the message. */
+static int spheres_failure(const struct cli_options *opt, int s, int64_t n_min, struct cli_text *msg) {
+    char name[24];
+    option_name(opt, "spheres", "spheres", name, sizeof name);
+    if (s == RCP_EEMPTY) return phi_failure(opt, s, "pack3d", EXIT_USAGE, msg);
+    if (s == RCP_EN_RANGE && n_min > 0 && n_min <= CLI_MAX_SPHERES) {
+        cli_text_add(msg,
+                     "%s %lld: too few spheres for this distribution: %lld is the fewest that give every component a "
+                     "sphere and a box (at phi %g) more than twice as wide as the largest",
+                     name, (long long)opt->pack3d.spheres, (long long)n_min, RCPACK_PACK3D_PHI_LIMIT);
+        return EXIT_USAGE;
+    }
+    if (s == RCP_EN_RANGE) {
+        cli_text_add(msg, "%s %lld: too few spheres for this distribution, and no N up to %lld is enough (every "
+                          "component needs a sphere, the box at phi %g more than twice the largest diameter)",
+                     name, (long long)opt->pack3d.spheres, (long long)CLI_MAX_SPHERES, RCPACK_PACK3D_PHI_LIMIT);
+        return EXIT_USAGE;
+    }
+    cli_text_add(msg, "pack3d: the spheres of the distribution: %s", rcp_strerror(s));
+    return exit_status_of(s);
+}
+
+/* rcp_pack3d_many refused: the message. */
+static int packing_failure(const struct cli_options *opt, int s, double phi_init, struct cli_text *msg) {
+    char name[24];
+    if (s == RCP_ENOTCONV) {
+        cli_text_add(msg, "pack3d: the random start could not place every sphere at phi_init %g: lower %s",
+                     phi_init, option_name(opt, "phi-init", "phi_init", name, sizeof name));
+        return EXIT_USAGE;
+    }
+    cli_text_add(msg, "pack3d: %s", rcp_strerror(s));
+    return s == RCP_EINVAL ? EXIT_USAGE : EXIT_FAILED;
+}
+
+/* The protocol: the library's defaults, then what the options set. */
+static int read_protocol(const struct cli_options *opt, struct pack3d_outcome *o, struct cli_text *msg) {
+    memset(&o->protocol, 0, sizeof o->protocol);
+    o->protocol.struct_size = sizeof o->protocol;
+    const int s = rcp_pack3d_defaults(&o->protocol);
+    if (s != RCP_SUCCESS) {
+        cli_text_add(msg, "pack3d: the library's defaults: %s", rcp_strerror(s));
+        return EXIT_FAILED;
+    }
+    const struct cli_pack3d_options *p = &opt->pack3d;
+    o->protocol.spheres = p->spheres;
+    o->protocol.seed = p->seed;
+    if (p->phi_init > 0.0) o->protocol.phi_init = p->phi_init;
+    if (p->growth_rate > 0.0) o->protocol.growth_rate = p->growth_rate;
+    o->n = p->spheres;
+    o->k = p->packings;
+    o->max_collisions = o->protocol.max_collisions > 0 ? o->protocol.max_collisions : 100000 * o->n;
+    return 0;
+}
+
+/* The packings' mean phi and sample sd. */
+static void statistics(struct pack3d_outcome *o) {
+    double sum = 0.0;
+    for (int j = 0; j < o->k; ++j) sum += o->results[j].phi;
+    o->mean = sum / o->k;
+    double ss = 0.0;
+    for (int j = 0; j < o->k; ++j) ss += (o->results[j].phi - o->mean) * (o->results[j].phi - o->mean);
+    o->sd = o->k > 1 ? sqrt(ss / (o->k - 1)) : NAN;
+}
+
+int pack3d_compute(const rcp_dist *d, const struct cli_options *opt, int threads, int keep_positions,
+                   int (*callback)(void *, const rcp_pack3d_progress *), void *user, struct progress *stage,
+                   struct pack3d_outcome *out, struct cli_text *msg) {
+    memset(out, 0, sizeof *out);
+    int status = read_protocol(opt, out, msg);
+    if (status != 0) return status;
+    out->protocol.progress = callback;
+    out->protocol.user = user;
+    out->threads = threads < out->k ? threads : out->k;
+    const size_t n = (size_t)out->n, k = (size_t)out->k;
+    out->diameters = malloc(n * sizeof *out->diameters);
+    out->counts = calloc(opt->n_components ? opt->n_components : 1, sizeof *out->counts);
+    out->results = calloc(k, sizeof *out->results);
+    if (keep_positions) {
+        out->positions = malloc(3 * n * k * sizeof *out->positions);
+        out->radii = malloc(n * k * sizeof *out->radii);
+    }
+    if (!out->diameters || !out->counts || !out->results || (keep_positions && (!out->positions || !out->radii))) {
+        cli_text_add(msg, "pack3d: out of memory for %lld spheres", (long long)out->n);
+        return EXIT_FAILED;
+    }
+    /* The spheres first: a distribution that N cannot hold is refused before anything runs. */
+    progress_stage(stage, "choosing the spheres");
+    int64_t n_min = 0;
+    int s = rcp_spheres(d, out->n, out->diameters, out->counts, &out->sphere_warnings, &n_min);
+    if (s != RCP_SUCCESS) return spheres_failure(opt, s, n_min, msg);
+    /* phi_RP as rcpack phi gives it by default: the limit to CLI_DEFAULT_TOL, the library's cap. */
+    struct cli_options rp = *opt;
+    rp.tol = CLI_DEFAULT_TOL;
+    rp.n = RCPACK_N_AUTO;
+    rp.have_n = rp.have_tol = 0;
+    s = compute_phi(d, &rp, stage, NULL, &out->rp);
+    if (s != RCP_SUCCESS) return phi_failure(&rp, s, "phi_RP", exit_status_of(s), msg);
+    progress_stage(stage, "packing");
+    for (size_t j = 0; j < k; ++j) out->results[j].struct_size = sizeof out->results[j];
+    s = rcp_pack3d_many(d, &out->protocol, out->k, out->threads, out->results, out->positions, out->radii);
+    out->protocol.progress = NULL; /* not to be called again, nor shown */
+    out->protocol.user = NULL;
+    if (s != RCP_SUCCESS) return packing_failure(opt, s, out->protocol.phi_init, msg);
+    statistics(out);
+    warn_few_spheres(opt, out);
+    if (out->sphere_warnings & RCPACK_PACK3D_WARN_FINITE_SIZE) warn_finite_size(opt, out);
+    warn_packings(opt, out);
+    out->species = component_of_spheres(opt, out);
+    return 0;
+}
+
+double pack3d_difference_error(const struct pack3d_outcome *o) {
+    if (o->k < 2 || !(o->rp.err >= 0.0) || isinf(o->rp.err)) return NAN;
+    return sqrt(o->sd * o->sd / o->k + o->rp.err * o->rp.err);
+}
+
+void pack3d_outcome_free(struct pack3d_outcome *o) {
+    free(o->diameters);
+    free(o->counts);
+    free(o->species);
+    free(o->results);
+    free(o->positions);
+    free(o->radii);
+    phi_result_free(&o->rp);
+    for (size_t i = 0; i < o->n_warnings; ++i) free(o->warnings[i]);
+    free(o->warnings);
+    memset(o, 0, sizeof *o);
+}
+
+const char *pack3d_stop_name(int stop) {
+    switch (stop) {
+        case RCP_PACK3D_JAMMED: return "jammed";
+        case RCP_PACK3D_COLLISION_CAP: return "collision_cap";
+        case RCP_PACK3D_WALL_CAP: return "wall_cap";
+        case RCP_PACK3D_TIME_CAP: return "time_cap";
+        default: return "unknown";
+    }
 }
 
 /* ---- stdout, stderr ---- */

@@ -1,6 +1,8 @@
 /* Numbers and JSON of the command line's output (see cli_common.h). */
 #define _POSIX_C_SOURCE 200809L
 
+#include <inttypes.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -12,6 +14,13 @@ struct num num(double v) {
         snprintf(n.s, sizeof n.s, "%.*g", digits, v);
         if (strtod(n.s, NULL) == v) break;
     }
+    return n;
+}
+
+struct num num17(double v) {
+    struct num n;
+    if (isfinite(v)) snprintf(n.s, sizeof n.s, "%.17g", v);
+    else snprintf(n.s, sizeof n.s, "null");
     return n;
 }
 
@@ -67,7 +76,8 @@ static void json_psd_info_v2(FILE *out, const rcp_psd_info *r) {
     json_mark(out, r->thousands_mark);
 }
 
-/* A psd component: the file, its volume, and what was read. */
+/* A psd component: the file, its volume, and what was read (the object
+ * left open: the caller closes it). */
 static void json_psd_component(FILE *out, const struct cli_component *c, const rcp_psd_info *r) {
     fputs("{\"kind\": \"psd\", \"file\": ", out);
     json_string(out, c->psd_path);
@@ -81,10 +91,10 @@ static void json_psd_component(FILE *out, const struct cli_component *c, const r
         json_psd_info_v2(out, r);
         fputc('}', out);
     }
-    fputc('}', out);
 }
 
-void json_components(FILE *out, const struct cli_options *opt, const rcp_psd_info *infos) {
+void json_components_counted(FILE *out, const struct cli_options *opt, const rcp_psd_info *infos,
+                             const int64_t *counts) {
     fputc('[', out);
     for (size_t i = 0; i < opt->n_components; ++i) {
         const struct cli_component *c = &opt->components[i];
@@ -92,10 +102,16 @@ void json_components(FILE *out, const struct cli_options *opt, const rcp_psd_inf
         if (c->psd_path)
             json_psd_component(out, c, infos ? &infos[i] : NULL);
         else
-            fprintf(out, "{\"kind\": \"%s\", \"d43\": %s, \"sigma\": %s, \"volume\": %s}",
+            fprintf(out, "{\"kind\": \"%s\", \"d43\": %s, \"sigma\": %s, \"volume\": %s",
                     c->mono ? "mono" : "lognormal", num(c->d43).s, num(c->sigma).s, num(c->volume).s);
+        if (counts) fprintf(out, ", \"spheres\": %" PRId64, counts[i]);
+        fputc('}', out);
     }
     fputc(']', out);
+}
+
+void json_components(FILE *out, const struct cli_options *opt, const rcp_psd_info *infos) {
+    json_components_counted(out, opt, infos, NULL);
 }
 
 void json_version(FILE *out) {

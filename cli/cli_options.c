@@ -270,6 +270,85 @@ int cli_take_intrinsic(struct cli_parse *p, const char *name, const char *value,
     return CLI_TAKE_OK;
 }
 
+/* ---- pack3d ---- */
+
+/* --spheres N: a whole number from 2 to CLI_MAX_SPHERES (written as -n is: 2000, 2e3). */
+int cli_take_spheres(struct cli_parse *p, const char *name, const char *value, struct cli_text *err) {
+    double v;
+    if (!cli_parse_number(value, strlen(value), &v) || v != floor(v) || v < 2.0 || v > (double)CLI_MAX_SPHERES) {
+        cli_text_add(err, "%s '%s': expected a whole number of spheres from 2 to %lld", name, cli_quote(value).s,
+                     (long long)CLI_MAX_SPHERES);
+        return CLI_TAKE_BAD;
+    }
+    p->opt->pack3d.spheres = (int64_t)v;
+    return CLI_TAKE_OK;
+}
+
+/* --packings K: a whole number from 1 to CLI_MAX_PACKINGS. */
+int cli_take_packings(struct cli_parse *p, const char *name, const char *value, struct cli_text *err) {
+    double v;
+    if (!cli_parse_number(value, strlen(value), &v) || v != floor(v) || v < 1.0 || v > CLI_MAX_PACKINGS) {
+        cli_text_add(err, "%s '%s': expected a whole number of packings from 1 to %d", name, cli_quote(value).s,
+                     CLI_MAX_PACKINGS);
+        return CLI_TAKE_BAD;
+    }
+    p->opt->pack3d.packings = (int)v;
+    return CLI_TAKE_OK;
+}
+
+/* --seed S: decimal digits, 0 to 2^64 - 1 (the library's seeds are 64-bit). */
+int cli_take_seed(struct cli_parse *p, const char *name, const char *value, struct cli_text *err) {
+    const size_t len = strlen(value);
+    uint64_t v = 0;
+    int ok = len > 0 && len <= 20 && strspn(value, "0123456789") == len;
+    for (size_t i = 0; ok && i < len; ++i) {
+        const unsigned d = (unsigned)(value[i] - '0');
+        ok = v <= (UINT64_MAX - d) / 10;
+        v = 10 * v + d;
+    }
+    if (!ok) {
+        cli_text_add(err, "%s '%s': expected a whole number from 0 to %llu (decimal digits)", name,
+                     cli_quote(value).s, (unsigned long long)UINT64_MAX);
+        return CLI_TAKE_BAD;
+    }
+    p->opt->pack3d.seed = v;
+    return CLI_TAKE_OK;
+}
+
+/* --phi-init X: in (0, RCPACK_PACK3D_PHI_INIT_MAX]. */
+int cli_take_phi_init(struct cli_parse *p, const char *name, const char *value, struct cli_text *err) {
+    double v;
+    if (!cli_parse_one(name, value, &v, err)) return CLI_TAKE_BAD;
+    if (!(v > 0.0 && v <= RCPACK_PACK3D_PHI_INIT_MAX)) {
+        cli_text_add(err, "%s '%s': must be in (0, %g]", name, cli_quote(value).s, RCPACK_PACK3D_PHI_INIT_MAX);
+        return CLI_TAKE_BAD;
+    }
+    p->opt->pack3d.phi_init = v;
+    return CLI_TAKE_OK;
+}
+
+/* --growth-rate G: > 0 and finite (cli_parse_one refuses NaN and infinity). */
+int cli_take_growth_rate(struct cli_parse *p, const char *name, const char *value, struct cli_text *err) {
+    double v;
+    if (!cli_parse_one(name, value, &v, err)) return CLI_TAKE_BAD;
+    if (!(v > 0.0)) {
+        cli_text_add(err, "%s '%s': must be > 0", name, cli_quote(value).s);
+        return CLI_TAKE_BAD;
+    }
+    p->opt->pack3d.growth_rate = v;
+    return CLI_TAKE_OK;
+}
+
+/* --config FILE, --picture FILE */
+int cli_take_pack3d_file(struct cli_parse *p, const char *name, const char *value, struct cli_text *err) {
+    if (value[0] == '\0') {
+        cli_text_add(err, "%s: empty file name", name);
+        return CLI_TAKE_BAD;
+    }
+    *(!strcmp(name, "--config") ? &p->opt->pack3d.config_path : &p->opt->pack3d.picture_path) = value;
+    return CLI_TAKE_OK;
+}
+
 /* ---- files, flags ---- */
 
 /* --rods FILE, --positions FILE */
@@ -390,5 +469,31 @@ int cli_check_viscosity(struct cli_parse *p, struct cli_text *err) {
         return 0;
     }
     if (opt->n_components > 0) cli_default_n_tol(opt);
+    return 1;
+}
+
+int cli_check_pack3d(struct cli_parse *p, struct cli_text *err) {
+    const struct cli_options *opt = p->opt;
+    const struct cli_pack3d_options *o = &opt->pack3d;
+    if (!psd_options_used(p, err)) return 0;
+    if (opt->n_components == 0) {
+        cli_text_add(err,
+                     "pack3d: no component given (use --lognormal D43,SIGMA,VOLUME, --mono D,VOLUME or --psd FILE)");
+        return 0;
+    }
+    if (o->seed > UINT64_MAX - (uint64_t)(o->packings - 1)) {
+        cli_text_add(err, "--seed %llu: the seeds of %d packings would pass 2^64 - 1", (unsigned long long)o->seed,
+                     o->packings);
+        return 0;
+    }
+    if (o->config_path && o->packings > 1 && !strstr(o->config_path, CLI_SEED_PLACEHOLDER)) {
+        cli_text_add(err, "--config '%s': with --packings %d the name must hold %s (each packing's seed replaces it)",
+                     cli_quote(o->config_path).s, o->packings, CLI_SEED_PLACEHOLDER);
+        return 0;
+    }
+    if (o->config_path && o->picture_path && !strcmp(o->config_path, o->picture_path)) {
+        cli_text_add(err, "--config and --picture name the same file '%s'", cli_quote(o->picture_path).s);
+        return 0;
+    }
     return 1;
 }

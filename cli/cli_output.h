@@ -1,5 +1,6 @@
 /* The one writer of the command line's output files (cli_output.c): phi's
- * --rods and --positions, batch's -o. The same rules for every command:
+ * --rods and --positions, pack3d's --config and --picture, batch's -o. The
+ * same rules for every command:
  *
  *  - "-" is stdout;
  *  - a device, a FIFO, or a path under /dev or /proc (/dev/stdout) is

@@ -39,13 +39,16 @@ typedef int cli_take(struct cli_parse *p, const char *name, const char *value, s
 cli_take cli_take_component, cli_take_psd, cli_take_psd_format, cli_take_psd_unit, cli_take_psd_column,
     cli_take_psd_decimal, cli_take_range, cli_take_n, cli_take_tol, cli_take_bounds, cli_take_phis,
     cli_take_phi_max, cli_take_intrinsic, cli_take_output_file, cli_take_json, cli_take_help;
-/* batch (cli_batch_args.c) */
+/* batch (cli_batch_args.c; -j is pack3d's too) */
 cli_take cli_take_input, cli_take_output, cli_take_table_format, cli_take_threads, cli_take_resume,
     cli_take_overwrite, cli_take_no_progress, cli_take_psd_dir;
+/* pack3d (cli_options.c) */
+cli_take cli_take_spheres, cli_take_packings, cli_take_seed, cli_take_phi_init, cli_take_growth_rate,
+    cli_take_pack3d_file;
 
 /* The checks once every option is read: 1, or 0 after a message. */
 typedef int cli_check(struct cli_parse *p, struct cli_text *err);
-cli_check cli_check_phi, cli_check_optimize, cli_check_viscosity, cli_check_batch;
+cli_check cli_check_phi, cli_check_optimize, cli_check_viscosity, cli_check_batch, cli_check_pack3d;
 
 /* The default of n and tol once every option is read (phi, viscosity,
  * batch): the limit to CLI_DEFAULT_TOL unless -n alone asks for a fixed N;

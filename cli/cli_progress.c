@@ -27,7 +27,7 @@ static void *progress_main(void *arg) {
         if (p->done) break;
         const double s = seconds_since(&p->start);
         if (s >= 1.0) {
-            fprintf(stderr, "\rrcpack: %s ... %.1f s\033[K", p->stage, s);
+            fprintf(stderr, "\rrcpack: %s ... %.1f s\033[K", p->text[0] ? p->text : p->stage, s);
             fflush(stderr);
             p->shown = 1;
         }
@@ -50,6 +50,14 @@ void progress_stage(struct progress *p, const char *stage) {
     if (!p->running) return;
     pthread_mutex_lock(&p->lock);
     p->stage = stage;
+    p->text[0] = '\0';
+    pthread_mutex_unlock(&p->lock);
+}
+
+void progress_text(struct progress *p, const char *text) {
+    if (!p->running) return; /* set before the workers start, unchanged until they are joined */
+    pthread_mutex_lock(&p->lock);
+    snprintf(p->text, sizeof p->text, "%s", text);
     pthread_mutex_unlock(&p->lock);
 }
 

@@ -10,6 +10,13 @@
 #include "cli_common.h"
 #include "cli_output.h"
 
+/* What the limit's error bar is, and is not (the text's note line, and
+ * --json's "note"). */
+static const char limit_note[] =
+    "+- is the numerical error of the RP limit, not the model's distance from 3-D packings (see rcpack pack3d)";
+static const char fixed_note[] =
+    "phi is the rod model's phi_RP at N rods; its distance from 3-D packings: see rcpack pack3d";
+
 /* One run of the command: what it holds until it ends. */
 struct phi_run {
     const struct cli_options *opt;
@@ -151,6 +158,10 @@ static void print_json(const struct phi_run *run) {
     printf(", \"positions_file\": ");
     json_string(stdout, opt->positions_path);
     if (opt->positions_path) printf(", \"line_length\": %s", num(run->line_length).s);
+    printf(", \"error_kind\": ");
+    json_string(stdout, res->limit ? "numerical (RP limit)" : NULL);
+    printf(", \"note\": ");
+    json_string(stdout, res->limit ? limit_note : fixed_note);
     printf(", ");
     json_version(stdout);
     printf("}\n");
@@ -162,6 +173,7 @@ static void print_text(const struct phi_run *run) {
         printf("phi = ");
         print_estimate(stdout, res->phi, res->err);
         printf("  (N -> infinity limit, from N up to %lld rods; f = %g)\n", (long long)res->n, RCPACK_GAP_FRACTION);
+        printf("note: %s\n", limit_note);
     } else {
         printf("phi = %.12f  (N = %lld rods, f = %g)\n", res->phi, (long long)run->opt->n, RCPACK_GAP_FRACTION);
     }

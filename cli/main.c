@@ -22,11 +22,11 @@ static int print_version(const struct cli_options *opt) {
 
 typedef int command(const struct cli_options *opt);
 
-/* What each action of cli_parse runs (cmd_pack3d would be one more line,
- * its verb one more row of the command table). */
+/* What each action of cli_parse runs. */
 static command *const commands[CLI_N_ACTIONS] = {
     [CLI_PHI] = cmd_phi,           [CLI_OPTIMIZE] = cmd_optimize, [CLI_VISCOSITY] = cmd_viscosity,
     [CLI_BATCH] = cmd_batch,       [CLI_HELP] = print_usage,      [CLI_VERSION] = print_version,
+    [CLI_PACK3D] = cmd_pack3d,
 };
 
 int main(int argc, char **argv) {

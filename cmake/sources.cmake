@@ -62,7 +62,9 @@ set(RCPACK_CAPI_SOURCES
 set(RCPACK_CLI_PARSER_SOURCES cli/cli_text.c cli/cli_values.c cli/cli_psd_words.c cli/cli_args.c
   cli/cli_options.c cli/cli_batch_args.c cli/cli_usage.c)
 set(RCPACK_CLI_SOURCES cli/main.c cli/cmd_phi.c cli/cmd_viscosity.c cli/cmd_optimize.c cli/cmd_batch.c
+  cli/cmd_pack3d.c
   cli/cli_output.c cli/cli_progress.c cli/cli_json.c cli/cli_dist.c cli/cli_compute.c
+  cli/cli_xyz.c cli/cli_png.c
   cli/batch_jobs.c cli/batch_rows.c cli/batch_pool.c cli/batch_output.c)
 
 # Absolute paths: list(TRANSFORM ... PREPEND).

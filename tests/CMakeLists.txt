@@ -213,6 +213,16 @@ endforeach()
 add_test(NAME cli_psd
   COMMAND Python3::Interpreter ${TESTS}/cli/test_cli_psd.py $<TARGET_FILE:rcpack_cli>
     ${TESTS}/data ${CMAKE_CURRENT_BINARY_DIR}/cli_psd_work)
+# rcpack pack3d: its output, files and bad arguments, and batch pack3d jobs
+# (a few hundred spheres, two packings: seconds).
+foreach(part values:Values files:Files bad_args:BadArguments progress:Progress batch:Batch)
+  string(REPLACE ":" ";" part ${part})
+  list(GET part 0 name)
+  list(GET part 1 case)
+  add_test(NAME cli_pack3d_${name}
+    COMMAND Python3::Interpreter ${TESTS}/cli/test_cli_pack3d.py $<TARGET_FILE:rcpack_cli>
+      ${CMAKE_CURRENT_BINARY_DIR}/cli_pack3d_${name} ${case})
+endforeach()
 # rcpack batch; the MPI case only where the command line is built with MPI
 # (cli/CMakeLists.txt), else skipped.
 foreach(part values:Values threads:Threads resume:Resume bad:Bad progress:Progress outputs:Outputs)

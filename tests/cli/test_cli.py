@@ -334,7 +334,9 @@ class Tolerance(unittest.TestCase):
         self.assertEqual(p.returncode, 0, p.stderr)
         text = p.stdout.decode()
         self.assertRegex(text, r"^phi = 0\.7072\d+ \+- 0\.0+\d\d  \(N -> infinity limit, from N up to \d+ rods; "
-                               r"f = 0\.7654\)\n$")
+                               r"f = 0\.7654\)\n"
+                               r"note: \+- is the numerical error of the RP limit, not the model's distance from "
+                               r"3-D packings \(see rcpack pack3d\)\n$")
         # Only the digits the error bar supports: the last printed digit is
         # the second significant digit of the error.
         value, err = re.match(r"^phi = (\S+) \+- (\S+) ", text).groups()
@@ -349,11 +351,17 @@ class Tolerance(unittest.TestCase):
         self.assertEqual(out["tol"], 1e-4)
         self.assertLessEqual(out["err"], 1e-4)
         self.assertLessEqual(abs(out["phi"] - limit("lognormal_s1.00")), out["err"])
+        # err is the limit's numerical error, and says so; the model's distance is rcpack pack3d's.
+        self.assertEqual(out["error_kind"], "numerical (RP limit)")
+        self.assertIn("not the model's distance from 3-D packings", out["note"])
+        self.assertIn("rcpack pack3d", out["note"])
         text = run(["phi", "--lognormal", "1,1,1"]).stdout.decode()
         self.assertIn("N -> infinity limit", text)
         # -n alone: phi at that N, as the paper reports it.
         fixed, _ = self.json(["phi", "--lognormal", "1,1,1", "-n", "64000"])
         self.assertIs(fixed["limit"], False)
+        self.assertIsNone(fixed["error_kind"])  # no error bar at fixed N
+        self.assertIn("rcpack pack3d", fixed["note"])
         self.assertEqual(round(fixed["phi"], 12), 0.80137985498)  # Table 1, sigma = 1, N = 64,000
 
     def test_under_resolved_component_warns(self):
@@ -603,7 +611,7 @@ class Outputs(unittest.TestCase):
         self.assertEqual(p.returncode, 0, p.stderr)
         lines = p.stdout.decode().splitlines()
         self.assertTrue(lines[0].startswith("# rcpack rods (Eq. 24): N = 3"), lines)
-        self.assertEqual(len(lines), 1 + 3 + 1)  # the rods, then the result
+        self.assertEqual(len(lines), 1 + 3 + 1)  # the rods, then the result (fixed N: no error bar, no note)
         self.assertTrue(lines[-1].startswith("phi = "))
         self.assertEqual(os.listdir(self.real), [])  # no file named '-'
 

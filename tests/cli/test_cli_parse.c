@@ -64,6 +64,17 @@ static int parse_checked(int argc, char **argv, struct cli_options *opt) {
         for (size_t i = 0; i < opt->n_phis; ++i) CHECK(opt->phis[i] >= 0 && opt->phis[i] < 1, "phi %zu", i);
         CHECK((opt->phi_max > 0) != (opt->n_components > 0), "viscosity: phi_max xor components");
         CHECK(opt->intrinsic >= 0 && isfinite(opt->intrinsic), "intrinsic");
+    } else if (opt->action == CLI_PACK3D) {
+        const struct cli_pack3d_options *p = &opt->pack3d;
+        CHECK(opt->n_components > 0, "pack3d: no component");
+        CHECK(p->spheres >= 2 && p->spheres <= CLI_MAX_SPHERES, "pack3d: spheres %lld", (long long)p->spheres);
+        CHECK(p->packings >= 1 && p->packings <= CLI_MAX_PACKINGS, "pack3d: packings %d", p->packings);
+        CHECK(p->seed <= UINT64_MAX - (uint64_t)(p->packings - 1), "pack3d: seeds wrap around");
+        CHECK(p->phi_init == 0 || (p->phi_init > 0 && p->phi_init <= RCPACK_PACK3D_PHI_INIT_MAX), "pack3d: phi_init");
+        CHECK(p->growth_rate == 0 || (p->growth_rate > 0 && isfinite(p->growth_rate)), "pack3d: growth_rate");
+        CHECK(p->threads >= 0 && p->threads <= CLI_MAX_THREADS && opt->batch.threads == 0, "pack3d: threads");
+        CHECK(!p->config_path || p->packings == 1 || strstr(p->config_path, CLI_SEED_PLACEHOLDER), "pack3d: {seed}");
+        CHECK(opt->tol == 0 && !opt->rods_path && !opt->phis, "pack3d: foreign options");
     } else if (opt->action == CLI_PHI) {
         CHECK(opt->n_components > 0, "no component");
         CHECK(opt->tol == 0 || (opt->tol > 0 && isfinite(opt->tol) && !opt->rods_path && !opt->positions_path),
@@ -133,6 +144,16 @@ static const struct expected table[] = {
     {{"phi", "--mono", "1,1", "--rods", "r.txt"}, 2, 0, 0, "--rods needs one fixed -n N"},
     {{"phi", "--mono", "1,1", "--positions=p.txt", "-n10", "--tol", "1e-3"}, 2, 0, 0, "(not --tol)"},
     {{"optimize", "--mono", "1", "--mono", "2"}, 0, CLI_DEFAULT_N, 2, NULL},
+    {{"pack3d", "--mono", "1,1", "--psd", "a.csv", "--spheres", "2e3", "-j", "2"}, 0, CLI_DEFAULT_N, 2, NULL},
+    {{"pack3d", "--mono", "1,1", "--packings", "2", "--config", "c{seed}.xyz"}, 0, CLI_DEFAULT_N, 1, NULL},
+    {{"pack3d", "--mono", "1,1", "--packings", "2", "--config", "c.xyz"}, 2, 0, 0, "must hold {seed}"},
+    {{"pack3d", "--mono", "1,1", "--spheres", "1"}, 2, 0, 0, "--spheres '1'"},
+    {{"pack3d", "--mono", "1,1", "--spheres", "2147483648"}, 2, 0, 0, "--spheres '2147483648'"},
+    {{"pack3d", "--mono", "1,1", "--seed", "18446744073709551615"}, 2, 0, 0, "would pass 2^64 - 1"},
+    {{"pack3d", "--mono", "1,1", "--phi-init", "0.5000001"}, 2, 0, 0, "must be in (0, 0.5]"},
+    {{"pack3d", "--mono", "1,1", "--growth-rate", "-0"}, 2, 0, 0, "must be > 0"},
+    {{"pack3d", "--mono", "1,1", "--tol", "1e-3"}, 2, 0, 0, "--tol is not an option of 'pack3d'"},
+    {{"phi", "--mono", "1,1", "--spheres", "100"}, 2, 0, 0, "--spheres is not an option of 'phi'"},
     {{"phi", "--mono", "2,0.5", "-n", "1099511627776"}, 0, 1099511627776LL, 1, NULL},
     {{"phi", "--mono", "2,0.5", "-n", "1099511627777"}, 2, 0, 0, "-n '1099511627777'"},
     {{"phi", "--mono", "2,0.5", "-n", "0x10"}, 2, 0, 0, "-n '0x10'"},
@@ -142,8 +163,8 @@ static const struct expected table[] = {
     {{"phi", "--lognormal"}, 2, 0, 0, "--lognormal: missing value"},
     {{"phi", "--mono", "1,1", "-n9", "--rods", "a", "--positions", "a"}, 2, 0, 0, "same file"},
     {{"phi", "--mono", "1,-0"}, 0, RCPACK_N_AUTO, 1, NULL}, /* -0 is >= 0 */
-    {{"nope"}, 2, 0, 0, "unknown command 'nope' (expected phi, optimize, viscosity or batch; try 'rcpack --help')"},
-    {{"--mono"}, 2, 0, 0, "'--mono': expected a command first: phi, optimize, viscosity or batch"},
+    {{"nope"}, 2, 0, 0, "unknown command 'nope' (expected phi, pack3d, optimize, viscosity or batch; try 'rcpack --help')"},
+    {{"--mono"}, 2, 0, 0, "'--mono': expected a command first: phi, pack3d, optimize, viscosity or batch"},
     {{NULL}, 2, 0, 0, "missing command"},
     {{"phi", "--mono", "1,1", "--bogus"}, 2, 0, 0, "unknown option '--bogus' (try 'rcpack --help')"},
     {{"phi", "--mono", "1,1", "stray"}, 2, 0, 0, "unexpected argument 'stray' (try 'rcpack --help')"},
@@ -191,7 +212,9 @@ static const char *const pool[] = {
     "--lower", "--upper", "0.5,0.6", "0.1,0.2,0.3", "--phi", "--phi=0.5,0.6", "--phi-max", "0.64", "--intrinsic",
     "2.5", "--mono=3", "--lognormal=1,0.5", "1,0.5", "--phi-max=0.64", "batch", "-o", "-o-", "--output=x",
     "--resume", "--overwrite", "-j", "-j3", "--threads=0", "--psd-dir", "--input-format=csv", "--output-format",
-    "jsonl", "--no-progress", "in.jsonl", "-",
+    "jsonl", "--no-progress", "in.jsonl", "-", "pack3d", "--spheres", "--spheres=300", "--packings=2",
+    "--packings", "--seed", "--seed=18446744073709551615", "--phi-init=0.2", "--growth-rate", "--config=c{seed}",
+    "--config", "--picture=p.png", "{seed}",
 };
 #define POOL (sizeof pool / sizeof pool[0])
 
@@ -347,6 +370,26 @@ int main(void) {
         }
         cli_free(&opt);
     }
+    /* pack3d's options as given; the defaults otherwise. */
+    {
+        char *given[] = {"rcpack", "pack3d", "--mono", "1,1", "--spheres", "300", "--packings", "4", "--seed",
+                         "18446744073709551612", "--phi-init", "0.3", "--growth-rate", "0.5", "-j", "3",
+                         "--config", "x{seed}", "--picture", "p.png"};
+        CHECK(parse_checked(20, given, &opt) == 0, "pack3d with every option");
+        const struct cli_pack3d_options *p = &opt.pack3d;
+        CHECK(p->spheres == 300 && p->packings == 4 && p->seed == 18446744073709551612ULL && p->phi_init == 0.3 &&
+                  p->growth_rate == 0.5 && p->threads == 3 && !strcmp(p->config_path, "x{seed}") &&
+                  !strcmp(p->picture_path, "p.png"),
+              "pack3d options");
+        cli_free(&opt);
+        char *bare[] = {"rcpack", "pack3d", "--lognormal", "1,0.5,1"};
+        CHECK(parse_checked(4, bare, &opt) == 0, "pack3d with defaults");
+        CHECK(opt.pack3d.spheres == RCPACK_PACK3D_SPHERES_DEFAULT && opt.pack3d.packings == CLI_DEFAULT_PACKINGS &&
+                  opt.pack3d.seed == 1 && opt.pack3d.phi_init == 0 && opt.pack3d.growth_rate == 0 &&
+                  opt.pack3d.threads == 0 && !opt.pack3d.config_path && !opt.pack3d.picture_path && opt.json == 0,
+              "pack3d defaults");
+        cli_free(&opt);
+    }
     /* The mini-fuzzer. */
     char buf[8][96];
     int accepted = 0, rejected = 0, by_action[8] = {0};
@@ -378,6 +421,7 @@ int main(void) {
         if (iter % 9 == 6 && argc > 2) argv[2] = "--phi=0.3,0.5"; /* viscosity needs it */
         if (iter % 6 == 1 && argc > 1) argv[1] = "batch";
         if (iter % 12 == 1 && argc > 2) argv[2] = "in.jsonl"; /* batch needs it */
+        if (iter % 12 == 7 && argc > 1) argv[1] = "pack3d";
         if (parse_checked(argc, argv, &opt) == 0) {
             ++accepted;
             ++by_action[opt.action];
@@ -386,11 +430,12 @@ int main(void) {
         }
         cli_free(&opt);
     }
-    printf("table: %zu cases; fuzz: %d accepted (%d optimize, %d viscosity, %d batch), %d rejected\n",
+    printf("table: %zu cases; fuzz: %d accepted (%d optimize, %d viscosity, %d batch, %d pack3d), %d rejected\n",
            sizeof table / sizeof table[0], accepted, by_action[CLI_OPTIMIZE], by_action[CLI_VISCOSITY],
-           by_action[CLI_BATCH], rejected);
+           by_action[CLI_BATCH], by_action[CLI_PACK3D], rejected);
     CHECK(accepted > 100 && rejected > 100, "the fuzzer should reach both outcomes");
-    CHECK(by_action[CLI_OPTIMIZE] > 10 && by_action[CLI_VISCOSITY] > 10 && by_action[CLI_BATCH] > 10,
+    CHECK(by_action[CLI_OPTIMIZE] > 10 && by_action[CLI_VISCOSITY] > 10 && by_action[CLI_BATCH] > 10 &&
+              by_action[CLI_PACK3D] > 10,
           "the fuzzer should reach every command");
     check_messages();
     return failures == 0 ? 0 : 1;
