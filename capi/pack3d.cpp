@@ -207,7 +207,7 @@ int pack_many(const rcp_dist* d, const rcp_pack3d_options* in, int k, int thread
     rcp_pack3d_options o;
     if (const int s = read_options(in, &o); s != RCP_SUCCESS) return s;
     const std::int64_t n = o.spheres;
-    if (n < 2 || n >= (std::int64_t(1) << 31)) return RCP_EN_RANGE;
+    if (n < 2 || n >= (std::int64_t(1) << 31) - 1) return RCP_EN_RANGE;
     if (positions && static_cast<std::uint64_t>(n) * 3 * static_cast<std::uint64_t>(k) > (std::uint64_t(1) << 60))
         return RCP_EN_RANGE;
 
@@ -238,6 +238,8 @@ int pack_many(const rcp_dist* d, const rcp_pack3d_options* in, int k, int thread
                 continue;
             }
             run(jobs[j]);
+            // A packing that fails fails the call: the others stop too.
+            if (jobs[j].status != RCP_SUCCESS) cancel.store(true);
         }
     };
     const int nt = std::min(threads, k);
@@ -250,8 +252,14 @@ int pack_many(const rcp_dist* d, const rcp_pack3d_options* in, int k, int thread
     worker();
     for (std::thread& t : pool) t.join();
 
-    for (const Job& job : jobs)
-        if (job.status != RCP_SUCCESS) return job.status;
+    // The first failure in seed order that is not the stop it caused in
+    // the others; else the callback's cancel.
+    int cancelled = RCP_SUCCESS;
+    for (const Job& job : jobs) {
+        if (job.status == RCP_ECANCELLED) cancelled = RCP_ECANCELLED;
+        else if (job.status != RCP_SUCCESS) return job.status;
+    }
+    if (cancelled != RCP_SUCCESS) return cancelled;
     const std::size_t stride = static_cast<std::size_t>(results[0].struct_size);
     const std::size_t n3 = 3 * static_cast<std::size_t>(n);
     for (int j = 0; j < k; ++j) {

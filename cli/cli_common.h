@@ -145,11 +145,10 @@ struct pack3d_outcome {
     int64_t max_collisions;      /* the collision cap in force (protocol.max_collisions 0: 100000 N) */
     int64_t n;                   /* spheres */
     int k, threads;              /* packings, threads used */
-    double *diameters;           /* n, largest first (rcp_spheres) */
+    double *diameters;           /* n, component by component, each largest first (rcp_spheres) */
     int64_t *counts;             /* spheres of each component, in the order given */
     int64_t sphere_warnings;     /* rcp_spheres' RCPACK_PACK3D_WARN_* */
-    int *species;                /* n: the component (from 1) of each sphere, or NULL if that cannot be told
-                                    (pack3d_compute says when) */
+    int *species;                /* n: the component (from 1) of each sphere */
     rcp_pack3d_result *results;  /* k, in seed order */
     double *positions, *radii;   /* k * 3n and k * n (packing j at j * 3n, j * n), or NULL if not asked */
     double mean, sd;             /* phi_3D: the packings' mean phi and sample sd (NaN for one packing) */

@@ -12,13 +12,18 @@
 
 /* ---- phi: fixed N or the limit ---- */
 
-static void add_warning(struct phi_result *r, int quiet, struct cli_text *text) {
-    char **more = realloc(r->warnings, (r->n_warnings + 1) * sizeof *more);
+/* A warning appended to a result's list (phi's or the packings'), and shown. */
+static void add_warning_to(char ***warnings, size_t *n_warnings, int quiet, struct cli_text *text) {
+    char **more = realloc(*warnings, (*n_warnings + 1) * sizeof *more);
     char *w = more ? cli_text_take(text) : NULL;
-    if (more) r->warnings = more;
+    if (more) *warnings = more;
     if (!w) return; /* out of memory: the warning is lost, not the result */
-    r->warnings[r->n_warnings++] = w;
+    (*warnings)[(*n_warnings)++] = w;
     if (!quiet) fprintf(stderr, "rcpack: warning: %s\n", w);
+}
+
+static void add_warning(struct phi_result *r, int quiet, struct cli_text *text) {
+    add_warning_to(&r->warnings, &r->n_warnings, quiet, text);
 }
 
 /* "N >= 10000101": the N that gives a component fine[i] of RCPACK_MAX_RODS
@@ -212,12 +217,7 @@ static const double pi = 3.14159265358979323846;
 /* ---- 3-D packings: their warnings ---- */
 
 static void add_pack3d_warning(struct pack3d_outcome *o, int quiet, struct cli_text *text) {
-    char **more = realloc(o->warnings, (o->n_warnings + 1) * sizeof *more);
-    char *w = more ? cli_text_take(text) : NULL;
-    if (more) o->warnings = more;
-    if (!w) return; /* out of memory: the warning is lost, not the result */
-    o->warnings[o->n_warnings++] = w;
-    if (!quiet) fprintf(stderr, "rcpack: warning: %s\n", w);
+    add_warning_to(&o->warnings, &o->n_warnings, quiet, text);
 }
 
 /* An option in the words of the front end: --phi-init (option), or
@@ -252,15 +252,18 @@ static void warn_few_spheres(const struct cli_options *opt, struct pack3d_outcom
 
 /* The largest sphere above a quarter of the box side at phi = 0.74. */
 static void warn_finite_size(const struct cli_options *opt, struct pack3d_outcome *o) {
-    double volume = 0.0;
-    for (int64_t i = 0; i < o->n; ++i) volume += pi / 6.0 * o->diameters[i] * o->diameters[i] * o->diameters[i];
+    double volume = 0.0, largest = 0.0;
+    for (int64_t i = 0; i < o->n; ++i) {
+        volume += pi / 6.0 * o->diameters[i] * o->diameters[i] * o->diameters[i];
+        if (o->diameters[i] > largest) largest = o->diameters[i];
+    }
     const double side = cbrt(volume / RCPACK_PACK3D_PHI_LIMIT);
     char name[24];
     struct cli_text w = CLI_TEXT_INIT;
     cli_text_add(&w,
                  "finite size: the largest sphere (D = %.4g) is above a quarter of the box side at phi %g (L = %.4g): "
                  "phi_3D depends on the box; raise %s",
-                 o->diameters[0], RCPACK_PACK3D_PHI_LIMIT, side, option_name(opt, "spheres", "spheres", name, sizeof name));
+                 largest, RCPACK_PACK3D_PHI_LIMIT, side, option_name(opt, "spheres", "spheres", name, sizeof name));
     add_pack3d_warning(o, opt->quiet, &w);
     cli_text_free(&w);
 }
@@ -292,45 +295,15 @@ static void warn_packings(const struct cli_options *opt, struct pack3d_outcome *
 
 /* ---- 3-D packings: which component each sphere is ---- */
 
-/* rcp_spheres gives the spheres of all components in one list, largest
- * first, and only the count of each. Component i's spheres are its number
- * quantiles for its own count, which rcp_spheres of that component alone
- * gives: if those lists, merged, are the mixture's list bit for bit, each
- * sphere is labelled by the component whose list holds its diameter (equal
- * diameters of two components are the same sphere size: either label is
- * true). When a component's list cannot be had (one sphere; a box too small
- * for it alone) or the lists do not merge exactly, NULL: then no label is
- * claimed. */
+/* rcp_spheres gives the spheres component by component, counts[i] of
+ * component i: the component (from 1) of each sphere. */
 static int *component_of_spheres(const struct cli_options *opt, const struct pack3d_outcome *o) {
-    const size_t k = opt->n_components;
     int *species = malloc((size_t)o->n * sizeof *species);
-    double **lists = calloc(k, sizeof *lists);
-    int64_t *next = calloc(k, sizeof *next);
-    int ok = species && lists && next;
-    for (size_t i = 0; ok && i < k; ++i) {
-        if (o->counts[i] == 0) continue;
-        struct cli_options one = *opt;
-        one.components = &opt->components[i];
-        one.n_components = 1;
-        rcp_dist *d = NULL;
-        struct cli_text ignored = CLI_TEXT_INIT;
-        ok = build_distribution(&one, &d, NULL, &ignored) == 0 && (lists[i] = malloc((size_t)o->counts[i] * sizeof **lists)) &&
-             rcp_spheres(d, o->counts[i], lists[i], NULL, NULL, NULL) == RCP_SUCCESS;
-        cli_text_free(&ignored);
-        rcp_dist_destroy(d);
-    }
-    for (int64_t j = 0; ok && j < o->n; ++j) {
-        size_t i = 0;
-        while (i < k && !(next[i] < o->counts[i] && lists[i][next[i]] == o->diameters[j])) ++i;
-        if (i == k) ok = 0;
-        else species[j] = (int)i + 1, ++next[i];
-    }
-    for (size_t i = 0; lists && i < k; ++i) free(lists[i]);
-    free(lists);
-    free(next);
-    if (ok) return species;
-    free(species);
-    return NULL;
+    if (!species) return NULL;
+    int64_t j = 0;
+    for (size_t i = 0; i < opt->n_components; ++i)
+        for (int64_t c = 0; c < o->counts[i] && j < o->n; ++c) species[j++] = (int)i + 1;
+    return species;
 }
 
 /* ---- 3-D packings ---- */
@@ -442,7 +415,10 @@ int pack3d_compute(const rcp_dist *d, const struct cli_options *opt, int threads
     warn_few_spheres(opt, out);
     if (out->sphere_warnings & RCPACK_PACK3D_WARN_FINITE_SIZE) warn_finite_size(opt, out);
     warn_packings(opt, out);
-    out->species = component_of_spheres(opt, out);
+    if (!(out->species = component_of_spheres(opt, out))) {
+        cli_text_add(msg, "pack3d: out of memory for %lld spheres", (long long)out->n);
+        return EXIT_FAILED;
+    }
     return 0;
 }
 

@@ -82,6 +82,14 @@ char *cli_output_destination(const char *path) {
     return out;
 }
 
+int cli_output_same_file(const char *a, const char *b) {
+    char *x = cli_output_destination(a), *y = cli_output_destination(b);
+    const int same = x && y && !strcmp(x, y);
+    free(x);
+    free(y);
+    return same;
+}
+
 /* ---- writing ---- */
 
 /* Writes all of buf onto fd: 0, or errno. */

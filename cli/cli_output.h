@@ -97,4 +97,7 @@ void cli_output_discard(struct cli_output *o);
  * or the links loop. Two paths name one file if their destinations are equal. */
 char *cli_output_destination(const char *path);
 
+/* 1 if two paths land on one file (./x and x, a symlink and its file). */
+int cli_output_same_file(const char *a, const char *b);
+
 #endif

@@ -23,13 +23,10 @@ void xyz_write_body(FILE *out, int64_t n, const double *positions, const double 
             o->pressure_max, o->renorm_interval, o->skin, p->max_collisions, o->max_time, o->max_wall_seconds);
     fprintf(out, " reduced_pressure=%.17g collisions=%" PRId64 " collisions_init=%" PRId64 " time=%.17g", r->reduced_pressure,
             r->collisions, r->collisions_init, r->time);
-    fprintf(out, " contacts=%.17g rattlers=%" PRId64 " q6=%.17g max_overlap=%.17g jammed=%s stop=%s species=%s\n",
-            r->contacts, r->rattlers, r->q6, r->max_overlap, r->jammed ? "T" : "F", pack3d_stop_name(r->stop),
-            p->by_component ? "component" : "single");
+    fprintf(out, " contacts=%.17g rattlers=%" PRId64 " q6=%.17g max_overlap=%.17g jammed=%s stop=%s species=component\n",
+            r->contacts, r->rattlers, r->q6, r->max_overlap, r->jammed ? "T" : "F", pack3d_stop_name(r->stop));
     for (int64_t i = 0; i < n; ++i) {
-        if (species) fprintf(out, "C%d", species[i]);
-        else fputc('S', out);
-        fprintf(out, " %.17g %.17g %.17g %.17g\n", positions[3 * i], positions[3 * i + 1], positions[3 * i + 2],
-                radii[i]);
+        fprintf(out, "C%d %.17g %.17g %.17g %.17g\n", species[i], positions[3 * i], positions[3 * i + 1],
+                positions[3 * i + 2], radii[i]);
     }
 }

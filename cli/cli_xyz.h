@@ -16,7 +16,6 @@ struct xyz_packing {
     const rcp_pack3d_result *result;     /* phi, box, the run's numbers */
     const rcp_pack3d_options *protocol;  /* as run */
     int64_t max_collisions;              /* the collision cap in force (0 in the options: 100000 N) */
-    int by_component;                    /* species are components (C1, C2, ...), else S */
 };
 
 /* Line 1 of the file ("N\n") into buf (at least 24 bytes): the output
@@ -24,9 +23,9 @@ struct xyz_packing {
 void xyz_first_line(int64_t n, char *buf, size_t size);
 
 /* Lines 2 to n + 2 of the file: the comment line, then each sphere in
- * the order of rcp_spheres (largest first): its species (component
- * species[i], from 1, as C<species[i]>; species NULL: S), x y z (in [0,
- * L)) and final radius. */
+ * the order of rcp_spheres (component by component): its species (component
+ * species[i], from 1, as C<species[i]>), x y z (in [0, L)) and final
+ * radius. */
 void xyz_write_body(FILE *out, int64_t n, const double *positions, const double *radii, const int *species,
                     const struct xyz_packing *p);
 

@@ -85,15 +85,6 @@ static char *with_seed(const char *template, uint64_t seed) {
     return out;
 }
 
-/* Two paths landing on one file (./x and x, a symlink and its file). */
-static int same_file(const char *a, const char *b) {
-    char *x = cli_output_destination(a), *y = cli_output_destination(b);
-    const int same = x && y && !strcmp(x, y);
-    free(x);
-    free(y);
-    return same;
-}
-
 /* The output files, opened (their first line written) before any
  * computation: one that cannot be written is a bad argument. */
 static int open_files(struct pack3d_run *run) {
@@ -113,7 +104,7 @@ static int open_files(struct pack3d_run *run) {
                 cli_text_add(&run->msg, "out of memory");
                 return EXIT_FAILED;
             }
-            if (o->picture_path && same_file(run->config_names[j], o->picture_path)) {
+            if (o->picture_path && cli_output_same_file(run->config_names[j], o->picture_path)) {
                 cli_text_add(&run->msg, "--config and --picture name the same file '%s'",
                              cli_shown(o->picture_path).s);
                 return EXIT_USAGE;
@@ -136,7 +127,7 @@ static void write_configs(struct pack3d_run *run, FILE *const *streams) {
     const struct pack3d_outcome *out = &run->out;
     progress_stage(&run->progress, "writing the configurations");
     for (int j = 0; j < out->k; ++j) {
-        const struct xyz_packing p = {&out->results[j], &out->protocol, out->max_collisions, out->species != NULL};
+        const struct xyz_packing p = {&out->results[j], &out->protocol, out->max_collisions};
         xyz_write_body(streams[j], out->n, out->positions + 3 * (size_t)out->n * (size_t)j,
                        out->radii + (size_t)out->n * (size_t)j, out->species, &p);
     }
@@ -249,7 +240,7 @@ static void print_json(const struct pack3d_run *run) {
            num17(p->renorm_interval).s, num17(p->skin).s, out->max_collisions, num17(p->max_time).s,
            num17(p->max_wall_seconds).s, p->seed, out->k, out->threads, num17(RCPACK_GAP_FRACTION).s);
     json_components_counted(stdout, opt, run->infos, out->counts);
-    printf(", \"species\": \"%s\", \"warnings\": [", out->species ? "component" : "single");
+    printf(", \"species\": \"component\", \"warnings\": [");
     for (size_t i = 0; i < out->n_warnings; ++i) {
         if (i) printf(", ");
         json_string(stdout, out->warnings[i]);

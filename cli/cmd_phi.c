@@ -47,20 +47,11 @@ static int open_file(struct cli_output *f, const char *option, const char *path,
     return status;
 }
 
-/* --rods and --positions landing on one file (./x and x, a symlink and its file). */
-static int same_file(const char *a, const char *b) {
-    char *x = cli_output_destination(a), *y = cli_output_destination(b);
-    const int same = x && y && !strcmp(x, y);
-    free(x);
-    free(y);
-    return same;
-}
-
 /* The output files, opened before any computation: one that cannot be
  * written is a bad argument. */
 static int open_files(struct phi_run *run) {
     const struct cli_options *opt = run->opt;
-    if (opt->rods_path && opt->positions_path && same_file(opt->rods_path, opt->positions_path)) {
+    if (opt->rods_path && opt->positions_path && cli_output_same_file(opt->rods_path, opt->positions_path)) {
         cli_text_add(&run->msg, "--rods and --positions name the same file '%s'", cli_shown(opt->positions_path).s);
         return EXIT_USAGE;
     }

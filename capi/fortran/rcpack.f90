@@ -789,7 +789,9 @@ module rcpack
   ! > 1 or sum upper < 1, beyond k ulps); RCP_ERANGE (k >
   ! RCPACK_OPT_MAX_COMPONENTS, sigma > RCPACK_SIGMA_MAX, or d43 ratios beyond
   ! RCPACK_DIAMETER_RATIO_MAX); RCP_EN_RANGE; RCP_ENOMEM; RCP_EUNSUPPORTED
-  ! (library built without GSL: the symbol exists in every build).
+  ! (library built without GSL: the symbol exists in every build, and returns
+  ! this whatever its arguments; so a call with NULL pointers, RCP_ENULL with
+  ! GSL, tells whether a build has the optimizer).
   ! Thread-safe; the library's private GSL's error handler is switched off
   ! while any call runs, and a caller's own GSL is never touched.
   interface rcp_optimize_shares
@@ -801,18 +803,23 @@ module rcpack
   ! quantiles: component i gets its share of n by number, proportional to
   ! volume_i / (its mean D^3 by number), rounded by largest remainders (so
   ! the counts sum to n), and its spheres at the quantiles (j - 1/2) / n_i,
-  ! j = 1..n_i, of its number distribution. diameters: n doubles, largest
-  ! first (or NULL); counts: one int64_t per component, in the order added
-  ! (or NULL); *warnings (or NULL): RCPACK_PACK3D_WARN_FEW_SPHERES and
-  ! RCPACK_PACK3D_WARN_FINITE_SIZE; *n_min (or NULL): the smallest n at
-  ! which every component of positive volume has a sphere and the largest
-  ! sphere is below half the box side at phi = RCPACK_PACK3D_PHI_LIMIT (the
-  ! limit of the minimum-image convention); written on success and on
-  ! RCP_EN_RANGE. Statuses: RCP_ENULL (d), RCP_EN_RANGE (n < 2, n >= 2^31,
-  ! or n < *n_min: a component would get no sphere, or the box could not
-  ! hold the largest), RCP_EEMPTY, RCP_ERANGE (a component whose number
-  ! distribution has no finite total: Rosin-Rammler with uniformity <= 3, a
-  ! power law with dmin = 0 and q <= 3), RCP_ENOMEM.
+  ! j = 1..n_i, of its number distribution. diameters: n doubles (or NULL),
+  ! component by component in the order added, counts[i] of component i,
+  ! each component's spheres largest first; counts: one int64_t per
+  ! component, in the order added (or NULL); *warnings (or NULL):
+  ! RCPACK_PACK3D_WARN_FEW_SPHERES and RCPACK_PACK3D_WARN_FINITE_SIZE;
+  ! *n_min (or NULL): an n from which on every n gives every component of
+  ! positive volume a sphere and keeps the largest sphere below half the box
+  ! side at phi = RCPACK_PACK3D_PHI_LIMIT (the limit of the minimum-image
+  ! convention): the least such n, or a little above it where only a bound
+  ! of the box is cheap; written on success and on RCP_EN_RANGE. Statuses:
+  ! RCP_ENULL (d), RCP_EN_RANGE (n < 2, n >= 2^31 - 1, or n < *n_min: a
+  ! component would get no sphere, or the box could not hold the largest),
+  ! RCP_EEMPTY, RCP_ERANGE (a component whose number distribution has no
+  ! finite total: Rosin-Rammler with uniformity <= 3; or diameters that are
+  ! not normal doubles or span more than RCPACK_DIAMETER_RATIO_MAX, as the
+  ! lowest quantiles of Rosin-Rammler with uniformity just above 3 do),
+  ! RCP_ENOMEM.
   interface rcp_spheres
     module procedure rcp_spheres_c64, rcp_spheres_int
   end interface rcp_spheres

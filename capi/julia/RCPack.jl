@@ -630,9 +630,9 @@ const PACK3D_WARNINGS = ((RCPACK_PACK3D_WARN_FEW_SPHERES, "few-spheres"), (RCPAC
 warning_names(bits::Integer) = String[name for (bit, name) in PACK3D_WARNINGS if bits & bit != 0]
 
 """The spheres a 3-D packing of `d` (with `k` components, all added, in
-order) uses with n spheres (rcp_spheres): (diameters, largest first; counts,
-one per component; warnings, names; n_min, the smallest n the distribution
-can be packed with). An n below n_min throws RCPackError(RCP_EN_RANGE)."""
+order) uses with n spheres (rcp_spheres): (diameters, component by component,
+each largest first; counts, one per component; warnings, names; n_min, an n
+from which on the distribution can be packed: the least, or a little above). An n below n_min throws RCPackError(RCP_EN_RANGE)."""
 function spheres(d::Dist, n::Integer, k::Integer)
     2 <= n < 2^31 || throw(RCPackError(:rcp_spheres, RCP_EN_RANGE))
     diameters = Vector{Cdouble}(undef, n)

@@ -8,9 +8,11 @@
 // positive volume with the largest remainders, ties to the earlier
 // component.
 //
-// n_min, the smallest n from which on every n gives every component of
-// positive volume a sphere and puts the largest diameter below half the box
-// side at kSpheresPhiLimit:
+// n_min, an n from which on every n gives every component of positive
+// volume a sphere and puts the largest diameter below half the box side at
+// kSpheresPhiLimit (the smallest such n for the counts; for the box, the
+// smallest at which a lower bound of the box holds, so it may be larger than
+// the least n that would do):
 // - Counts. A component with n s_i >= 1 has a sphere. One with r = n s_i < 1
 //   has none only if at least R others (R = n - sum floor, the spheres left,
 //   at most k - 1 with k the components of positive volume) have a
@@ -50,7 +52,7 @@ namespace {
 
 using LD = long double;
 
-constexpr std::int64_t kNMax = std::int64_t(1) << 31;  // n must be below this
+constexpr std::int64_t kNMax = (std::int64_t(1) << 31) - 1;  // n must be below this (pack3d::pack)
 constexpr std::int64_t kSearchMax = std::int64_t(1) << 62;
 constexpr std::int64_t kNone = std::numeric_limits<std::int64_t>::max();
 constexpr std::int64_t kScanMax = std::int64_t(1) << 20;
@@ -233,9 +235,29 @@ Status run(const Distribution& dist, std::int64_t n, double* diameters, std::int
     report->n_min = n_min;
     if (n < 2 || n >= kNMax || n < n_min) return Status::n_out_of_range;
 
-    // Every check passed: the diameters, each component's block in
-    // descending order, merged stably (ties keep component order).
     plan.count(n, c.data());
+    // A number distribution whose lowest quantiles underflow (Rosin-Rammler
+    // with uniformity just above 3: tau ~ p^(1 - 3/n)) would give diameters
+    // that are 0, subnormal or beyond the span a distribution may have:
+    // refused before anything is written (the quantiles increase, so each
+    // component's first and last tell).
+    {
+        double lo = HUGE_VAL, hi = 0.0;
+        for (std::size_t i = 0; i < cs.size(); ++i) {
+            if (c[i] < 1) continue;
+            const Part& p = plan.parts()[i];
+            const double nd = static_cast<double>(c[i]);
+            for (const double q : {p.shape->number_quantile(0.5 / nd), p.shape->number_quantile((nd - 0.5) / nd)}) {
+                if (!std::isnormal(std::ldexp(q, p.shape->exp2()))) return Status::out_of_range;
+                lo = std::min(lo, std::ldexp(q, p.shift));
+                hi = std::max(hi, std::ldexp(q, p.shift));
+            }
+        }
+        if (!(hi <= kDiameterRatioMax * lo)) return Status::out_of_range;
+    }
+
+    // Every check passed: the diameters, component by component in the
+    // order added, each component's block largest first.
     std::vector<std::int64_t> start(cs.size() + 1, 0);
     for (std::size_t i = 0; i < cs.size(); ++i) start[i + 1] = start[i] + c[i];
     double dmax = 0.0;
@@ -259,9 +281,6 @@ Status run(const Distribution& dist, std::int64_t n, double* diameters, std::int
         if (block && !std::is_sorted(block, block + ni, std::greater<double>()))
             std::stable_sort(block, block + ni, std::greater<double>());
     }
-    if (diameters)
-        for (std::size_t i = 1; i < cs.size(); ++i)
-            std::inplace_merge(diameters, diameters + start[i], diameters + start[i + 1], std::greater<double>());
     report->box_ratio = static_cast<double>(static_cast<LD>(dmax) / std::cbrt(static_cast<LD>(kBoxFactor) * sum));
     report->finite_size = report->box_ratio > 0.25;
     report->few_spheres = few;

@@ -26,16 +26,20 @@ constexpr double kSpheresPhiLimit = 0.74;
 struct SphereReport {
     bool few_spheres = false;   // a component of positive volume has 1 .. kFewSpheres - 1 spheres
     bool finite_size = false;   // the largest diameter exceeds box/4 at kSpheresPhiLimit
-    std::int64_t n_min = 0;     // smallest n with a sphere in every component of positive
-                                // volume and the largest diameter below box/2
+    std::int64_t n_min = 0;     // an n from which on every n gives a sphere to every component
+                                // of positive volume and the largest diameter below box/2
+                                // (the least such n, or a little above it: the .cpp)
     double box_ratio = 0.0;     // largest diameter / box side at kSpheresPhiLimit
 };
 
-// diameters: n values, largest first (or null: counts and report only);
-// counts: one per component, in order (or null); report: required.
-// Statuses: null_pointer (report), n_out_of_range (n < 2, n >= 2^31, or
-// n < report->n_min; report is then set), empty_distribution, out_of_range
-// (a component whose number distribution has no finite total), out_of_memory.
+// diameters: n values, component by component in the order added (counts
+// of each), each component's spheres largest first (or null: counts and
+// report only); counts: one per component, in order (or null); report:
+// required. Statuses: null_pointer (report), n_out_of_range (n < 2, n >=
+// 2^31 - 1, or n < report->n_min; report->n_min is then set),
+// empty_distribution, out_of_range (a component whose number distribution
+// has no finite total, or diameters that are not normal doubles or span
+// more than kDiameterRatioMax), out_of_memory.
 Status sphere_diameters(const Distribution& dist, std::int64_t n, double* diameters, std::int64_t* counts,
                         SphereReport* report) noexcept;
 

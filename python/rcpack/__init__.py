@@ -526,10 +526,12 @@ def _warning_names(bits):
 
 class Spheres:
     """The spheres a 3-D packing of a distribution uses (Distribution.spheres):
-    diameters (float64, shape (n,), largest first), counts (int64, one per
+    diameters (float64, shape (n,), component by component in the order
+    added, each component's largest first), counts (int64, one per
     component in the order added), warnings (names: "few-spheres",
     "finite-size"; warning_bits the RCPACK_PACK3D_WARN_* bits) and n_min
-    (the smallest n the distribution can be packed with)."""
+    (an n from which on the distribution can be packed: the least, or a
+    little above it)."""
 
     def __init__(self, diameters, counts, bits, n_min):
         self.diameters, self.counts, self.warning_bits, self.n_min = diameters, counts, bits, n_min

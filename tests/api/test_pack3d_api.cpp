@@ -188,6 +188,35 @@ TEST(Pack3dApi, ManyIsDeterministicOnAnyThreadCount) {
     EXPECT_TRUE(same_except_wall(one, bare));
 }
 
+// Result structs of a caller compiled against a later, larger version: the
+// stride is their struct_size, and their tails are left alone.
+TEST(Pack3dApi, LargerResultStructsKeepTheirTail) {
+    const Dist d = make_mono();
+    const rcp_pack3d_options o = opts(60);
+    struct Later {
+        rcp_pack3d_result r;
+        double tail;
+    } later[2];
+    for (Later& l : later) {
+        std::memset(&l, 0, sizeof l);
+        l.r.struct_size = sizeof(Later);
+        l.tail = 42.0;
+    }
+    ASSERT_EQ(rcp_pack3d_many(d.get(), &o, 2, 2, &later[0].r, nullptr, nullptr), RCP_SUCCESS);
+    for (int j = 0; j < 2; ++j) {
+        EXPECT_EQ(later[j].r.struct_size, static_cast<int64_t>(sizeof(Later)));
+        EXPECT_EQ(later[j].tail, 42.0);
+        EXPECT_EQ(later[j].r.seed, 1u + j);
+        rcp_pack3d_options one = o;
+        one.seed = 1u + j;
+        rcp_pack3d_result r = blank_result();
+        ASSERT_EQ(rcp_pack3d(d.get(), &one, &r, nullptr, nullptr), RCP_SUCCESS);
+        rcp_pack3d_result got = later[j].r;
+        got.struct_size = r.struct_size;
+        EXPECT_TRUE(same_except_wall(got, r)) << j;
+    }
+}
+
 TEST(Pack3dApi, CapIsNotJammed) {
     const Dist d = make_mono();
     rcp_pack3d_options o = opts(100);
@@ -256,7 +285,7 @@ TEST(Pack3dApi, BadInputIsRefusedAndLosesNothing) {
     };
     const Case cases[] = {
         {"one sphere", RCP_EN_RANGE, [](rcp_pack3d_options& o) { o.spheres = 1; }},
-        {"2^31 spheres", RCP_EN_RANGE, [](rcp_pack3d_options& o) { o.spheres = int64_t(1) << 31; }},
+        {"2^31 - 1 spheres", RCP_EN_RANGE, [](rcp_pack3d_options& o) { o.spheres = (int64_t(1) << 31) - 1; }},
         {"phi_init 0", RCP_EINVAL, [](rcp_pack3d_options& o) { o.phi_init = 0.0; }},
         {"phi_init 0.55", RCP_EINVAL, [](rcp_pack3d_options& o) { o.phi_init = 0.55; }},
         {"phi_init NaN", RCP_EINVAL, [](rcp_pack3d_options& o) { o.phi_init = std::nan(""); }},

@@ -76,10 +76,14 @@ void check(const rcp_dist* d, const std::vector<Expect>& ex, std::int64_t n) {
     ASSERT_EQ(r.status, RCP_SUCCESS);
     long double s2 = 0, s3 = 0, s4 = 0;
     double big2 = 0, big3 = 0, big4 = 0;
+    // Component by component (counts[i] of component i), each largest first.
+    std::vector<bool> block_start(r.D.size() + 1, false);
+    for (std::size_t i = 0, at = 0; i < r.counts.size(); at += static_cast<std::size_t>(r.counts[i]), ++i)
+        block_start[at] = true;
     for (std::size_t j = 0; j < r.D.size(); ++j) {
         const long double x = r.D[j];
         ASSERT_TRUE(std::isfinite(r.D[j]) && r.D[j] > 0.0);
-        if (j > 0) ASSERT_LE(r.D[j], r.D[j - 1]) << j;  // largest first
+        if (j > 0 && !block_start[j]) ASSERT_LE(r.D[j], r.D[j - 1]) << j;
         s2 += x * x, s3 += x * x * x, s4 += x * x * x * x;
         big2 = std::max(big2, static_cast<double>(x * x)), big3 = std::max(big3, static_cast<double>(x * x * x));
         big4 = std::max(big4, static_cast<double>(x * x * x * x));
@@ -235,7 +239,7 @@ TEST(Spheres, Refusals) {
     EXPECT_EQ(rcp_spheres(m.d, 1, D, &c, &w, &nm), RCP_EN_RANGE);
     EXPECT_EQ(nm, 12);  // 12 unit spheres at phi 0.74: box 2.04 > 2 D; 11: 1.98
     EXPECT_EQ(rcp_spheres(m.d, 11, nullptr, nullptr, nullptr, &nm), RCP_EN_RANGE);
-    EXPECT_EQ(rcp_spheres(m.d, std::int64_t(1) << 31, nullptr, nullptr, nullptr, nullptr), RCP_EN_RANGE);
+    EXPECT_EQ(rcp_spheres(m.d, (std::int64_t(1) << 31) - 1, nullptr, nullptr, nullptr, nullptr), RCP_EN_RANGE);
     EXPECT_EQ(D[0], -1.0);
     EXPECT_EQ(c, -1);
     EXPECT_EQ(w, -1);
@@ -257,6 +261,40 @@ TEST(Spheres, Refusals) {
     nm = -7;
     EXPECT_EQ(rcp_spheres(r.d, 1000, nullptr, nullptr, nullptr, &nm), RCP_ERANGE);
     EXPECT_EQ(nm, -7);
+    // Uniformity just above 3: the lowest number quantiles underflow
+    // (tau ~ p^(1 - 3/3.01)), diameters 0 or subnormal: refused, nothing written.
+    Dist u;
+    ASSERT_EQ(rcp_dist_add_rosin_rammler(u.d, 1.0, 3.01, 1.0), RCP_SUCCESS);
+    std::int64_t un = 0;
+    ASSERT_EQ(rcp_spheres(u.d, 2, nullptr, nullptr, nullptr, &un), RCP_EN_RANGE);
+    std::vector<double> ud(static_cast<std::size_t>(un), -1.0);
+    std::int64_t uc = -1;
+    w = -1;
+    EXPECT_EQ(rcp_spheres(u.d, un, ud.data(), &uc, &w, nullptr), RCP_ERANGE);
+    for (double x : ud) ASSERT_EQ(x, -1.0);
+    EXPECT_EQ(uc, -1);
+    EXPECT_EQ(w, -1);
+}
+
+// The mixture's spheres are each component's own, in the order added: the
+// block of component i is rcp_spheres of component i alone with its count.
+TEST(Spheres, ComponentByComponent) {
+    Dist mix, a, b;
+    ASSERT_EQ(rcp_dist_add_lognormal(mix.d, 1.0, 0.4, 0.5), RCP_SUCCESS);
+    ASSERT_EQ(rcp_dist_add_lognormal(mix.d, 1.5, 0.2, 0.5), RCP_SUCCESS);
+    ASSERT_EQ(rcp_dist_add_lognormal(a.d, 1.0, 0.4, 1.0), RCP_SUCCESS);
+    ASSERT_EQ(rcp_dist_add_lognormal(b.d, 1.5, 0.2, 1.0), RCP_SUCCESS);
+    const Result r = spheres(mix.d, 3000, 2);
+    ASSERT_EQ(r.status, RCP_SUCCESS);
+    const Result ra = spheres(a.d, r.counts[0], 1), rb = spheres(b.d, r.counts[1], 1);
+    ASSERT_EQ(ra.status, RCP_SUCCESS);
+    ASSERT_EQ(rb.status, RCP_SUCCESS);
+    std::vector<double> joined = ra.D;
+    joined.insert(joined.end(), rb.D.begin(), rb.D.end());
+    EXPECT_EQ(r.D, joined);
+    // The sizes of the two overlap: a list sorted over the mixture would interleave them.
+    EXPECT_GT(rb.D.front(), ra.D.back());
+    EXPECT_LT(rb.D.back(), ra.D.front());
 }
 
 TEST(Spheres, ComponentOfZeroVolumeGetsNone) {

@@ -62,9 +62,8 @@ class Spheres(unittest.TestCase):
         self.assertEqual((s.diameters.dtype, s.diameters.shape, s.counts.dtype), (np.float64, (90,), np.int64))
         self.assertEqual(list(s.counts), [80, 10])
         self.assertEqual(int(s.counts.sum()), 90)
-        self.assertTrue(np.all(s.diameters[:-1] >= s.diameters[1:]))
-        self.assertEqual(list(s.diameters[:10]), [2.0] * 10)
-        self.assertEqual(list(s.diameters[10:]), [1.0] * 80)
+        # Component by component (80 of D = 1, then 10 of D = 2), each largest first.
+        self.assertEqual(list(s.diameters), [1.0] * 80 + [2.0] * 10)
         self.assertGreaterEqual(s.n_min, 2)
         self.assertLessEqual(s.n_min, 90)
         ln = rcpack.Distribution().add_lognormal(1.0, 0.5).add_mono(3.0, 0.2).spheres(1777)

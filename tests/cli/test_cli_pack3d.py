@@ -232,14 +232,16 @@ class Files(unittest.TestCase):
                 for v in (x, y, z):
                     self.assertTrue(0.0 <= v < L, (x, y, z, L))
                 self.assertGreater(r, 0)
-            # Largest first; the species are the components, by their counts.
+            # Component by component, each largest first; the species are the components.
             radii = [s[4] for s in spheres]
-            self.assertEqual(radii, sorted(radii, reverse=True))
-            self.assertEqual(keys["species"], j["species"])
-            if j["species"] == "component":
-                self.assertEqual([sum(1 for s in spheres if s[0] == "C%d" % (i + 1)) for i in range(2)], counts)
-                # The mono spheres (D = 2 against a lognormal of d43 1, sigma 0.2) are the largest.
-                self.assertEqual({s[0] for s in spheres[:counts[1]]}, {"C2"})
+            self.assertEqual(keys["species"], "component")
+            self.assertEqual(j["species"], "component")
+            self.assertEqual([s[0] for s in spheres], ["C1"] * counts[0] + ["C2"] * counts[1])
+            first = radii[:counts[0]]
+            self.assertEqual(first, sorted(first, reverse=True))
+            # The mono spheres (D = 2 against a lognormal of d43 1, sigma 0.2): one radius, the largest.
+            self.assertEqual(len(set(radii[counts[0]:])), 1)
+            self.assertGreater(radii[counts[0]], max(first))
             # phi from the file.
             phi = math.fsum(4.0 / 3.0 * math.pi * r ** 3 for r in radii) / L ** 3
             self.assertAlmostEqual(phi, pk["phi"], delta=1e-12 * pk["phi"])
