@@ -5,11 +5,13 @@
 // and sample kernels.
 #include "capi_util.hpp"  // rcpack.h (exported), code(), guarded()
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstddef>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -181,35 +183,88 @@ bool options_of(const rcp_psd_options* opt, rcpack::PsdOptions& o, PsdDiagnostic
     return true;
 }
 
+// A file's bytes: a buffer not value-initialised (every byte kept is read
+// into it), grown by doubling when the file's size is not known.
+struct FileText {
+    std::unique_ptr<char[]> bytes;
+    std::size_t size = 0, capacity = 0;
+    const char* data() const { return bytes ? bytes.get() : ""; }
+    void reserve(std::size_t n) {
+        if (n <= capacity) return;
+        std::unique_ptr<char[]> more(new char[n]);
+        if (size) std::memcpy(more.get(), bytes.get(), size);
+        bytes = std::move(more);
+        capacity = n;
+    }
+    void release() {
+        bytes.reset();
+        size = capacity = 0;
+    }
+};
+
 // The whole file at path; RCP_SUCCESS or RCP_EIO (why says why) or RCP_ENOMEM.
-int read_file(const char* path, std::vector<char>& text, std::string& why) {
+// Read once into a buffer of the file's size where it has one (a regular
+// file), so that a long list costs its own size and no more; then to the
+// end in pieces (a pipe, or a file that grew).
+int read_file(const char* path, FileText& text, std::string& why) {
     return rcpack_capi::guarded([&] {
         std::FILE* f = std::fopen(path, "rb");
         if (!f) {
             why = std::string("cannot open: ") + std::strerror(errno);
             return Status::io_error;
         }
-        char buf[1 << 16];
-        std::size_t got;
+        int read_errno = 0;
         try {
-            while ((got = std::fread(buf, 1, sizeof buf, f)) > 0) text.insert(text.end(), buf, buf + got);
+            // A first piece, so that what cannot be read (a directory) is
+            // refused by the read, before any size is believed.
+            char first[1 << 12];
+            const std::size_t head = std::fread(first, 1, sizeof first, f);
+            if (std::ferror(f)) read_errno = errno;
+            long size = static_cast<long>(head);
+            if (!std::ferror(f) && head == sizeof first) {
+                if (std::fseek(f, 0, SEEK_END) == 0) {  // a file that has a size: back to where the piece ended
+                    size = std::max(size, std::ftell(f));
+                    if (std::fseek(f, static_cast<long>(head), SEEK_SET) != 0) {
+                        why = std::string("cannot read: ") + std::strerror(errno);
+                        std::fclose(f);
+                        return Status::io_error;
+                    }
+                } else {
+                    std::clearerr(f);  // no size (a pipe): read on from where the piece ended
+                }
+            }
+            if (!std::ferror(f)) {
+                text.reserve(static_cast<std::size_t>(size) + 1);  // + 1: the end is seen without a regrowth
+                std::memcpy(text.bytes.get(), first, head);
+                text.size = head;
+                for (;;) {
+                    if (text.size == text.capacity) text.reserve(2 * text.capacity + (1 << 16));
+                    const std::size_t got = std::fread(text.bytes.get() + text.size, 1, text.capacity - text.size, f);
+                    text.size += got;
+                    if (got == 0) break;
+                }
+                if (std::ferror(f)) read_errno = errno;
+            }
         } catch (...) {
             std::fclose(f);
             throw;
         }
-        const int e = errno;
         const bool failed = std::ferror(f);
         std::fclose(f);
         if (failed) {
-            why = std::string("cannot read: ") + std::strerror(e);
+            why = std::string("cannot read: ") + std::strerror(read_errno);
             return Status::io_error;
         }
         return Status::ok;
     });
 }
 
+// Reads the text and adds what it holds. release is called once the text
+// has been read and before the component is built, so that a long file's
+// bytes are not held beside the sample's sums.
+template <class Release>
 int add_text(rcp_dist* d, const char* text, std::size_t len, const rcpack::PsdOptions& opt, double volume,
-             rcp_psd_info* info) {
+             rcp_psd_info* info, Release release) {
     PsdDiagnostic diag;
     if (!std::isfinite(volume) || !(volume >= 0.0)) {
         diag.message = "the volume must be finite and >= 0";
@@ -220,6 +275,7 @@ int add_text(rcp_dist* d, const char* text, std::size_t len, const rcpack::PsdOp
     int s = rcpack_capi::guarded([&] {
         return rcpack::parse_psd_text(text, len, opt, data, diag);
     });
+    release();
     if (s == RCP_SUCCESS) {
         s = rcpack_capi::guarded([&] {
             rcpack::ShapePtr shape;
@@ -262,7 +318,7 @@ int add_psd(rcp_dist* d, const char* text, int64_t len, const rcpack::PsdOptions
         report(info, RCP_EINVAL, nullptr, said("the length must be >= 0"));
         return RCP_EINVAL;
     }
-    return add_text(d, text, static_cast<std::size_t>(len), o, volume, info);
+    return add_text(d, text, static_cast<std::size_t>(len), o, volume, info, [] {});
 }
 
 int add_psd_file(rcp_dist* d, const char* path, const rcpack::PsdOptions& o, double volume, rcp_psd_info* info) {
@@ -270,14 +326,14 @@ int add_psd_file(rcp_dist* d, const char* path, const rcpack::PsdOptions& o, dou
         report(info, RCP_ENULL, nullptr, said(rcp_strerror(RCP_ENULL)));
         return RCP_ENULL;
     }
-    std::vector<char> text;
+    FileText text;
     std::string why;
     const int s = read_file(path, text, why);
     if (s != RCP_SUCCESS) {
         report(info, s, nullptr, said(s == RCP_EIO ? why : rcp_strerror(s)));
         return s;
     }
-    return add_text(d, text.data() ? text.data() : "", text.size(), o, volume, info);
+    return add_text(d, text.data(), text.size, o, volume, info, [&text] { text.release(); });
 }
 
 int columns_of(const char* text, std::size_t len, rcpack::PsdOptions o, int* columns, int capacity, int* count,
@@ -405,14 +461,14 @@ int rcp_psd_file_columns(const char* path, const rcp_psd_options* opt, int* colu
     rcpack::PsdOptions o;
     int s = check_columns_args(opt, columns, capacity, count, o, info);
     if (s != RCP_SUCCESS) return s;
-    std::vector<char> text;
+    FileText text;
     std::string why;
     s = read_file(path, text, why);
     if (s != RCP_SUCCESS) {
         report(info, s, nullptr, said(s == RCP_EIO ? why : rcp_strerror(s)));
         return s;
     }
-    return columns_of(text.data() ? text.data() : "", text.size(), o, columns, capacity, count, info);
+    return columns_of(text.data(), text.size, o, columns, capacity, count, info);
 }
 
 const char* rcp_psd_kind_name(int kind) { return rcpack::psd_kind_name(kind); }

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "distribution/component.hpp"  // kDiameterRatioMax
 #include "distribution/shape_detail.hpp"
@@ -69,25 +70,56 @@ private:
     std::vector<LD> C_, A_;  // number weight up to and including D_k, and above it
 };
 
+// The diameters d[0..n) (positive, finite) in ascending order, each
+// distinct one with its number of particles: the same points, bit for bit,
+// as sorting (d, 1) pairs and merging equal diameters by adding their
+// weights of 1 (exact integers), sorting a copy of 8 bytes a diameter (not
+// pairs of 16), and none where d is sorted already (as a file's sample
+// without weights is: psd_text.hpp).
+std::vector<std::pair<double, double>> counted(std::int64_t n, const double* d) {
+    const std::size_t m = static_cast<std::size_t>(n);
+    std::vector<double> copy;
+    if (!std::is_sorted(d, d + m)) {
+        copy.assign(d, d + m);
+        std::sort(copy.begin(), copy.end());
+        d = copy.data();
+    }
+    std::size_t runs = 0;
+    for (std::size_t i = 0; i < m; ++i) runs += i == 0 || d[i] != d[i - 1];
+    std::vector<std::pair<double, double>> pts;
+    pts.reserve(runs);
+    for (std::size_t i = 0; i < m; ++i) {
+        if (i > 0 && d[i] == d[i - 1]) pts.back().second += 1.0;
+        else pts.emplace_back(d[i], 1.0);
+    }
+    return pts;
+}
+
 Status Sample::build(std::int64_t n, const double* d, const double* w, ShapePtr& out) {
     std::vector<std::pair<double, double>> pts;
     double wmax = 0.0;
     for (std::int64_t i = 0; i < n; ++i) wmax = std::max(wmax, w ? w[i] : 1.0);
     if (!(wmax > 0.0)) return Status::bad_sample;
-    pts.reserve(static_cast<std::size_t>(n));
-    for (std::int64_t i = 0; i < n; ++i) {
-        const double wi = w ? w[i] : 1.0;
-        if (wi > 0.0) pts.emplace_back(d[i], wi / wmax);
+    if (!w) {
+        pts = counted(n, d);
+    } else {
+        pts.reserve(static_cast<std::size_t>(n));
+        for (std::int64_t i = 0; i < n; ++i) {
+            const double wi = w[i];
+            if (wi > 0.0) pts.emplace_back(d[i], wi / wmax);
+        }
+        std::sort(pts.begin(), pts.end());
+        std::size_t m = 0;  // merge equal diameters
+        for (std::size_t i = 0; i < pts.size(); ++i) {
+            if (m > 0 && pts[m - 1].first == pts[i].first)
+                pts[m - 1].second += pts[i].second;
+            else
+                pts[m++] = pts[i];
+        }
+        pts.resize(m);
+        pts.shrink_to_fit();
     }
-    std::sort(pts.begin(), pts.end());
-    std::size_t m = 0;  // merge equal diameters
-    for (std::size_t i = 0; i < pts.size(); ++i) {
-        if (m > 0 && pts[m - 1].first == pts[i].first)
-            pts[m - 1].second += pts[i].second;
-        else
-            pts[m++] = pts[i];
-    }
-    pts.resize(m);
+    const std::size_t m = pts.size();
     if (!(pts.back().first / pts.front().first <= kDiameterRatioMax)) return Status::out_of_range;
     auto sh = std::make_shared<Sample>();
     Sample& s = *sh;

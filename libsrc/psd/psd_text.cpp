@@ -12,7 +12,9 @@
 // separator, one for the whole file; column roles from the header words;
 // the candidates for the value column and the one chosen; the kind (from
 // the roles, else from the columns' values, else refused); the classes or
-// the sample.
+// the sample. A long list of one or two columns of numbers is read on its
+// first lines this way and streamed from there (read_long_list), with the
+// same result; a sample without weights is sorted once (sort_sizes).
 #include "psd/psd_text.hpp"
 
 #include <algorithm>
@@ -22,8 +24,10 @@
 #include <cstdarg>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 #include <new>
 #include <string_view>
+#include <utility>
 
 namespace rcpack {
 namespace {
@@ -1414,8 +1418,16 @@ bool check_suffixes(const Table& t, std::vector<ColumnWords>& w, std::initialize
     return pct;
 }
 
+// The fields (0-based) a sample was read from, and whether its sizes were
+// converted from the phi scale: what the streamed rows of a long list are
+// read by (read_long_list).
+struct ColumnsRead {
+    int size_field = -1, weight_field = -1;
+    bool size_phi = false;
+};
+
 // The classes or sample of one reading of the text (throws a Refusal).
-void interpret(Layout& L, const PsdOptions& opt, PsdData& out, PsdDiagnostic& diag) {
+void interpret(Layout& L, const PsdOptions& opt, PsdData& out, PsdDiagnostic& diag, ColumnsRead* read = nullptr) {
     Table t{L, diag, {}};
     // One header field a column (a header with fewer fields names the first
     // columns; the rest have no name), so that columns keep their names
@@ -1563,6 +1575,518 @@ void interpret(Layout& L, const PsdOptions& opt, PsdData& out, PsdDiagnostic& di
     out.value_columns = c_value >= 0 ? std::max<int>(1, static_cast<int>(cand.size())) : 0;
     if (c_value >= 0 && static_cast<std::size_t>(c_value) < L.header_fields.size())
         out.value_name = std::string(trim(L.header_fields[c_value].text));
+    if (read && !L.horizontal) {
+        read->size_field = L.col_no[c_size] - 1;
+        read->weight_field = c_value >= 0 ? L.col_no[c_value] - 1 : -1;
+        read->size_phi = L.col_in_um[c_size] != 0;
+    }
+}
+
+// ---- The sample's order ---------------------------------------------------------
+
+// Sorts x (positive and finite) in ascending order: an LSD radix sort of
+// the bit patterns (which order as the values do for x > 0), 11 bits a
+// pass, a pass skipped where every value has the same digit; O(n) with a
+// buffer of n, so that a sample of ten million diameters is sorted once,
+// here, and not by a comparison sort of (diameter, weight) pairs.
+void sort_sizes(std::vector<double>& x) {
+    const std::size_t n = x.size();
+    if (n < 4096) {
+        std::sort(x.begin(), x.end());
+        return;
+    }
+    constexpr int kBits = 11, kPasses = (64 + kBits - 1) / kBits;
+    constexpr std::size_t kBuckets = std::size_t{1} << kBits;
+    auto digit = [](double v, int p) {
+        std::uint64_t k;
+        std::memcpy(&k, &v, sizeof k);
+        return static_cast<std::size_t>((k >> (p * kBits)) & (kBuckets - 1));
+    };
+    std::vector<std::size_t> hist(kPasses * kBuckets, 0);
+    for (const double v : x)
+        for (int p = 0; p < kPasses; ++p) ++hist[p * kBuckets + digit(v, p)];
+    std::unique_ptr<double[]> tmp;  // not value-initialised: each pass writes every element first
+    double* from = x.data();
+    for (int p = 0; p < kPasses; ++p) {
+        std::size_t* h = &hist[p * kBuckets];
+        if (h[digit(x[0], p)] == n) continue;  // one digit: in order already
+        if (!tmp) tmp.reset(new double[n]);
+        double* to = from == x.data() ? tmp.get() : x.data();
+        std::size_t sum = 0;
+        for (std::size_t b = 0; b < kBuckets; ++b) sum += std::exchange(h[b], sum);
+        for (std::size_t i = 0; i < n; ++i) to[h[digit(from[i], p)]++] = from[i];
+        from = to;
+    }
+    if (from != x.data()) std::memcpy(x.data(), from, n * sizeof(double));
+}
+
+// ---- The choice of reading ---------------------------------------------------------
+
+// Which separator's reading is the table (best), the reading whose error is
+// reported instead (most, when refused), and a reading of the same rows that
+// takes the commas the other way (alt, or null). Decided from the readings'
+// counts and header alone (ok, n_data, header, header_fits, ncols,
+// numeric_rows, numbers, used_decimal_comma), so that a long list's choice
+// can be made from counts (read_long_list).
+struct Choice {
+    Layout* best = nullptr;
+    const Layout* most = nullptr;
+    Layout* alt = nullptr;
+    bool refused = false;  // with most's error
+};
+
+Choice choose(std::vector<Layout>& layouts, const std::vector<Line>& lines) {
+    // A header with commas in it that fits the comma reading is evidence
+    // against the readings that take those commas for decimal commas.
+    Layout& comma = layouts[kComma];
+    for (Layout& l : layouts)
+        if (l.sep != kComma && l.used_decimal_comma && l.header >= 0 && comma.ok && comma.header_fits &&
+            lines[static_cast<std::size_t>(l.header)].text.find(',') != string_view::npos)
+            l.header_fits = false;
+    // The best reading: most data rows, then a header that fits, then more
+    // columns, then the separator order tab, ';', ',', blanks.
+    auto better = [](const Layout& a, const Layout& b) {
+        if (a.n_data != b.n_data) return a.n_data > b.n_data;
+        if (a.header_fits != b.header_fits) return a.header_fits;
+        return a.ncols > b.ncols;
+    };
+    Choice c;
+    for (Layout& l : layouts)
+        if (l.ok && (!c.best || better(l, *c.best))) c.best = &l;
+    // The error to report: that of the reading in which most rows are
+    // numbers, if it has more of them than the best reading has data rows
+    // ("1,2,50" then "2,3": a short row, not one decimal-comma number).
+    c.most = &layouts[0];
+    for (const Layout& l : layouts)
+        if (l.numeric_rows > c.most->numeric_rows ||
+            (l.numeric_rows == c.most->numeric_rows && l.numbers > c.most->numbers))
+            c.most = &l;
+    if (!c.best || (!c.most->ok && c.most->numeric_rows > c.best->n_data)) {
+        c.refused = true;
+        return c;
+    }
+    // Commas as separators, or as the decimal commas of another reading of
+    // the same rows: where both readings make sense, refuse.
+    for (Layout& l : layouts) {
+        if (l.sep == kComma || !l.ok || !comma.ok || !l.used_decimal_comma || l.n_data != comma.n_data ||
+            l.header_fits != comma.header_fits)
+            continue;
+        if (c.best == &comma) c.alt = &l;
+        else if (c.best == &l) c.alt = &comma;
+    }
+    return c;
+}
+
+// ---- Long lists ---------------------------------------------------------------------
+//
+// An image-analysis export has a row per particle: a million rows or more
+// of one or two numbers (a diameter, perhaps a count). The general reading
+// above keeps every line as fields and cells for each of the four
+// separators (hundreds of bytes a row); this one reads such a list in one
+// pass, with the general reader's result (a text of opt.stream_min_bytes
+// or more; shorter ones are not worth it):
+//   - the general reader reads the first opt.stream_after content lines and
+//     the row after them (r1), and decides the reading (separator, header,
+//     decimal mark, kind, columns) on them;
+//   - every later content line must be a plain row: digits, '.', ',', ';',
+//     tabs and blanks, starting with a digit, shorter than kPlainMax bytes.
+//     What the general reader makes of such a row under each separator
+//     (its fields, which are numbers, how they read with either decimal
+//     mark) depends only on its shape, the row with each run of digits
+//     reduced to its length class (1, 2, 3, more; a leading 0 or not):
+//     those are what thousands groups and decimal commas are told by. So
+//     the general reader reads one row of each shape (read_row), and the
+//     rows of that shape are counted and read straight into numbers;
+//   - at the end the choice of reading is made again on the counts of the
+//     whole text (choose, decide_marks' rules), and must be the one the
+//     rows were read by.
+// A sample only, in a vertical table; anything else, any row that is not
+// plain or does not read as the first did, and any refusal returns false:
+// the general reader then reads the whole text (and words any refusal).
+
+constexpr std::size_t kPlainMax = 60;  // a plain row's fields are shorter than parse_cell's 64 bytes
+constexpr std::size_t kMaxShapes = 64;
+
+// The content lines of a text one at a time, numbered and trimmed as
+// split_lines does (after the UTF-8 byte-order mark, if any).
+struct LineCursor {
+    const char* s;
+    std::size_t n, i;
+    std::int64_t number = 1;
+    bool nul = false;  // a NUL byte was met: the text is left to the general reader
+    LineCursor(const char* text, std::size_t len)
+        : s(text), n(len), i(len >= 3 && std::memcmp(text, "\xEF\xBB\xBF", 3) == 0 ? 3 : 0) {}
+    // The next content line, false at the end (or at a NUL byte).
+    bool next(Line& out) {
+        while (i < n) {
+            const std::size_t start = i;
+            while (i < n && s[i] != '\n' && s[i] != '\r' && s[i] != '\0') ++i;
+            if (i < n && s[i] == '\0') {
+                nul = true;
+                return false;
+            }
+            const string_view t = trim(string_view(s + start, i - start));
+            const std::int64_t line = number;
+            if (i < n) {
+                i += s[i] == '\r' && i + 1 < n && s[i + 1] == '\n' ? 2 : 1;
+                ++number;
+            }
+            if (!t.empty() && t.front() != '#') {
+                out = {line, t};
+                return true;
+            }
+        }
+        return false;
+    }
+};
+
+// The shape of a plain row: each run of digits as a byte 1-8 (its length
+// 1, 2, 3 or more, plus 4 with a leading 0), every other byte as itself,
+// zero-padded to compare as a whole.
+struct PlainShape {
+    std::uint64_t w[8] = {};
+    char* b() { return reinterpret_cast<char*>(w); }
+    bool operator==(const PlainShape& o) const {
+        std::uint64_t d = 0;
+        for (int k = 0; k < 8; ++k) d |= w[k] ^ o.w[k];
+        return d == 0;
+    }
+};
+static_assert(kPlainMax <= 64, "a plain row's shape fits PlainShape");
+
+bool plain_byte(char c) { return is_digit(c) || c == '.' || c == ',' || c == ';' || c == '\t' || c == ' '; }
+
+// The shape of t; false if t is not a plain row.
+bool row_shape(string_view t, PlainShape& shape) {
+    shape = PlainShape{};
+    if (t.empty() || t.size() >= kPlainMax || !is_digit(t[0])) return false;
+    std::size_t i = 0, k = 0;
+    while (i < t.size()) {
+        const char c = t[i];
+        if (is_digit(c)) {
+            const std::size_t b = i;
+            while (i < t.size() && is_digit(t[i])) ++i;
+            shape.b()[k++] = static_cast<char>(std::min<std::size_t>(i - b, 4) + (t[b] == '0' ? 4 : 0));
+            continue;
+        }
+        if (!plain_byte(c)) return false;
+        shape.b()[k++] = c;
+        ++i;
+    }
+    return true;
+}
+
+// The next content line after cur if it is a plain row (1, with its
+// shape), the end of the text (0), or a line that is not (-1; cur is then
+// of no further use). Lines as LineCursor::next reads them.
+int next_plain(LineCursor& cur, Line& out, PlainShape& shape) {
+    const char* s = cur.s;
+    const std::size_t n = cur.n;
+    std::size_t i = cur.i;
+    for (;;) {
+        while (i < n && is_blank(s[i])) ++i;
+        if (i == n) break;
+        const std::size_t b = i;
+        bool plain = is_digit(s[i]);
+        if (s[i] == '#') {  // a comment line: skipped
+            while (i < n && s[i] != '\n' && s[i] != '\r' && s[i] != '\0') ++i;
+            if (i < n && s[i] == '\0') return -1;
+        } else {
+            for (; i < n && s[i] != '\n' && s[i] != '\r'; ++i) plain = plain && plain_byte(s[i]);
+        }
+        std::size_t e = i;
+        while (e > b && (s[e - 1] == ' ' || s[e - 1] == '\t')) --e;
+        const std::int64_t line = cur.number;
+        if (i < n) {
+            i += s[i] == '\r' && i + 1 < n && s[i + 1] == '\n' ? 2 : 1;
+            ++cur.number;
+        }
+        if (e == b || s[b] == '#') continue;  // blank (after blanks) or a comment
+        if (!plain || e - b >= kPlainMax) return -1;
+        out = {line, string_view(s + b, e - b)};
+        cur.i = i;
+        return row_shape(out.text, shape) ? 1 : -1;
+    }
+    cur.i = n;
+    return 0;
+}
+
+// How many bytes of s[0..n) are c: eight at a time (a byte of x ^ c*0x01..
+// is zero exactly where a byte of x is c; the product sums the eight
+// flags into its top byte).
+std::size_t count_byte(const char* s, std::size_t n, char c) {
+    constexpr std::uint64_t kLow7 = 0x7F7F7F7F7F7F7F7FULL;
+    const std::uint64_t pattern = 0x0101010101010101ULL * static_cast<unsigned char>(c);
+    std::size_t count = 0, i = 0;
+    for (; i + 8 <= n; i += 8) {
+        std::uint64_t x;
+        std::memcpy(&x, s + i, 8);
+        x ^= pattern;
+        const std::uint64_t hits = ~(((x & kLow7) + kLow7) | x | kLow7) >> 7;  // 1 in each byte that was c
+        count += static_cast<std::size_t>((hits * 0x0101010101010101ULL) >> 56);
+    }
+    for (; i < n; ++i) count += s[i] == c;
+    return count;
+}
+
+// A field of digits with at most one '.' as read_double reads it, when the
+// digits (at most 15) make an integer below 2^53: that integer and the
+// power of ten are exact, and one division rounds as from_chars does.
+// False for any other field (from_chars then reads it).
+bool plain_decimal(string_view f, double& v) {
+    static constexpr double kPow10[] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                        1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
+    std::uint64_t digits = 0;
+    int count = 0, after = -1;
+    for (const char c : f) {
+        if (is_digit(c)) {
+            digits = digits * 10 + static_cast<std::uint64_t>(c - '0');
+            ++count;
+            after += after >= 0;
+        } else if (c == '.' && after < 0) {
+            after = 0;
+        } else {
+            return false;
+        }
+    }
+    if (count == 0 || count > 15) return false;
+    v = static_cast<double>(digits) / kPow10[after < 0 ? 0 : after];
+    return true;
+}
+
+// What the general reader makes of one shape of plain row, under each separator.
+struct RowShape {
+    PlainShape shape;
+    std::size_t count = 0;  // rows of this shape after r1
+    struct Under {
+        std::size_t fields = 0;
+        bool numeric = false;
+        int numbers = 0;
+        bool decimal_comma = false;                       // a number with a comma (Layout::used_decimal_comma)
+        bool only_point = false, only_comma = false, both = false;  // decide_marks' three kinds of number
+        bool has_point = false, has_comma = false;        // a number written with '.' or ','
+        bool ok_point = true, ok_comma = true;            // every field reads with that decimal mark
+        bool plain_fields = true;                         // every field digits and at most one '.' (from_chars as it is)
+    } under[kSepCount];
+};
+
+RowShape shape_of(const Line& line, const PlainShape& shape) {
+    RowShape r;
+    r.shape = shape;
+    for (int s = 0; s < kSepCount; ++s) {
+        const Row row = read_row(line, static_cast<Sep>(s));
+        RowShape::Under& u = r.under[s];
+        u.fields = row.fields.size();
+        u.numeric = row.numeric();
+        u.numbers = row.n_numbers;
+        for (std::size_t f = 0; f < row.cells.size(); ++f) {
+            const Cell& c = row.cells[f];
+            u.decimal_comma = u.decimal_comma || (c.has_comma && c.numeric());
+            u.only_point = u.only_point || (c.ok_point && !c.ok_comma);
+            u.only_comma = u.only_comma || (c.ok_comma && !c.ok_point);
+            u.both = u.both || c.differ();
+            u.has_point = u.has_point || c.has_point;
+            u.has_comma = u.has_comma || c.has_comma;
+            u.ok_point = u.ok_point && c.ok_point;
+            u.ok_comma = u.ok_comma && c.ok_comma;
+            u.plain_fields = u.plain_fields && !c.has_comma;
+        }
+    }
+    return r;
+}
+
+// Field k (0-based) of a plain row as split_fields gives it (no quotes in a
+// plain row); empty if there is none.
+string_view field_at(string_view t, Sep sep, int k) {
+    std::size_t i = 0;
+    const std::size_t n = t.size();
+    if (sep == kBlank) {
+        for (int f = 0;; ++f) {
+            while (i < n && is_blank(t[i])) ++i;
+            const std::size_t b = i;
+            while (i < n && !is_blank(t[i])) ++i;
+            if (f == k || i == n) return f == k ? t.substr(b, i - b) : string_view();
+        }
+    }
+    const char sc = kSepChar[sep];
+    for (int f = 0;; ++f) {
+        const std::size_t b = i;
+        while (i < n && t[i] != sc) ++i;
+        if (f == k) return trim(t.substr(b, i - b));
+        if (i == n) return string_view();
+        ++i;
+    }
+}
+
+bool read_long_list(const char* text, std::size_t len, const PsdOptions& opt, PsdData& result) {
+    if (opt.stream_after == 0 || opt.list_columns || len < opt.stream_min_bytes) return false;
+    LineCursor cur(text, len);
+    std::vector<Line> lines;
+    Line line{};
+    while (lines.size() <= opt.stream_after && cur.next(line)) lines.push_back(line);
+    if (cur.nul || lines.size() <= opt.stream_after) return false;  // short: nothing to stream
+    PlainShape shape;
+    if (!row_shape(lines.back().text, shape)) return false;
+    // The readings of the first lines, r1 their last: with every later row
+    // as r1 reads under a separator (numeric there, or not), the reading
+    // of the whole text is this one with more rows (no row after r1 can
+    // start a table, a header or a block of lines left out).
+    std::vector<Layout> layouts;
+    for (int s = 0; s < kSepCount; ++s) layouts.push_back(read_layout(lines, static_cast<Sep>(s)));
+    const RowShape first = shape_of(lines.back(), shape);
+    std::vector<char> fits;  // choose() adjusts header_fits: made again on the whole text below
+    for (const Layout& L : layouts) fits.push_back(L.header_fits);
+    Choice choice = choose(layouts, lines);
+    if (choice.refused || choice.alt || choice.best->horizontal) return false;
+    const Sep sep = choice.best->sep;
+    const std::size_t ncols = choice.best->ncols;
+    // The decimal mark and the sample, as the general reader decides them
+    // on these lines (a refusal there: the general reader's to word).
+    Layout small = *choice.best;
+    PsdData data;
+    ColumnsRead cols;
+    PsdDiagnostic scratch;
+    bool comma = false;
+    // decide_marks' three kinds of number (and the marks written) on these
+    // lines' table, every column.
+    bool only_point = false, only_comma = false, both = false, has_point = false, has_comma = false;
+    for (std::size_t i = small.first_row(); i < small.rows.size(); ++i)
+        for (const Cell& c : small.rows[i].cells) {
+            if (c.pct || c.unit != SizeUnit::none) return false;  // suffixes: the general reader's
+            only_point = only_point || (c.ok_point && !c.ok_comma);
+            only_comma = only_comma || (c.ok_comma && !c.ok_point);
+            both = both || c.differ();
+            has_point = has_point || c.has_point;
+            has_comma = has_comma || c.has_comma;
+        }
+    try {
+        decide_layout_marks(small, opt.decimal_mark, scratch);
+        comma = opt.decimal_mark ? opt.decimal_mark == ',' : only_comma;
+        interpret(small, opt, data, scratch, &cols);
+    } catch (const Refusal&) {
+        return false;
+    }
+    if (data.kind != PsdKind::sample || cols.size_field < 0) return false;
+    // Every later row: its shape (known ones counted), its numbers.
+    std::vector<RowShape> shapes;
+    const char dec = comma ? ',' : '.', grp = comma ? '.' : ',';
+    const double factor = kUnitFactor[static_cast<int>(data.unit)];
+    const bool weighted = cols.weight_field >= 0;
+    double weight_sum = data.value_sum;
+    {
+        // Room for a row a line end (LF, else CR) after r1.
+        std::size_t ends = count_byte(text + cur.i, len - cur.i, '\n');
+        if (ends == 0) ends = count_byte(text + cur.i, len - cur.i, '\r');
+        data.diameters.reserve(data.diameters.size() + ends + 1);
+        if (weighted) data.weights.reserve(data.weights.size() + ends + 1);
+    }
+    double size_min = *std::min_element(data.diameters.begin(), data.diameters.end());
+    double size_max = *std::max_element(data.diameters.begin(), data.diameters.end());
+    auto number = [&](string_view f, double& v) {
+        if (!comma && f.find(',') == string_view::npos) {
+            if (plain_decimal(f, v)) return true;
+            const auto r = std::from_chars(f.data(), f.data() + f.size(), v, std::chars_format::general);
+            return r.ec == std::errc() && r.ptr == f.data() + f.size() && std::isfinite(v);
+        }
+        return read_with(f.data(), f.size(), dec, grp, v);
+    };
+    std::size_t last = 0;
+    for (;;) {
+        const int got = next_plain(cur, line, shape);
+        if (got < 0) return false;
+        if (got == 0) break;
+        if (shapes.empty() || !(shapes[last].shape == shape)) {
+            last = shapes.size();
+            for (std::size_t k = 0; k < shapes.size(); ++k)
+                if (shapes[k].shape == shape) last = k;
+            if (last == shapes.size()) {
+                if (shapes.size() == kMaxShapes) return false;
+                shapes.push_back(shape_of(line, shape));
+                const RowShape::Under& u = shapes.back().under[sep];
+                if (!u.numeric || u.fields != ncols) return false;  // not a data row of this reading
+            }
+        }
+        ++shapes[last].count;
+        double x = 0.0;
+        if (!number(field_at(line.text, sep, cols.size_field), x)) return false;
+        if (cols.size_phi) x = phi_to_um(x);
+        if (!(x > 0.0)) return false;  // refused: the general reader names the row
+        if (factor != 1.0) x *= factor;
+        data.diameters.push_back(x);
+        size_min = std::min(size_min, x);
+        size_max = std::max(size_max, x);
+        if (weighted) {
+            double w = 0.0;
+            if (!number(field_at(line.text, sep, cols.weight_field), w) || !(w >= 0.0)) return false;
+            data.weights.push_back(w);
+            weight_sum += w;
+        }
+    }
+    // The choice of reading on the whole text's counts. Under each separator
+    // the rows after r1 read as r1 does (numeric with its width: the
+    // reading has them as data rows), or none of them is numeric (the
+    // reading is refused, as on these lines), or some are: a reading then
+    // refused, or with fewer data rows than any reading of the first kind
+    // (its header would be a row after r1), so never the best; taken as
+    // refused, with the counts of numbers it has.
+    std::size_t streamed = 0;
+    for (const RowShape& r : shapes) streamed += r.count;
+    bool mixed_comma = false;
+    for (int s = 0; s < kSepCount; ++s) {
+        Layout& L = layouts[s];
+        bool all = first.under[s].numeric, none = !first.under[s].numeric;
+        for (const RowShape& r : shapes) {
+            const RowShape::Under& u = r.under[s];
+            L.numbers += r.count * static_cast<std::size_t>(u.numbers);
+            L.used_decimal_comma = L.used_decimal_comma || u.decimal_comma;
+            if (u.numeric) L.numeric_rows += r.count;
+            all = all && u.numeric && u.fields == first.under[s].fields;
+            none = none && !u.numeric;
+        }
+        if (all) {
+            L.n_data += streamed;
+        } else if (!none) {
+            L.ok = false;
+            mixed_comma = mixed_comma || s == kComma;
+        }
+    }
+    // The comma reading's header and fit decide whether another reading's
+    // decimal commas count against it: unknown for a reading taken as refused.
+    if (mixed_comma)
+        for (const Layout& L : layouts)
+            if (L.sep != kComma && L.used_decimal_comma) return false;
+    for (std::size_t s = 0; s < layouts.size(); ++s) layouts[s].header_fits = fits[s] != 0;
+    choice = choose(layouts, lines);
+    if (choice.refused || choice.alt || choice.best->sep != sep) return false;
+    // The decimal mark on every number of the table (decide_marks' rules):
+    // the one the rows were read by.
+    bool ok_forced = true;
+    for (const RowShape& r : shapes) {
+        const RowShape::Under& u = r.under[sep];
+        only_point = only_point || u.only_point;
+        only_comma = only_comma || u.only_comma;
+        both = both || u.both;
+        has_point = has_point || u.has_point;
+        has_comma = has_comma || u.has_comma;
+        ok_forced = ok_forced && (opt.decimal_mark == ',' ? u.ok_comma : opt.decimal_mark == '.' ? u.ok_point : true);
+    }
+    if (opt.decimal_mark) {
+        if (!ok_forced) return false;
+    } else if ((only_point && only_comma) || (!only_comma && !only_point && both) || only_comma != comma) {
+        return false;
+    }
+    data.decimal_mark = (comma ? has_comma : has_point) ? dec : 0;
+    data.thousands_mark = (comma ? has_point : has_comma) ? grp : 0;
+    // The sample's totals, as build_sample and interpret make them.
+    data.rows += static_cast<std::int64_t>(streamed);
+    data.value_sum = weighted ? weight_sum : static_cast<double>(data.rows);
+    if (weighted && !(weight_sum > 0.0)) return false;
+    data.size_min = size_min;
+    data.size_max = size_max;
+    if (!std::isfinite(data.size_max) || !(data.size_min > 0.0)) return false;
+    data.encoding = result.encoding;
+    result = std::move(data);
+    return true;
 }
 
 void parse(const char* text, std::size_t len, const PsdOptions& opt, PsdData& out, PsdDiagnostic& diag) {
@@ -1575,6 +2099,7 @@ void parse(const char* text, std::size_t len, const PsdOptions& opt, PsdData& ou
         len = decoded.size();
     }
     out.encoding = encoding;
+    if (read_long_list(text, len, opt, out)) return;
     const std::vector<Line> lines = split_lines(text, len, diag);
     // A horizontal table, if a reading has one (the one with most numbers).
     {
@@ -1597,44 +2122,13 @@ void parse(const char* text, std::size_t len, const PsdOptions& opt, PsdData& ou
     }
     std::vector<Layout> layouts;
     for (int s = 0; s < kSepCount; ++s) layouts.push_back(read_layout(lines, static_cast<Sep>(s)));
-    // A header with commas in it that fits the comma reading is evidence
-    // against the readings that take those commas for decimal commas.
-    Layout& comma = layouts[kComma];
-    for (Layout& l : layouts)
-        if (l.sep != kComma && l.used_decimal_comma && l.header >= 0 && comma.ok && comma.header_fits &&
-            lines[static_cast<std::size_t>(l.header)].text.find(',') != string_view::npos)
-            l.header_fits = false;
-    // The best reading: most data rows, then a header that fits, then more
-    // columns, then the separator order tab, ';', ',', blanks.
-    auto better = [](const Layout& a, const Layout& b) {
-        if (a.n_data != b.n_data) return a.n_data > b.n_data;
-        if (a.header_fits != b.header_fits) return a.header_fits;
-        return a.ncols > b.ncols;
-    };
-    Layout* best = nullptr;
-    for (Layout& l : layouts)
-        if (l.ok && (!best || better(l, *best))) best = &l;
-    // The error to report: that of the reading in which most rows are
-    // numbers, if it has more of them than the best reading has data rows
-    // ("1,2,50" then "2,3": a short row, not one decimal-comma number).
-    const Layout* most = &layouts[0];
-    for (const Layout& l : layouts)
-        if (l.numeric_rows > most->numeric_rows || (l.numeric_rows == most->numeric_rows && l.numbers > most->numbers))
-            most = &l;
-    if (!best || (!most->ok && most->numeric_rows > best->n_data)) {
-        diag = most->error;
-        throw Refusal{most->error_status};
+    const Choice choice = choose(layouts, lines);
+    if (choice.refused) {
+        diag = choice.most->error;
+        throw Refusal{choice.most->error_status};
     }
-    // Commas as separators, or as the decimal commas of another reading of
-    // the same rows: where both readings make sense, refuse.
-    Layout* alt = nullptr;
-    for (Layout& l : layouts) {
-        if (l.sep == kComma || !l.ok || !comma.ok || !l.used_decimal_comma || l.n_data != comma.n_data ||
-            l.header_fits != comma.header_fits)
-            continue;
-        if (best == &comma) alt = &l;
-        else if (best == &l) alt = &comma;
-    }
+    Layout* best = choice.best;
+    Layout* alt = choice.alt;
     if (!alt) {
         decide_layout_marks(*best, opt.decimal_mark, diag);
         interpret(*best, opt, out, diag);
@@ -1683,6 +2177,7 @@ Status parse_psd_text(const char* text, std::size_t len, const PsdOptions& optio
             return Status::invalid_value;
         PsdData data;
         parse(text ? text : "", len, options, data, diag);
+        if (data.kind == PsdKind::sample && data.weights.empty()) sort_sizes(data.diameters);
         out = std::move(data);
         return Status::ok;
     } catch (const Refusal& r) {

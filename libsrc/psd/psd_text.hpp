@@ -62,7 +62,8 @@ struct PsdData {
     // more than shares) and shares normalised to sum 1 (zero-share classes
     // kept: the table kernel drops those at the ends).
     std::vector<double> edges, shares;
-    // sample: diameters and number weights (empty: one particle each).
+    // sample: diameters and number weights (empty: one particle each; the
+    // diameters are then in ascending order, else in the file's).
     std::vector<double> diameters, weights;
     double size_min = 0.0, size_max = 0.0;  // in micrometres if unit is known
     double value_sum = 0.0;    // before normalisation, in the file's scale
@@ -86,6 +87,19 @@ struct PsdOptions {
     const char* column_name = nullptr;    // or by its header as written
     char decimal_mark = 0;                // 0: decided by the text; '.' or ','
     bool list_columns = false;            // stop once the value column's candidates are known
+    // A long list (a diameter sample of one or two columns of numbers) is
+    // read by the general reader on its first stream_after content lines
+    // and the row after them, and streamed from there: every later row
+    // checked against the layout decided and read straight into the
+    // numbers kept, with the result and any refusal identical to the
+    // general reading's (a row that does not fit, and any refusal, is
+    // left to the general reader of the whole text). 0: never streamed.
+    // Texts shorter than stream_min_bytes are read by the general reader
+    // alone (streaming pays off on long lists only, and a class table of a
+    // few hundred lines is not read twice). Tests set small values of both
+    // to compare the two readings.
+    std::size_t stream_after = 64;
+    std::size_t stream_min_bytes = 64 * 1024;
 };
 
 // Where and why a text was refused: 1-based line and column (field), 0

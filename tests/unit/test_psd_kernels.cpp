@@ -1,9 +1,11 @@
 // White-box: every component kind's F, Q = 1 - F and dF/dL against direct
 // numerical quadrature of Eq. 25 (Boost tanh_sinh, exp_sinh, Gauss-Kronrod)
 // or Eq. 30, the long double values, the brackets of RodCdf, and rods of
-// mixtures of all kinds against exact per-rod solves.
+// mixtures of all kinds against exact per-rod solves; the reader's
+// streamed reading of long lists against its general reading.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <boost/math/quadrature/exp_sinh.hpp>
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 #include <boost/math/quadrature/tanh_sinh.hpp>
@@ -16,6 +18,7 @@
 
 #include "distribution/distribution.hpp"
 #include "kernel_util.hpp"
+#include "psd/psd_text.hpp"
 #include "rods/quantile.hpp"
 #include "rods/rod_cdf.hpp"
 #include "rods/rod_generator.hpp"
@@ -408,3 +411,124 @@ TEST(PsdKernels, SampleRodsMatchExactSolves) {
 }
 
 }  // namespace
+
+// ---- The reader's streamed reading of long lists ---------------------------------
+
+namespace {
+
+// Bit for bit: the same status, refusal and reading.
+void expect_same_reading(const std::string& text, rcpack::PsdOptions opt, const std::string& what) {
+    using rcpack::PsdData;
+    using rcpack::PsdDiagnostic;
+    auto bits = [](const std::vector<double>& v) {
+        return std::string(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(double));
+    };
+    opt.stream_after = 0;
+    opt.stream_min_bytes = 0;
+    PsdData a;
+    PsdDiagnostic da;
+    const Status sa = rcpack::parse_psd_text(text.data(), text.size(), opt, a, da);
+    for (const std::size_t after : {1, 2, 3, 7, 64}) {
+        opt.stream_after = after;
+        PsdData b;
+        PsdDiagnostic db;
+        const Status sb = rcpack::parse_psd_text(text.data(), text.size(), opt, b, db);
+        const std::string at = what + ", streamed after " + std::to_string(after) + " lines";
+        ASSERT_EQ(sa, sb) << at << ": " << da.message << " | " << db.message;
+        EXPECT_EQ(da.message, db.message) << at;
+        EXPECT_EQ(da.line, db.line) << at;
+        EXPECT_EQ(da.column, db.column) << at;
+        EXPECT_EQ(da.candidates, db.candidates) << at;
+        EXPECT_EQ(da.decide_by, db.decide_by) << at;
+        EXPECT_EQ(da.decide_values, db.decide_values) << at;
+        if (sa != Status::ok) continue;
+        EXPECT_EQ(a.kind, b.kind) << at;
+        EXPECT_EQ(a.unit, b.unit) << at;
+        EXPECT_EQ(a.rows, b.rows) << at;
+        EXPECT_EQ(bits(a.edges), bits(b.edges)) << at;
+        EXPECT_EQ(bits(a.shares), bits(b.shares)) << at;
+        EXPECT_EQ(bits(a.diameters), bits(b.diameters)) << at;
+        EXPECT_EQ(bits(a.weights), bits(b.weights)) << at;
+        EXPECT_EQ(bits({a.size_min, a.size_max, a.value_sum, a.full_scale}),
+                  bits({b.size_min, b.size_max, b.value_sum, b.full_scale})) << at;
+        EXPECT_EQ(a.lines_after, b.lines_after) << at;
+        EXPECT_EQ(a.value_column, b.value_column) << at;
+        EXPECT_EQ(a.value_columns, b.value_columns) << at;
+        EXPECT_EQ(a.encoding, b.encoding) << at;
+        EXPECT_EQ(a.decimal_mark, b.decimal_mark) << at;
+        EXPECT_EQ(a.thousands_mark, b.thousands_mark) << at;
+        EXPECT_EQ(a.value_name, b.value_name) << at;
+    }
+}
+
+}  // namespace
+
+// A long list is streamed once its layout is decided on its first lines;
+// the general reader of the whole text must give the same reading and the
+// same refusal, word for word, wherever the stream starts: lists of one
+// and two columns in every separator and line end, with headers, metadata,
+// comments, weights, units, decimal commas and thousands, and a row that
+// does not fit at every place.
+TEST(PsdReader, StreamedListsReadAsTheGeneralReaderReadsThem) {
+    std::mt19937_64 rng(20260101);
+    std::lognormal_distribution<double> size(std::log(60.0), 0.6);
+    std::uniform_int_distribution<int> count(0, 12);
+    auto num = [&](double x, int style) {
+        char buf[64];
+        switch (style) {
+            case 0: std::snprintf(buf, sizeof buf, "%.3f", x); break;
+            case 1: std::snprintf(buf, sizeof buf, "%.2f", x); break;
+            case 2: std::snprintf(buf, sizeof buf, "%.0f", x); break;
+            case 3: std::snprintf(buf, sizeof buf, "%.9g", x); break;
+            default: std::snprintf(buf, sizeof buf, "%.1f", 1000.0 * x); break;
+        }
+        return std::string(buf);
+    };
+    const char* headers[] = {"diameter_um", "Diameter (um)", "size", "diameter (mm)", "Diameter (phi)", "x", ""};
+    const char* seps[] = {"\t", ";", ",", " ", "   "};
+    const char* ends[] = {"\n", "\r\n", "\r"};
+    const char* odd[] = {"n/a", "0.000", "12.5 um", "5.1e1", "-3", "51,464", "7.25%", "D50 (um)\t45.1", "# note", "",
+                         "1.5\t2\t3", "0051.5", "1,234.5", "\"12.5\"", "1.000"};
+    int cases = 0;
+    for (int h = 0; h < 7; ++h)
+        for (int cols = 1; cols <= 2; ++cols)
+            for (int sp = 0; sp < 5; ++sp) {
+                if (cols == 1 && sp > 0) continue;
+                for (int style = 0; style < 5; ++style) {
+                    const int rows = 40 + static_cast<int>(rng() % 60);
+                    const char* end = ends[rng() % 3];
+                    std::vector<std::string> lines;
+                    if (rng() % 3 == 0) lines.push_back("Instrument: camera");
+                    if (headers[h][0]) lines.push_back(cols == 1 ? headers[h] : std::string(headers[h]) + seps[sp] + "count");
+                    for (int r = 0; r < rows; ++r) {
+                        std::string v = num(size(rng), style);
+                        if (sp == 1 && rng() % 2) std::replace(v.begin(), v.end(), '.', ',');
+                        lines.push_back(cols == 1 ? v : v + seps[sp] + std::to_string(count(rng)));
+                    }
+                    auto join = [&](const std::vector<std::string>& ls) {
+                        std::string t;
+                        for (const std::string& l : ls) t += l + end;
+                        return t;
+                    };
+                    rcpack::PsdOptions opt;
+                    const std::string what = "header '" + std::string(headers[h]) + "', " + std::to_string(cols) +
+                                             " columns, separator " + std::to_string(sp) + ", style " +
+                                             std::to_string(style);
+                    expect_same_reading(join(lines), opt, what);
+                    opt.format = rcpack::PsdKind::sample;
+                    opt.decimal_mark = rng() % 2 ? '.' : ',';
+                    opt.assumed = rng() % 2 ? rcpack::SizeUnit::mm : rcpack::SizeUnit::phi;
+                    if (cols == 2 && rng() % 2) opt.column = 2;
+                    expect_same_reading(join(lines), opt, what + ", with options");
+                    // A row that does not fit, early, in the middle and last.
+                    for (const std::size_t at : {std::size_t{3}, lines.size() / 2, lines.size() - 1}) {
+                        std::vector<std::string> bad = lines;
+                        bad[at] = odd[rng() % (sizeof odd / sizeof *odd)];
+                        expect_same_reading(join(bad), rcpack::PsdOptions{}, what + ", line " + std::to_string(at + 1) +
+                                                                                 " '" + bad[at] + "'");
+                    }
+                    ++cases;
+                }
+            }
+    EXPECT_GT(cases, 100);
+}
