@@ -41,6 +41,12 @@ endif()
 # The 3-D reference packer (libsrc/pack3d): speed, memory, Table 2 rows 1-2.
 add_executable(pack3d pack3d.cpp)
 target_link_libraries(pack3d PRIVATE rcpack_core)
+# The paper's Table 2 and single lognormals (Fig. 2) in 3-D, through the C
+# API (docs/pack3d.md).
+foreach(prog table2_3d fig2_3d)
+  add_executable(${prog} ${prog}.cpp)
+  target_link_libraries(${prog} PRIVATE rcpack)
+endforeach()
 
 # Soak run (not a CTest test: .ci/run runs it under ASan + LSan).
 add_executable(soak soak.cpp)

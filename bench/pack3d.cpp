@@ -11,7 +11,10 @@
 //   4. With "row2": Table 2 row 2, 2048 spheres lognormal sigma = 0.3 by
 //      volume (d43 = 1, number median d43 exp(-7 sigma^2 / 2)), three seeds,
 //      against 0.6671 +- 0.0006.
-// Usage: pack3d [row2] [norates] [only1]
+//   5. Against N: one packing each of N = 1e3 and 1e4 spheres as in 1
+//      (with "big" also 1e5, some minutes): collisions per second (thread
+//      CPU time) and memory per sphere. "sizes": only this.
+// Usage: pack3d [row2] [norates] [only1] [sizes] [big]
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -107,19 +110,40 @@ void row(const char* name, const std::vector<double>& d, Options o, double paper
         std::printf("%s: phi_3D = %.4f +- %.4f (sd of 3)\n", name, m, sd);
 }
 
+// 5. Against N: one packing each, as in 1.
+void against_n(const Options& def, bool big) {
+    std::printf("5. against N: lognormal by number, sigma 0.2, default protocol, seed 1, one packing each\n");
+    for (const int n : {1000, 10000, 100000}) {
+        if (n == 100000 && !big) break;
+        const Run r = pack_one(lognormal(n, 1.0, 0.2), def);
+        const double coll = static_cast<double>(r.res.collisions + r.res.collisions_init);
+        std::printf("   N %6d  phi %.5f  %-8s  coll %10.0f (%.0f per sphere)  cpu %7.2f s  %.2f Mcoll/s  %.0f bytes per "
+                    "sphere  %.1f list entries per sphere\n",
+                    n, r.res.phi, stop_name(r.res.stop), coll, coll / n, r.cpu_s, coll / r.cpu_s * 1e-6,
+                    static_cast<double>(r.res.bytes) / n, r.res.mean_neighbours);
+    }
+    std::printf("\n");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
     std::setvbuf(stdout, nullptr, _IOLBF, 0);
-    bool row2 = false, rates = true, only1 = false;
+    bool row2 = false, rates = true, only1 = false, big = false, sizes = false;
     for (int k = 1; k < argc; ++k) {
         if (!std::strcmp(argv[k], "row2")) row2 = true;
         else if (!std::strcmp(argv[k], "norates")) rates = false;
         else if (!std::strcmp(argv[k], "only1")) only1 = true;
+        else if (!std::strcmp(argv[k], "big")) big = true;
+        else if (!std::strcmp(argv[k], "sizes")) sizes = true;
     }
     const Options def;
     std::printf("protocol: phi_init %.2f, Gamma %.3g, p_max %.0e, renormalisation every %.0f n collisions, skin %.2f\n\n",
                 def.phi_init, def.growth_rate, def.pressure_max, def.renorm_interval, def.skin);
+    if (sizes) {
+        against_n(def, big);
+        return 0;
+    }
 
     // 1. Speed and memory.
     {
@@ -146,6 +170,7 @@ int main(int argc, char** argv) {
                     static_cast<double>(r.res.bytes) / 1000, r.res.mean_neighbours, r.st.max_overlap);
     }
     if (only1) return 0;
+
     // 2. Table 2 row 1.
     std::printf("2. Table 2 row 1: 1024 monodisperse spheres, phi_init 0.2\n");
     row("   row 1", std::vector<double>(1024, 1.0), def, 0.6426, 0.0005);
@@ -168,5 +193,6 @@ int main(int argc, char** argv) {
         std::printf("4. Table 2 row 2: 2048 spheres, lognormal by volume, d43 = 1, sigma 0.3\n");
         row("   row 2", lognormal(2048, std::exp(-3.5 * sigma * sigma), sigma), def, 0.6671, 0.0006);
     }
+    against_n(def, big);
     return 0;
 }

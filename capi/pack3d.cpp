@@ -33,7 +33,8 @@ namespace p3 = rcpack::pack3d;
 static_assert(RCPACK_PACK3D_OPTIONS_SIZE_V1 == sizeof(rcp_pack3d_options), "options version 1");
 static_assert(RCPACK_PACK3D_RESULT_SIZE_V1 == sizeof(rcp_pack3d_result), "result version 1");
 static_assert(rcpack::kFewSpheres == RCPACK_PACK3D_FEW_SPHERES, "few spheres");
-static_assert(rcpack::kSpheresPhiLimit == RCPACK_PACK3D_PHI_LIMIT, "box check");
+static_assert(rcpack::kSpheresPhiLimit == RCPACK_PACK3D_PHI_LIMIT, "finite-size warning");
+static_assert(p3::kLargestDiameter == RCPACK_PACK3D_LARGEST_DIAMETER, "box rule");
 static_assert(RCP_PACK3D_JAMMED == static_cast<int>(p3::Stop::jammed) &&
                   RCP_PACK3D_COLLISION_CAP == static_cast<int>(p3::Stop::collision_cap) &&
                   RCP_PACK3D_WALL_CAP == static_cast<int>(p3::Stop::wall_cap) &&

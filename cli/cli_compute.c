@@ -315,15 +315,15 @@ static int spheres_failure(const struct cli_options *opt, int s, int64_t n_min, 
     if (s == RCP_EEMPTY) return phi_failure(opt, s, "pack3d", EXIT_USAGE, msg);
     if (s == RCP_EN_RANGE && n_min > 0 && n_min <= CLI_MAX_SPHERES) {
         cli_text_add(msg,
-                     "%s %lld: too few spheres for this distribution: %lld is the fewest that give every component a "
-                     "sphere and a box (at phi %g) more than twice as wide as the largest",
-                     name, (long long)opt->pack3d.spheres, (long long)n_min, RCPACK_PACK3D_PHI_LIMIT);
+                     "%s %lld: too few spheres for this distribution: %lld give every component a sphere and a box "
+                     "that holds the largest (at most %g of the box side at phi 1)",
+                     name, (long long)opt->pack3d.spheres, (long long)n_min, RCPACK_PACK3D_LARGEST_DIAMETER);
         return EXIT_USAGE;
     }
     if (s == RCP_EN_RANGE) {
         cli_text_add(msg, "%s %lld: too few spheres for this distribution, and no N up to %lld is enough (every "
-                          "component needs a sphere, the box at phi %g more than twice the largest diameter)",
-                     name, (long long)opt->pack3d.spheres, (long long)CLI_MAX_SPHERES, RCPACK_PACK3D_PHI_LIMIT);
+                          "component needs a sphere, the largest at most %g of the box side at phi 1)",
+                     name, (long long)opt->pack3d.spheres, (long long)CLI_MAX_SPHERES, RCPACK_PACK3D_LARGEST_DIAMETER);
         return EXIT_USAGE;
     }
     cli_text_add(msg, "pack3d: the spheres of the distribution: %s", rcp_strerror(s));

@@ -65,7 +65,7 @@ const char *const cli_usage[] = {
     "  --packings K       packings, seeds S, S+1, ... (default 3)\n"
     "  --seed S           the first seed, 0 to 2^64-1 (default 1)\n"
     "  --phi-init X       the random start's phi, in (0, 0.5] (default 0.2)\n"
-    "  --growth-rate G    growth rate of the diameters, > 0 (default 0.01)\n"
+    "  --growth-rate G    growth rate of the diameters, > 0 (default 0.008)\n"
     "  -j THREADS         packings at once (default: every core, as batch)\n"
     "  --config FILE      each packing in extended XYZ; with K > 1 the name\n"
     "                     must hold {seed}, replaced by each packing's seed\n"

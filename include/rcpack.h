@@ -503,7 +503,10 @@ int rcp_kd_viscosity(double phi, double phi_max, double intrinsic_viscosity, dou
 
 #define RCPACK_PACK3D_SPHERES_DEFAULT 2000  /* rcpack pack3d's N */
 #define RCPACK_PACK3D_FEW_SPHERES 10        /* fewer spheres in a component: a warning */
-#define RCPACK_PACK3D_PHI_LIMIT 0.74        /* the box size the largest sphere is checked at */
+#define RCPACK_PACK3D_PHI_LIMIT 0.74        /* the box the finite-size warning is given at */
+#define RCPACK_PACK3D_LARGEST_DIAMETER 0.48 /* the largest sphere at most this times
+                                               (sum of sphere volumes)^(1/3), the box
+                                               side at phi = 1 (0.434 of it at 0.74) */
 #define RCPACK_PACK3D_PHI_INIT_MAX 0.5      /* phi_init in (0, this] */
 
 /* Why a packing stopped (rcp_pack3d_result.stop). */
@@ -595,10 +598,12 @@ int rcp_pack3d_defaults(rcp_pack3d_options *o);
  * component, in the order added (or NULL); *warnings (or NULL):
  * RCPACK_PACK3D_WARN_FEW_SPHERES and RCPACK_PACK3D_WARN_FINITE_SIZE;
  * *n_min (or NULL): an n from which on every n gives every component of
- * positive volume a sphere and keeps the largest sphere below half the box
- * side at phi = RCPACK_PACK3D_PHI_LIMIT (the limit of the minimum-image
- * convention): the least such n, or a little above it where only a bound
- * of the box is cheap; written on success and on RCP_EN_RANGE. Statuses:
+ * positive volume a sphere and keeps the largest sphere within
+ * RCPACK_PACK3D_LARGEST_DIAMETER of the box side at phi = 1 (so below half
+ * the box at any phi a packing reaches: the minimum-image convention, with
+ * room for the neighbour lists): the least such n, or a little above it
+ * where only a bound of the box is cheap; written on success and on
+ * RCP_EN_RANGE. Statuses:
  * RCP_ENULL (d), RCP_EN_RANGE (n < 2, n >= 2^31 - 1, or n < *n_min: a
  * component would get no sphere, or the box could not hold the largest),
  * RCP_EEMPTY, RCP_ERANGE (a component whose number distribution has no

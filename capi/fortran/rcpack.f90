@@ -146,6 +146,7 @@ module rcpack
   integer(c_int), parameter :: RCPACK_PACK3D_SPHERES_DEFAULT = 2000
   integer(c_int), parameter :: RCPACK_PACK3D_FEW_SPHERES = 10
   real(c_double), parameter :: RCPACK_PACK3D_PHI_LIMIT = 0.74_c_double
+  real(c_double), parameter :: RCPACK_PACK3D_LARGEST_DIAMETER = 0.48_c_double
   real(c_double), parameter :: RCPACK_PACK3D_PHI_INIT_MAX = 0.5_c_double
   ! Why a packing stopped (rcp_pack3d_result.stop).
   integer(c_int), parameter :: RCP_PACK3D_JAMMED = 0 ! reduced pressure above pressure_max
@@ -809,10 +810,12 @@ module rcpack
   ! component, in the order added (or NULL); *warnings (or NULL):
   ! RCPACK_PACK3D_WARN_FEW_SPHERES and RCPACK_PACK3D_WARN_FINITE_SIZE;
   ! *n_min (or NULL): an n from which on every n gives every component of
-  ! positive volume a sphere and keeps the largest sphere below half the box
-  ! side at phi = RCPACK_PACK3D_PHI_LIMIT (the limit of the minimum-image
-  ! convention): the least such n, or a little above it where only a bound
-  ! of the box is cheap; written on success and on RCP_EN_RANGE. Statuses:
+  ! positive volume a sphere and keeps the largest sphere within
+  ! RCPACK_PACK3D_LARGEST_DIAMETER of the box side at phi = 1 (so below half
+  ! the box at any phi a packing reaches: the minimum-image convention, with
+  ! room for the neighbour lists): the least such n, or a little above it
+  ! where only a bound of the box is cheap; written on success and on
+  ! RCP_EN_RANGE. Statuses:
   ! RCP_ENULL (d), RCP_EN_RANGE (n < 2, n >= 2^31 - 1, or n < *n_min: a
   ! component would get no sphere, or the box could not hold the largest),
   ! RCP_EEMPTY, RCP_ERANGE (a component whose number distribution has no

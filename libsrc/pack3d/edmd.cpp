@@ -81,9 +81,11 @@ inline double Edmd::pair(const Sphere& a, const double* xa, const Sphere& b, dou
 
 double Edmd::escape(std::int32_t i, const double* xi) const {
     const Sphere& a = s_[i];
-    const double dx = min_image(xi[0] - centre_[3 * i], box_, inv_box_);
-    const double dy = min_image(xi[1] - centre_[3 * i + 1], box_, inv_box_);
-    const double dz = min_image(xi[2] - centre_[3 * i + 2], box_, inv_box_);
+    // The sphere is within its bounding sphere (radius below L/4) of the
+    // centre, both in or near [0, L): the difference is below 1.5 L.
+    const double dx = near_image(xi[0] - centre_[3 * i], box_);
+    const double dy = near_image(xi[1] - centre_[3 * i + 1], box_);
+    const double dz = near_image(xi[2] - centre_[3 * i + 2], box_);
     return escape_time(dx * dx + dy * dy + dz * dz, dx * a.v[0] + dy * a.v[1] + dz * a.v[2],
                        a.v[0] * a.v[0] + a.v[1] * a.v[1] + a.v[2] * a.v[2], rho_[i] - a.r0 * gnow_,
                        a.r0 * growth_);
@@ -121,9 +123,8 @@ void Edmd::predict_all() {
         const Sphere& a = s_[i];
         const double dta = now_ - a.t;
         const double xi[3] = {a.x[0] + a.v[0] * dta, a.x[1] + a.v[1] * dta, a.x[2] + a.v[2] * dta};
-        for (const std::int32_t* p = nbl_.begin(i), *e = nbl_.end(i); p != e; ++p) {
+        for (const std::int32_t* p = nbl_.begin(i), *e = nbl_.upper_end(i); p != e; ++p) {
             const std::int32_t k = *p;
-            if (k < i) continue;
             const double tau = pair(a, xi, s_[k], std::max(times_[i], times_[k]));
             if (tau < times_[i]) {
                 times_[i] = tau;

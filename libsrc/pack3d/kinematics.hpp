@@ -53,34 +53,28 @@ inline double pair_time(double rr, double rv, double vv, double sigma, double si
 }
 
 // min_image for |d| < 1.5 L (two coordinates in [0, L) moved apart by less
-// than L/2): a comparison, almost never taken, instead of a rounding.
+// than L/2): two comparisons instead of a rounding, selecting (no branches:
+// a pair across the box's faces is common enough to mispredict).
 inline double near_image(double d, double L) {
     const double h = 0.5 * L;
-    if (d > h) return d - L;
-    if (d < -h) return d + L;
-    return d;
+    const double up = d > h ? L : 0.0;
+    const double down = d < -h ? L : 0.0;
+    return d - up + down;
 }
 
 // pair_time, or kNever when it is certainly no less than bound: for a
 // closing pair with A >= 0, sqrt(D) <= -B, so tau >= C / (-2B), and the
 // square root and the division are skipped when C >= -2B bound (most
-// closing neighbours, once an early event is known).
+// closing neighbours, once an early event is known); an opening pair comes
+// back only if A < 0. The test is one branch, its parts combined without
+// branches (| and & of bools): which neighbours pass is close to random, and
+// one mispredicted branch per neighbour costs less than three.
 inline double pair_time_below(double rr, double rv, double vv, double sigma, double sigma_dot, double bound) {
     const double B = rv - sigma * sigma_dot;
     const double A = vv - sigma_dot * sigma_dot;
-    if (B < 0.0) {
-        const double C = rr - sigma * sigma;
-        if (C <= 0.0) return 0.0;
-        if (A >= 0.0 && C >= -2.0 * B * bound) return kNever;
-        const double D = B * B - A * C;
-        if (D < 0.0) return kNever;
-        return C / (std::sqrt(D) - B);
-    }
-    if (A >= 0.0) return kNever;
     const double C = rr - sigma * sigma;
-    const double D = B * B - A * C;
-    if (D <= 0.0) return 0.0;
-    return (B + std::sqrt(D)) / -A;
+    const bool may = (A < 0.0) | ((B < 0.0) & (C < -2.0 * B * bound));
+    return may ? pair_time(rr, rv, vv, sigma, sigma_dot) : kNever;
 }
 
 // pair_time without branches (selects instead, one division and one
@@ -114,9 +108,12 @@ inline double escape_time(double dd, double dv, double vv, double room, double r
     const double B = dv + room * r_dot;
     double D = B * B - A * C;
     if (D < 0.0) D = 0.0;
-    if (B > 0.0) return -C / (B + std::sqrt(D));
-    if (A <= 0.0) return kNever;  // at rest, not growing
-    return (std::sqrt(D) - B) / A;
+    // B > 0: -C / (B + sqrt(D)); else (sqrt(D) - B) / A, never if A <= 0 (at
+    // rest, not growing). Selected, not branched: the sign of B is random.
+    const double sq = std::sqrt(D);
+    const bool out = B > 0.0;
+    const double tau = (out ? -C : sq - B) / (out ? B + sq : A);
+    return out || A > 0.0 ? tau : kNever;
 }
 
 }  // namespace rcpack::pack3d

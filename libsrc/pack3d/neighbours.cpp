@@ -11,6 +11,7 @@ void NeighbourLists::build(std::int32_t n, double box, const double* centres, co
     for (std::int32_t i = 0; i < n; ++i) grid.insert(i, centres + 3 * i);
     start_.resize(static_cast<std::size_t>(n) + 1);
     len_.resize(static_cast<std::size_t>(n));
+    up_.resize(static_cast<std::size_t>(n));
     scratch_.clear();
     const double inv = 1.0 / box;
     // The lists packed in scratch_ (start_ their offsets), then spread out with room.
@@ -40,7 +41,13 @@ void NeighbourLists::build(std::int32_t n, double box, const double* centres, co
     for (std::int32_t i = n - 1; i >= 0; --i) {
         const std::int64_t len = len_[i];
         at -= len + len / 3 + 4;
-        std::copy(scratch_.begin() + start_[i], scratch_.begin() + start_[i] + len, list_.begin() + at);
+        // The entries j > i first, then the others, each in the order found.
+        std::int64_t k = at;
+        for (std::int64_t m = start_[i]; m < start_[i] + len; ++m)
+            if (scratch_[m] > i) list_[k++] = scratch_[m];
+        up_[i] = static_cast<std::int32_t>(k - at);
+        for (std::int64_t m = start_[i]; m < start_[i] + len; ++m)
+            if (scratch_[m] < i) list_[k++] = scratch_[m];
         start_[i] = at;
     }
     start_[n] = total;
@@ -51,19 +58,43 @@ void NeighbourLists::detach(std::int32_t i) {
         const std::int32_t j = list_[k];
         std::int32_t* b = list_.data() + start_[j];
         std::int32_t& lj = len_[j];
-        for (std::int32_t m = 0; m < lj; ++m)
-            if (b[m] == i) {
-                b[m] = b[--lj];
-                break;
-            }
+        std::int32_t& uj = up_[j];
+        if (i > j) {  // in j's front part: its last entry fills the hole, the list's last fills that
+            for (std::int32_t m = 0; m < uj; ++m)
+                if (b[m] == i) {
+                    b[m] = b[uj - 1];
+                    b[uj - 1] = b[lj - 1];
+                    --uj;
+                    --lj;
+                    break;
+                }
+        } else {
+            for (std::int32_t m = uj; m < lj; ++m)
+                if (b[m] == i) {
+                    b[m] = b[--lj];
+                    break;
+                }
+        }
     }
     len_[i] = 0;
+    up_[i] = 0;
+}
+
+void NeighbourLists::insert(std::int32_t i, std::int32_t j) {
+    std::int32_t* b = list_.data() + start_[i];
+    if (j > i) {  // into the front part: its first following entry moves to the end
+        b[len_[i]] = b[up_[i]];
+        b[up_[i]++] = j;
+    } else {
+        b[len_[i]] = j;
+    }
+    ++len_[i];
 }
 
 bool NeighbourLists::add(std::int32_t i, std::int32_t j) {
     if (start_[i] + len_[i] >= start_[i + 1] || start_[j] + len_[j] >= start_[j + 1]) return false;
-    list_[start_[i] + len_[i]++] = j;
-    list_[start_[j] + len_[j]++] = i;
+    insert(i, j);
+    insert(j, i);
     return true;
 }
 

@@ -29,6 +29,9 @@ public:
     void build(std::int32_t n, double box, const double* centres, const double* rho, LevelGrid& grid);
     const std::int32_t* begin(std::int32_t i) const { return list_.data() + start_[i]; }
     const std::int32_t* end(std::int32_t i) const { return list_.data() + start_[i] + len_[i]; }
+    // Each list holds its entries j > i first: [begin, upper_end) are those,
+    // so that a pass over every pair once reads no entry it skips.
+    const std::int32_t* upper_end(std::int32_t i) const { return list_.data() + start_[i] + up_[i]; }
     // One sphere's update (Donev's transfer: its bounding sphere renewed,
     // the others kept): i out of the lists of its neighbours and its own
     // list emptied; then add(i, j) for each new neighbour, which also puts i
@@ -42,12 +45,13 @@ public:
         return e;
     }
     std::size_t bytes() const {
-        return start_.capacity() * 8 + (len_.capacity() + list_.capacity() + scratch_.capacity()) * 4;
+        return start_.capacity() * 8 + (len_.capacity() + up_.capacity() + list_.capacity() + scratch_.capacity()) * 4;
     }
 
 private:
     std::vector<std::int64_t> start_;  // n + 1 offsets: capacity of i = start_[i + 1] - start_[i]
-    std::vector<std::int32_t> len_;
+    std::vector<std::int32_t> len_, up_;  // entries, and entries j > i (at the front)
+    void insert(std::int32_t i, std::int32_t j);  // j into i's list (room checked)
     std::vector<std::int32_t> list_, scratch_;
 };
 

@@ -153,7 +153,7 @@ Status pack(const double* diameters, std::int64_t n, const Options& opt, double*
         !(opt.renorm_interval > 0.0 && opt.renorm_interval <= 1000.0) || opt.max_collisions < 0 ||
         !(opt.max_wall_seconds >= 0.0) || !(opt.max_time >= 0.0))
         return Status::invalid_value;
-    if (dmax > 0.48 * std::cbrt(vol)) return Status::n_out_of_range;
+    if (dmax > kLargestDiameter * std::cbrt(vol)) return Status::n_out_of_range;
     const auto t0 = Clock::now();
     try {
         const std::int32_t m = static_cast<std::int32_t>(n);

@@ -19,8 +19,11 @@
 //    and the protocol's clock, collision count and pressure window start.
 //  - Growth rate: Gamma = delta D0 / sqrt(kT/m), D0 the number-mean diameter
 //    at the start of the protocol; the mean diameter grows at the constant
-//    speed Gamma sqrt(kT/m) (default Gamma = 0.01, kT/m = 1 kept by the
-//    renormalisation below).
+//    speed Gamma sqrt(kT/m) (default Gamma = 0.008, kT/m = 1 kept by the
+//    renormalisation below). The default is the rate, among those tried
+//    (0.005 to 0.02), whose phi is closest to the paper's KTS values over
+//    all six rows of its Table 2 in the worst row (docs/pack3d.md): a
+//    slower growth packs denser, about 0.01 in phi per decade of Gamma.
 //  - Collisions: in the pair's normal direction n, with u_n the rate at which
 //    the pair separates and sigma' the rate at which its contact distance
 //    grows, u_n' = 2 sigma' - u_n (each sphere gets +-(sigma' - u_n) n).
@@ -40,10 +43,11 @@
 //    each reported as such (not jammed). All are checked at the end of a
 //    window. "Jammed" is this pressure criterion: at Gamma = 0.01 the
 //    non-rattlers of 1024 monodisperse spheres then have a mean contact
-//    number of 5.74 (0.003: 5.91), near isostatic; at Gamma >= 0.03 the
-//    pressure diverges on a hypostatic network (Gamma 0.1: 4.4 contacts per
-//    sphere), phi 0.639 (0.03) and 0.621 (0.1) against 0.644 at 0.01 and
-//    0.648 at 0.003 (bench/pack3d).
+//    number of 5.74 (0.007: 5.80, 0.003: 5.91), near isostatic but below
+//    it; at Gamma >= 0.02 the pressure can diverge on a hypostatic network
+//    (Gamma 0.1: 4.4 contacts per sphere; 0.02: some bidisperse packings
+//    of Table 2 with no rigid cluster at all), phi 0.639 (0.03) and 0.621
+//    (0.1) against 0.644 at 0.01 and 0.648 at 0.003 (bench/pack3d).
 //  - Neighbours: per-sphere lists by bounding spheres (neighbours.hpp), skin
 //    s_i = kappa (r_i + mean radius), kappa = skin max(1, 0.55/phi) (default
 //    skin 0.1), with the growth allowed for; a sphere reaching the edge of
@@ -55,10 +59,11 @@
 //    give the bytes of sequential ones). The wall-time cap and cancellation
 //    are the only inputs that are not the arguments.
 //
-// Limits: 2 <= n < 2^31; the largest diameter at most 0.48 of the box side at
-// phi = 1, (sum of sphere volumes)^(1/3) (else n_out_of_range: too few
-// spheres for the distribution; the box must hold the largest spheres with
-// room for nearest images).
+// Limits: 2 <= n < 2^31 - 1; the largest diameter at most kLargestDiameter
+// (0.48) of the box side at phi = 1, (sum of sphere volumes)^(1/3) (else
+// n_out_of_range: too few spheres for the distribution; the box must hold
+// the largest spheres with room for nearest images at any phi the packing
+// reaches). rcp_spheres refuses by the same rule (libsrc/spheres).
 #pragma once
 
 #include <cstdint>
@@ -66,6 +71,10 @@
 #include "common/status.hpp"
 
 namespace rcpack::pack3d {
+
+// The largest diameter over the cube root of the spheres' volume (the box
+// side at phi = 1): at most this (minimum image with room for the lists).
+constexpr double kLargestDiameter = 0.48;
 
 struct Progress {
     int phase;             // 0: growth to phi_init, 1: the protocol
@@ -77,7 +86,7 @@ struct Progress {
 
 struct Options {
     double phi_init = 0.2;         // Table 2: 0.15-0.2
-    double growth_rate = 0.01;     // Gamma
+    double growth_rate = 0.008;    // Gamma (docs/pack3d.md: fitted on Table 2)
     std::uint64_t seed = 1;
     double pressure_max = 1e12;
     std::int64_t max_collisions = 0;  // 0: 100000 n

@@ -9,10 +9,12 @@
 // component.
 //
 // n_min, an n from which on every n gives every component of positive
-// volume a sphere and puts the largest diameter below half the box side at
-// kSpheresPhiLimit (the smallest such n for the counts; for the box, the
-// smallest at which a lower bound of the box holds, so it may be larger than
-// the least n that would do):
+// volume a sphere and keeps the largest diameter within the packer's box
+// rule (pack3d::kLargestDiameter of the box side at phi = 1, 0.434 of it at
+// kSpheresPhiLimit: below half the box at any phi a packing reaches, with
+// room for its neighbour lists): the smallest such n for the counts; for
+// the box, the smallest at which a lower bound of the volume keeps the rule,
+// so it may be a little larger than the least n that would do:
 // - Counts. A component with n s_i >= 1 has a sphere. One with r = n s_i < 1
 //   has none only if at least R others (R = n - sum floor, the spheres left,
 //   at most k - 1 with k the components of positive volume) have a
@@ -22,7 +24,7 @@
 //   such n (a closed form) the counting itself is checked downwards until
 //   an n fails (at most kScanMax of them: if none fails, n_min is the
 //   lowest n checked, an upper bound on the true threshold).
-// - Box. L^3 = (pi/6) sum D^3 / kSpheresPhiLimit. The condition is checked
+// - Box. dmax^3 <= kLargestDiameter^3 (pi/6) sum D^3. The condition is checked
 //   on a lower bound of sum D^3 that costs a few hundred quantiles per
 //   component whatever n is (box_bound): the sum over its top kTopExact
 //   spheres exactly, and below them blocks of consecutive spheres each
@@ -37,8 +39,10 @@
 //   refused with n_min searched afresh above its n. Beyond 2^62 the search
 //   stops: n_min is then INT64_MAX (no n of int64 range).
 // The call's own box_ratio is from the diameters it returns, whose sum is
-// at least the bound: below 1/2 whenever the call succeeds.
+// at least the bound: within the rule whenever the call succeeds.
 #include "spheres/sphere_diameters.hpp"
+
+#include "pack3d/packer3d.hpp"  // kLargestDiameter: the packer's box rule
 
 #include <algorithm>
 #include <cmath>
@@ -58,8 +62,9 @@ constexpr std::int64_t kNone = std::numeric_limits<std::int64_t>::max();
 constexpr std::int64_t kScanMax = std::int64_t(1) << 20;
 constexpr std::int64_t kTopExact = 64;
 constexpr std::int64_t kExactSpheres = 2048;
-// L^3 = kBoxFactor * sum D^3.
-constexpr double kBoxFactor = 3.14159265358979323846 / (6.0 * kSpheresPhiLimit);
+constexpr double kPi = 3.14159265358979323846;
+// L^3 = kBoxFactor * sum D^3, the box side at kSpheresPhiLimit.
+constexpr double kBoxFactor = kPi / (6.0 * kSpheresPhiLimit);
 
 struct Part {
     const Shape* shape;
@@ -139,13 +144,14 @@ public:
         }
     }
 
-    // The box condition on the bound at n (counts c at n).
+    // The box condition on the bound at n (counts c at n): the packer's
+    // own, dmax <= kLargestDiameter (sum of the volumes pi/6 D^3)^(1/3).
     bool box_ok(const std::int64_t* c) const {
         double dmax = 0.0;
         LD sum = 0.0L;
         box_bound(c, dmax, sum);
-        const LD d = dmax;
-        return 8.0L * d * d * d < static_cast<LD>(kBoxFactor) * sum;
+        const LD d = dmax, k = pack3d::kLargestDiameter;
+        return d * d * d <= k * k * k * static_cast<LD>(kPi / 6.0) * sum;
     }
 
     // The smallest n from which on the counts give every component a sphere.

@@ -18,16 +18,18 @@ namespace rcpack {
 
 // Spheres in a component below this draw a warning (RCPACK_PACK3D_FEW_SPHERES).
 constexpr std::int64_t kFewSpheres = 10;
-// The box side is checked at this packing fraction (RCPACK_PACK3D_PHI_LIMIT):
-// the largest sphere must be below half of it (minimum image), and draws a
-// finite-size warning above a quarter.
+// The box side the finite-size warning is given at (RCPACK_PACK3D_PHI_LIMIT):
+// a largest sphere above a quarter of it draws the warning. The packer's
+// own rule refuses a largest sphere above pack3d::kLargestDiameter (0.48) of
+// the box side at phi = 1 (0.434 of it at this phi): below half the box at
+// any phi a packing reaches (minimum image), with room for its lists.
 constexpr double kSpheresPhiLimit = 0.74;
 
 struct SphereReport {
     bool few_spheres = false;   // a component of positive volume has 1 .. kFewSpheres - 1 spheres
     bool finite_size = false;   // the largest diameter exceeds box/4 at kSpheresPhiLimit
     std::int64_t n_min = 0;     // an n from which on every n gives a sphere to every component
-                                // of positive volume and the largest diameter below box/2
+                                // of positive volume and keeps the packer's box rule
                                 // (the least such n, or a little above it: the .cpp)
     double box_ratio = 0.0;     // largest diameter / box side at kSpheresPhiLimit
 };

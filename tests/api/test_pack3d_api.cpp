@@ -340,4 +340,32 @@ TEST(Pack3dApi, BadInputIsRefusedAndLosesNothing) {
     EXPECT_GT(n_min, 50);
 }
 
+// The n_min rcp_spheres reports is packed: its box rule is the packer's.
+TEST(Pack3dApi, NMinIsPacked) {
+    struct Case {
+        const char* what;
+        void (*add)(rcp_dist*);
+    };
+    const Case cases[] = {
+        {"mono", [](rcp_dist* d) { rcp_dist_add_mono(d, 1.0, 1.0); }},
+        {"lognormal 0.6", [](rcp_dist* d) { rcp_dist_add_lognormal(d, 1.0, 0.6, 1.0); }},
+        {"1 and 2", [](rcp_dist* d) { rcp_dist_add_mono(d, 1.0, 0.5), rcp_dist_add_mono(d, 2.0, 0.5); }},
+    };
+    for (const Case& c : cases) {
+        rcp_dist* raw = nullptr;
+        ASSERT_EQ(rcp_dist_create(&raw), RCP_SUCCESS);
+        const Dist d(raw);
+        c.add(d.get());
+        int64_t n_min = 0;
+        ASSERT_EQ(rcp_spheres(d.get(), 2, nullptr, nullptr, nullptr, &n_min), RCP_EN_RANGE) << c.what;
+        rcp_pack3d_options o = opts(n_min);
+        o.max_collisions = 200 * n_min;  // the box rule is what is tested, not jamming
+        rcp_pack3d_result r = blank_result();
+        EXPECT_EQ(rcp_pack3d(d.get(), &o, &r, nullptr, nullptr), RCP_SUCCESS) << c.what << " at n_min " << n_min;
+        // Below it refused (exactly the least n where the sum is exact: the monodisperse box).
+        o.spheres = n_min - 1;
+        if (std::strcmp(c.what, "mono") == 0) EXPECT_EQ(rcp_pack3d(d.get(), &o, &r, nullptr, nullptr), RCP_EN_RANGE);
+    }
+}
+
 }  // namespace

@@ -218,8 +218,9 @@ TEST(Spheres, Table2PairsByNumber) {
     ASSERT_EQ(r.status, RCP_SUCCESS);
     EXPECT_EQ(r.counts[0], 8000);
     EXPECT_EQ(r.counts[1], 1000);
-    for (std::size_t j = 0; j < 1000; ++j) EXPECT_EQ(r.D[j], 2.0);
-    EXPECT_EQ(r.D[1000], 1.0);
+    // Component by component: the 8000 of D = 1, then the 1000 of D = 2.
+    for (std::size_t j = 0; j < 8000; ++j) EXPECT_EQ(r.D[j], 1.0);
+    for (std::size_t j = 8000; j < 9000; ++j) EXPECT_EQ(r.D[j], 2.0);
     Dist b;
     ASSERT_EQ(rcp_dist_add_lognormal(b.d, 1.0, 0.3, 1.0), RCP_SUCCESS);
     ASSERT_EQ(rcp_dist_add_lognormal(b.d, 2.0, 0.3, 1.0), RCP_SUCCESS);
@@ -237,8 +238,10 @@ TEST(Spheres, Refusals) {
     Dist m;
     ASSERT_EQ(rcp_dist_add_mono(m.d, 1.0, 1.0), RCP_SUCCESS);
     EXPECT_EQ(rcp_spheres(m.d, 1, D, &c, &w, &nm), RCP_EN_RANGE);
-    EXPECT_EQ(nm, 12);  // 12 unit spheres at phi 0.74: box 2.04 > 2 D; 11: 1.98
-    EXPECT_EQ(rcp_spheres(m.d, 11, nullptr, nullptr, nullptr, &nm), RCP_EN_RANGE);
+    // The packer's rule, D <= 0.48 (n pi/6)^(1/3): 18 unit spheres hold it
+    // (0.48 x 2.112 = 1.014), 17 do not (0.48 x 2.072 = 0.995).
+    EXPECT_EQ(nm, 18);
+    EXPECT_EQ(rcp_spheres(m.d, 17, nullptr, nullptr, nullptr, &nm), RCP_EN_RANGE);
     EXPECT_EQ(rcp_spheres(m.d, (std::int64_t(1) << 31) - 1, nullptr, nullptr, nullptr, nullptr), RCP_EN_RANGE);
     EXPECT_EQ(D[0], -1.0);
     EXPECT_EQ(c, -1);
@@ -316,9 +319,10 @@ TEST(Spheres, Warnings) {
     r = spheres(a.d, 2000, 1);
     EXPECT_EQ(r.warnings, 0);
     ASSERT_EQ(rcp_dist_add_mono(a.d, 2.0, 1.0), RCP_SUCCESS);  // 8 : 1 by number
-    r = spheres(a.d, 54, 2);  // 48 and 6
+    // 72 and 9: the box of 81 holds the large sphere (0.48 x 4.22 = 2.03 >= 2).
+    r = spheres(a.d, 81, 2);
     ASSERT_EQ(r.status, RCP_SUCCESS);
-    EXPECT_EQ(r.counts[1], 6);
+    EXPECT_EQ(r.counts[1], 9);
     EXPECT_TRUE(r.warnings & RCPACK_PACK3D_WARN_FEW_SPHERES);
     r = spheres(a.d, 900, 2);
     EXPECT_EQ(r.warnings, 0);

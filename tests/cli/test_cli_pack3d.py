@@ -332,7 +332,7 @@ BAD = [
     (["--psd", "x.csv", "--psd-unit", "mm"], "--psd-unit applies to the --psd files after it"),
     # rcp_spheres' refusals: the N that would hold the distribution
     (["--mono", "1,1", "--spheres", "5"], "--spheres 5: too few spheres for this distribution"),
-    (["--mono", "1,0.99", "--mono", "10,0.01", "--spheres", "100"], "is the fewest that give every component"),
+    (["--mono", "1,0.99", "--mono", "10,0.01", "--spheres", "100"], "give every component a sphere and a box"),
 ]
 
 
@@ -357,7 +357,7 @@ class BadArguments(unittest.TestCase):
         """The N the refusal names holds the distribution."""
         comps = ["--mono", "1,0.99", "--mono", "10,0.01"]
         err = run(["pack3d"] + comps + ["--spheres", "100"]).stderr.decode()
-        n_min = int(re.search(r": (\d+) is the fewest", err).group(1))
+        n_min = int(re.search(r": (\d+) give every component a sphere", err).group(1))
         self.assertGreater(n_min, 100)
         p = run(["pack3d"] + comps + ["--spheres", str(n_min - 1), "--packings", "1"])
         self.assertEqual(p.returncode, 2, p.stderr)

@@ -3,7 +3,8 @@
 // the event engine's next collision against a brute-force O(n^2)
 // prediction over all pairs after every event (with overlaps checked after
 // every event), the energy bookkeeping, the level grid at size ratio 100,
-// and the contact analysis and Q6 on lattices.
+// the event calendar and the neighbour lists' invariants, and the contact
+// analysis and Q6 on lattices.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -12,8 +13,10 @@
 
 #include "pack3d/analysis.hpp"
 #include "pack3d/edmd.hpp"
+#include "pack3d/event_heap.hpp"
 #include "pack3d/grid.hpp"
 #include "pack3d/kinematics.hpp"
+#include "pack3d/neighbours.hpp"
 #include "pack3d/rng.hpp"
 
 namespace {
@@ -308,6 +311,97 @@ TEST(Pack3dGrid, QueryFindsEveryOverlapAtSizeRatio100) {
         }
     }
     EXPECT_GT(pairs, 100);
+}
+
+TEST(Pack3dHeap, TopIsTheEarliestAfterUpdatesAndAssign) {
+    // Against a linear scan for the earliest (time, then lower index), after
+    // a heapify of random times with ties and after random updates either way.
+    Rng rng(17);
+    const int n = 257;
+    EventHeap h;
+    h.reset(n);
+    std::vector<double> t(n);
+    for (int i = 0; i < n; ++i) t[i] = std::floor(50.0 * rng.uniform());  // many ties
+    h.assign(t.data());
+    auto earliest = [&] {
+        int best = 0;
+        for (int i = 1; i < n; ++i)
+            if (t[i] < t[best]) best = i;
+        return best;
+    };
+    for (int k = 0; k < 20000; ++k) {
+        ASSERT_EQ(h.top(), earliest()) << k;
+        ASSERT_EQ(h.top_time(), t[h.top()]) << k;
+        const int i = k % 3 == 0 ? h.top() : static_cast<int>(n * rng.uniform());
+        t[i] = k % 7 == 0 ? kNever : std::floor(50.0 * rng.uniform()) + 0.5 * (k % 2);
+        h.update(i, t[i]);
+        ASSERT_EQ(h.time(i), t[i]);
+    }
+}
+
+TEST(Pack3dLists, SymmetricWithTheHigherIndicesFirstAfterTransfers) {
+    // The lists of overlapping bounding spheres, and after each of many
+    // transfers (one sphere's list dropped and found again, as Edmd does)
+    // still: j in i's list exactly when i is in j's and the bounding spheres
+    // overlap, the entries j > i before the others.
+    Rng rng(19);
+    const int n = 400;
+    const double box = 12.0, inv = 1.0 / box;
+    std::vector<double> c(3 * n), rho(n);
+    for (int i = 0; i < n; ++i) {
+        rho[i] = 0.4 + 0.6 * rng.uniform();
+        for (int d = 0; d < 3; ++d) c[3 * i + d] = box * rng.uniform();
+    }
+    auto overlap = [&](int i, int j) {
+        double d2 = 0;
+        for (int d = 0; d < 3; ++d) {
+            const double dx = min_image(c[3 * j + d] - c[3 * i + d], box, inv);
+            d2 += dx * dx;
+        }
+        return d2 < (rho[i] + rho[j]) * (rho[i] + rho[j]);
+    };
+    LevelGrid grid;
+    NeighbourLists nbl;
+    nbl.build(n, box, c.data(), rho.data(), grid);
+    auto check = [&](int k) {
+        std::vector<std::vector<char>> in(n, std::vector<char>(n, 0));
+        for (int i = 0; i < n; ++i) {
+            for (const std::int32_t* p = nbl.begin(i); p != nbl.upper_end(i); ++p) ASSERT_GT(*p, i) << k;
+            for (const std::int32_t* p = nbl.upper_end(i); p != nbl.end(i); ++p) ASSERT_LT(*p, i) << k;
+            for (const std::int32_t* p = nbl.begin(i); p != nbl.end(i); ++p) {
+                ASSERT_EQ(in[i][*p], 0) << "listed twice " << k;
+                in[i][*p] = 1;
+            }
+        }
+        for (int i = 0; i < n; ++i)
+            for (int j = 0; j < n; ++j)
+                if (i != j) {
+                    ASSERT_EQ(in[i][j], in[j][i]) << k << " " << i << " " << j;
+                    ASSERT_EQ(in[i][j] != 0, overlap(i, j)) << k << " " << i << " " << j;
+                }
+    };
+    check(-1);
+    int rebuilt = 0, moved = 0;
+    for (int k = 0; k < 400; ++k) {
+        const int i = static_cast<int>(n * rng.uniform());
+        nbl.detach(i);
+        grid.remove(i);
+        for (int d = 0; d < 3; ++d) c[3 * i + d] = wrap(c[3 * i + d] + 0.8 * (rng.uniform() - 0.5), box, inv);
+        grid.insert(i, &c[3 * i], rho[i]);
+        bool full = false;
+        grid.query(&c[3 * i], rho[i], [&](std::int32_t j) {
+            if (j != i && !full && overlap(i, j)) full = !nbl.add(i, j);
+        });
+        if (full) {
+            nbl.build(n, box, c.data(), rho.data(), grid);
+            ++rebuilt;
+        } else {
+            ++moved;
+        }
+        if (k % 40 == 0 || full) check(k);
+    }
+    check(400);
+    EXPECT_GT(moved, 300);
 }
 
 // An FCC crystal of m^3 cells at contact (a = sqrt(2) D).
