@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # 3.21: PROJECT_IS_TOP_LEVEL (Debian 12 has 3.25).
 cmake_minimum_required(VERSION 3.21)
 # C++ only: the library (libsrc/, capi/) is C++17 behind a C header. C is
@@ -97,6 +98,16 @@ if(RCPACK_WITH_GSL)
     message(STATUS "rcpack: GSL not found: rcp_optimize_shares returns RCP_EUNSUPPORTED")
   endif()
 endif()
+# The terms of this build (NOTICE): the rcpack sources are MIT; a library
+# linked with GSL (GPL-3.0-or-later), and a program linked with it, is
+# distributed under the GPL's terms as a whole. rcpack.pc and the CMake
+# package say which.
+if(RCPACK_HAVE_GSL)
+  set(RCPACK_BUILD_LICENSE "GPL-3.0-or-later as a whole (linked with GSL; the rcpack sources are MIT)")
+else()
+  set(RCPACK_BUILD_LICENSE "MIT (no GSL)")
+endif()
+message(STATUS "rcpack: license of this build: ${RCPACK_BUILD_LICENSE}")
 
 # ---- librcpack.so: the C API (capi/) ------------------------------------------
 add_library(rcpack SHARED ${RCPACK_CAPI_SOURCES})

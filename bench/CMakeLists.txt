@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The benchmark programs: built with RCPACK_BUILD_BENCHMARKS (the
 # top-level CMakeLists.txt). The paper's method (Eq. 26 as printed,
 # bisection, binary heap): a baseline for side-by-side timing, clearly not

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // rcp_pack of the same rods in several builds of librcpack, side by side in
 // one process: each build is opened with dlopen (RTLD_LOCAL, so each keeps
 // its own symbols) and, in every repeat, each build packs the rods of one

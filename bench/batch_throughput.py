@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """bench/batch_throughput.py: jobs per second of rcpack batch.
 
   batch_throughput.py RCPACK [JOBS (10000)] [REPEATS (3)] [MPIEXEC]

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Timing helpers for the benchmark programs: medians of repeated runs.
 #pragma once
 

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """Wall time of `rcpack phi` with its default (the N -> infinity limit to
 1e-4, automatic cap), process start included, against phi at the paper's
 fixed N: the Table 1 lognormals, the 60-class measured distribution of

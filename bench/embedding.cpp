@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // bench/embedding: what a simulator that calls rcpack once per time step or
 // cell pays, against packing ready rods, side by side in this process.
 //

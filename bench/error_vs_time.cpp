@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // bench/error_vs_time: what each digit of phi costs.
 //
 //   error_vs_time [prefix (default error_vs_time)] [max N exponent of 2 over 1000 (default 14)]

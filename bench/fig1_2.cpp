@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // bench/fig1_2: the paper's Fig. 1 and Fig. 2, and Table 2 against 3-D.
 //   Fig. 1: phi_RP(sigma) of a single lognormal, sigma in [0, 3], N = 64,000,
 //           with the paper's fit Eq. 27 and the residual phi_RP - Eq. 27;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // bench/fig2_3d: the rod-packing estimate against packings in 3-D for single
 // lognormals (the paper's Fig. 2 with the 3-D packer beside it), through
 // the public C API. For sigma = 0, 0.1, ..., 0.6 (lognormal width by

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // bench/fig5: the paper's Fig. 5. Mixtures of two lognormal populations a and
 // b, phi_RP against w (the volume share of b) for R = d43_b / d43_a = 1, 2,
 // 4, 8, in nine panels sigma_a, sigma_b in {0, 0.3, 0.6}.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // bench/fig6: the paper's Fig. 6. Tridisperse monodisperse mixtures d1 < d2 <
 // d3: the largest phi_RP over all compositions (rcp_optimize_shares) on a
 // log-spaced grid of (d2/d1, d3/d1) in [1, R]^2, R = 100 by default (the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Micro-benchmarks (Google Benchmark) of the rod generator and the packer
 // separately, and of rcp_phi, through the public API.
 //   ./build/bench/micro --benchmark_repetitions=5 --benchmark_report_aggregates_only=true

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // bench/optimize_time: the issue's target "one tridisperse optimization at
 // N = 16,000 in under 0.5 s". Times rcp_optimize_shares (median of 5 calls)
 // for a few tridisperse mixtures of Fig. 6, with the evaluations it made.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The 3-D reference packer (libsrc/pack3d: event-driven Lubachevsky-
 // Stillinger with growing polydisperse spheres, KTS): its speed and memory,
 // and the paper's Table 2 rows that it reproduces.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // bench/packed_line: a picture of one packed line (rcp_pack_positions) for a
 // bimodal mixture: the rods as bars on the periodic line, shaded by length.
 // Usage: packed_line [N (150)] [out_prefix (packed_line)]

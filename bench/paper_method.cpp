@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "paper_method.hpp"
 
 #include <boost/math/special_functions/erf.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // THE PAPER'S METHOD, for side-by-side timing only (not the library):
 // Farr (2013) as printed, for a single lognormal (or monodisperse) component:
 //   - F(L) by Eq. 26 as printed, 1 + (L^2/2D0^2) e^(-2 sigma^2) erfc(..) - erfc(..)/2

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // bench/practical: the practical problem the paper names. Particles may
 // have any diameter between dmin and dmax; with K log-spaced monodisperse
 // sizes d_j = dmin (dmax/dmin)^(j/(K-1)), the shares that maximise phi_RP

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """The size-distribution reader on long lists (docs/performance.md).
 
 An image-analysis export has a row per particle: a lognormal diameter list

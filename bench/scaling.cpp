@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // bench/scaling: rcp_phi time, ns per rod and peak memory against N, for
 // single lognormals sigma in {0, 0.5, 1, 3} and a measured 60-class table
 // (tests/data/psd/plain_laser.csv, a bimodal powder), N = 1e3 ... 1e8.

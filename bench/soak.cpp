@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // bench/soak: random distributions with random N up to 1e5
 // (log-uniform), through the C API; fails on any status-0 phi outside (0, 1)
 // and on any status that is not a documented outcome of valid input. Run

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // bench/stiff: for each stiff / extreme case (tests/reference/stiff_cases.hpp)
 // (tests/reference/stiff_cases.hpp), the largest relative error of sampled
 // rods against the extended-precision reference (quad precision, bisection:

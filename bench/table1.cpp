@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // bench/table1: the paper's Table 1 (Farr 2013) beside this library's values
 // and timings, and the paper's method (bench/paper_method.cpp) measured here,
 // side by side in this process. Usage: table1 [repeats >= 7]

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // bench/table2_3d: the paper's Table 2 (Farr 2013, section 3.1) through the
 // public C API: for each of its six distributions, k packings in 3-D
 // (rcp_pack3d_many, seeds 1..k, the default protocol of docs/pack3d.md)

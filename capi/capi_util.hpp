@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Shared by the capi/*.cpp files: the public header with default symbol
 // visibility, and the status helpers of the extern "C" layer.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // extern "C" layer of section 6 of rcpack.h, design and viscosity: the
 // composition optimizer (libsrc/design/design.cpp, built only where GSL was
 // found: RCPACK_HAVE_GSL) and the Krieger-Dougherty viscosity

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The one definition of the opaque handle rcp_dist of include/rcpack.h: a
 // mixture of components (libsrc/distribution/distribution.hpp) and the rod plans it keeps
 // between calls (libsrc/rods/rod_plan.hpp), dropped whenever a component is

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // extern "C" layer of section 2 of rcpack.h, distributions: the handle,
 // every component kind, and the rods each component expects. Argument
 // checks and status codes; the kernels are libsrc/distribution/distribution.cpp

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // extern "C" layer of section 5 of rcpack.h, the limit N -> infinity:
 // rcp_phi_converged (and its automatic cap), rcp_phi_converged_plan,
 // rcp_phi_lognormal_fit. Argument checks and status codes; the kernel is

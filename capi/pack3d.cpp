@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // extern "C" layer of section 7 of rcpack.h, 3-D packing: the options'
 // defaults, one packing of a distribution's spheres (libsrc/spheres) by the
 // event-driven packer (libsrc/pack3d) with its contact analysis, and k

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // extern "C" layer of section 3 of rcpack.h, rods and packing: rcp_rods,
 // rcp_pack, rcp_phi, rcp_pack_positions. Argument checks and status codes;
 // the kernels are libsrc/packing/rod_packing.cpp (the pipeline), libsrc/packing/packer.cpp

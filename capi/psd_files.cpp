@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // extern "C" layer of the size-distribution files of section 2 of
 // rcpack.h: rcp_dist_add_psd (a buffer), rcp_dist_add_psd_file (the one
 // place that reads a file), and the names of formats and units. The parsing

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // extern "C" layer of rcp_spheres (section 7 of rcpack.h, 3-D packing): the
 // arguments and what is written when; the kernel is
 // libsrc/spheres/sphere_diameters.cpp.

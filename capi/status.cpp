@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // extern "C" layer of section 1 of rcpack.h, conventions and status:
 // rcp_strerror, rcp_version, and the one check that every kernel status
 // and limit equals the public one.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // extern "C" layer of section 4 of rcpack.h, the caller's workspace:
 // rcp_workspace_size, rcp_pack_ws, rcp_phi_ws. The kernels are those of
 // rcp_pack and rcp_phi, given the caller's memory for the gap structure.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The rcpack command line: C11 (for the lifetime of temporaries: num(x).s is
 # passed to printf), sees only include/rcpack.h, links the shared
 # library. The argument parser is its own library so tests and the fuzzers

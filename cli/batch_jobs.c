@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* rcpack batch: the input read as a list of jobs (see batch_jobs.h). JSON
  * is parsed by cJSON; CSV by the splitter below (RFC 4180 quoting, one row
  * a line). Values are read and checked as the command line's are

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* rcpack batch: the input read as a list of jobs (batch_jobs.c). JSON Lines
  * (one job object a line) or CSV (a header naming the columns, one
  * lognormal or a mixture of lognormals a row). No I/O but reading nothing:

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* rcpack batch's output file (see batch_output.h). */
 #define _POSIX_C_SOURCE 200809L
 

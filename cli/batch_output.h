@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* rcpack batch's output file (batch_output.c), through the command line's
  * one writer (cli_output.h): -o as a new file, --overwrite, or --resume of
  * an earlier run's output, checked row by row against the input. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* rcpack batch's jobs run on threads and ranks (see batch_pool.h). */
 #define _GNU_SOURCE /* sched_getaffinity, CPU_COUNT */
 

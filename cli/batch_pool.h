@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* rcpack batch's jobs run (batch_pool.c): worker threads take jobs by
  * index; each job builds its own distribution, so jobs share nothing. The
  * main thread writes row i as soon as rows 0..i are done, each with one

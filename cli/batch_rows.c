@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* rcpack batch: a job run and its row; the output's head; --resume's check
  * (see batch_rows.h). */
 #define _POSIX_C_SOURCE 200809L

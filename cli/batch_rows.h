@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* rcpack batch: a job run, and its row of the output (batch_rows.c); the
  * output's first lines, and the check that an existing output is an earlier
  * run of the same input (--resume). No file I/O: rows are strings the

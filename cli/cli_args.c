@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The rcpack command line's arguments (see cli_args.h): the command table,
  * the option table, and the one loop that reads argv by them, for every
  * verb. What an option's value means is its take function's

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The rcpack command line's arguments, apart from main() so that they can be
  * unit-tested and fuzzed: cli_parse() only reads argv and fills a struct (no
  * I/O, no exit, no global state). One command table (cli_args.c: a verb a

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The options of rcpack batch: the take functions of the option table
  * (cli_args.c) for its own options, and its checks once all are read. -n
  * and --tol are phi's (cli_options.c): a job naming neither gets them. */

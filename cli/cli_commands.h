@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The commands of rcpack, one a file (cmd_NAME.c), bound to the verbs of
  * the command table (cli_args.c) by main.c. Each takes the parsed options
  * and returns the exit status: 0 success, 1 the computation or a late write

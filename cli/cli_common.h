@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* What the commands of the rcpack command line share, each piece in its
  * own file: the progress line (cli_progress.c), numbers and JSON
  * (cli_json.c), a distribution from the parsed components and the words

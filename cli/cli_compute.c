@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* phi, the optimizer and the 3-D packings as the commands and batch jobs
  * run them, and their failures in the caller's words (see cli_common.h). */
 #define _POSIX_C_SOURCE 200809L

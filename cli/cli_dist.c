@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* A distribution from the parsed components, and the words that name a
  * component in messages (see cli_common.h). */
 #define _POSIX_C_SOURCE 200809L

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Numbers and JSON of the command line's output (see cli_common.h). */
 #define _POSIX_C_SOURCE 200809L
 

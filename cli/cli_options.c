@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The options of rcpack phi, optimize and viscosity: the take functions of
  * the option table (cli_args.c) and each verb's checks once all are read. */
 #include <float.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The one writer of the command line's output files (see cli_output.h). */
 #define _XOPEN_SOURCE 700 /* realpath, mkstemp, fchmod, readlink, pread */
 #define _DEFAULT_SOURCE   /* flock */

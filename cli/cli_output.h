@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The one writer of the command line's output files (cli_output.c): phi's
  * --rods and --positions, pack3d's --config and --picture, batch's -o. The
  * same rules for every command:

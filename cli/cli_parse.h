@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Inside the argument parser (cli_args.c, cli_options.c, cli_batch_args.c):
  * the state of one cli_parse() call, and the functions of the option table
  * that take an option's value. Not for the commands. */

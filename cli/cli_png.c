@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The picture of a packing and its PNG file (see cli_png.h). The format:
  * the PNG specification (ISO/IEC 15948) for the chunks, RFC 1950 for the
  * zlib stream inside IDAT, RFC 1951 section 3.2.4 for its stored blocks. */

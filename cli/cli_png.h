@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* rcpack pack3d --picture (cli_png.c): a packing drawn as shaded discs,
  * and the PNG file that holds the picture, written without a compression
  * library: the image data goes into "stored" (uncompressed) deflate

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The progress line of the command line (see cli_common.h). */
 #define _POSIX_C_SOURCE 200809L
 

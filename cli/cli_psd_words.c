@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The reader's refusals in the words of each front end (see
  * cli_text_add_psd_refusal in cli_values.h). The library says which option
  * would decide (rcp_psd_info.decide_by) and with which values

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Text of the command line's messages (see cli_text.h). */
 #define _POSIX_C_SOURCE 200809L /* strnlen */
 #include "cli_text.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Text of the command line's messages, shared by the argument parser, the
  * batch reader and the commands (cli_text.c; no I/O): a growing string for
  * messages (no fixed-size buffers: a message is as long as it needs), and

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The usage texts of rcpack (--help) and rcpack batch (batch --help), in
  * parts: ISO C compilers need support strings of only 4095 bytes. */
 #include "cli_args.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Values of the command line and of batch jobs (see cli_values.h). */
 #include "cli_values.h"
 

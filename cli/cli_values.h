@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Values of the command line and of batch jobs, read and checked one way
  * (cli_values.c, no I/O): numbers, numbers of rods, lists, the psd formats,
  * units, value columns and decimal marks, a component's ranges, and the

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* A packing in extended XYZ (see cli_xyz.h). */
 #include "cli_xyz.h"
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* rcpack pack3d --config (cli_xyz.c): a packing in extended XYZ, the
  * format of ASE, OVITO and QUIP: line 1 the number of spheres, line 2 the
  * periodic cube (Lattice, pbc), the columns (Properties) and the packing's

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* rcpack batch: jobs from JSON Lines or CSV, rows out in input order (see
  * docs/batch.md). The whole input is read and parsed first (one process,
  * or rank 0, which broadcasts it so that every rank parses the same jobs);

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* rcpack optimize: the volume shares of components of fixed sizes that
  * maximise phi_RP (rcp_optimize_shares). */
 #include <stdio.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* rcpack pack3d: 3-D packings of a mixture's spheres (the library's
  * Lubachevsky-Stillinger / KTS packer, rcp_pack3d_many) beside the rod
  * model's phi_RP limit, to see the model's distance from 3-D packings;

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* rcpack phi: phi_RP of a mixture, by default its N -> infinity limit; at a
  * fixed N, optionally the rods (--rods) and the packed line (--positions). */
 #define _POSIX_C_SOURCE 200809L

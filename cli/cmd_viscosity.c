@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* rcpack viscosity: the Krieger-Dougherty relative viscosity
  * (rcp_kd_viscosity) at each volume fraction, phi_max given or that of the
  * components (the same as rcpack phi's: the limit by default). */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* rcpack: the command line of librcpack. Uses only include/rcpack.h. The
  * arguments are read by cli_parse (cli_args.c: the command table, a verb a
  * row); each verb's command is in its own file, bound to it here. */
@@ -12,11 +13,24 @@ static int print_usage(const struct cli_options *opt) {
     return flush_stdout();
 }
 
+/* Whether the library loaded has the optimizer: without GSL
+ * rcp_optimize_shares returns RCP_EUNSUPPORTED whatever its arguments; with
+ * GSL it checks them first (RCP_ENULL here), so the call computes nothing. */
+static int library_has_optimizer(void) {
+    return rcp_optimize_shares(0, NULL, NULL, NULL, NULL, 0, NULL, NULL, NULL, NULL) != RCP_EUNSUPPORTED;
+}
+
+/* The version, and which terms the build is under (LICENSE, NOTICE): GSL
+ * (GPL-3.0-or-later) makes a build that links it GPL as a whole. */
 static int print_version(const struct cli_options *opt) {
     (void)opt;
     int a = 0, b = 0, c = 0;
     rcp_version(&a, &b, &c);
     printf("rcpack %d.%d.%d\n", a, b, c);
+    puts(library_has_optimizer()
+             ? "optimizer: yes (linked with GSL: this build is distributed under GPL-3.0-or-later as a whole; "
+               "the rcpack sources are MIT)"
+             : "optimizer: no (built without GSL: MIT)");
     return flush_stdout();
 }
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # cmake --install: the shared library (SONAME librcpack.so.<major>), the
 # header, the Fortran module source, the Julia module, the CLI (when built:
 # RCPACK_BUILD_CLI), a pkg-config file rcpack.pc, a CMake package
@@ -17,6 +18,8 @@ install(TARGETS rcpack EXPORT rcpackTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/include/rcpack.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# The terms: MIT, and what a build linked with GSL is distributed under (NOTICE).
+install(FILES ${PROJECT_SOURCE_DIR}/LICENSE ${PROJECT_SOURCE_DIR}/NOTICE DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/capi/fortran/rcpack.f90 DESTINATION ${RCPACK_FORTRAN_DIR})
 install(FILES ${PROJECT_SOURCE_DIR}/capi/julia/RCPack.jl DESTINATION ${RCPACK_JULIA_DIR})
 if(RCPACK_BUILD_CLI)

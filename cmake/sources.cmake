@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The sources of each target, listed once, by concept (the sections of
 # include/rcpack.h), for the main build and the fuzz build (tests/fuzz).
 # Paths are relative to the top of the checkout; RCPACK_TOP must be set.

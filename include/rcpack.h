@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * rcpack.h - random close packing of polydisperse hard spheres by 1D rod packing.
  *

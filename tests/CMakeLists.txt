@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The CTest suite, one section per kind of test (one subfolder each):
 #   unit       white-box tests of the kernels (link rcpack_core)
 #   api        the C API through include/rcpack.h, by concept
@@ -209,6 +210,7 @@ foreach(part values:Values bad_args:BadArguments progress:Progress tol:Tolerance
   add_test(NAME cli_${name}
     COMMAND Python3::Interpreter ${TESTS}/cli/test_cli.py $<TARGET_FILE:rcpack_cli>
       ${CMAKE_CURRENT_BINARY_DIR}/cli_${name} ${case})
+  set_tests_properties(cli_${name} PROPERTIES ENVIRONMENT RCPACK_EXPECT_OPTIMIZER=${RCPACK_HAVE_GSL})
 endforeach()
 add_test(NAME cli_psd
   COMMAND Python3::Interpreter ${TESTS}/cli/test_cli_psd.py $<TARGET_FILE:rcpack_cli>
@@ -267,6 +269,22 @@ add_test(NAME libsrc_layers
 add_test(NAME libsrc_layers_self_test
   COMMAND Python3::Interpreter ${TESTS}/packaging/check_layers.py --self-test
     ${CMAKE_CURRENT_BINARY_DIR}/layers_self_test)
+# Every source, script and CMake file of the checkout says its license,
+# SPDX-License-Identifier: MIT (packaging/add_spdx.py inserts it); skipped
+# outside a git checkout, which has no file list.
+add_test(NAME spdx_headers
+  COMMAND Python3::Interpreter ${TESTS}/packaging/check_spdx.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(spdx_headers PROPERTIES SKIP_REGULAR_EXPRESSION "skipped:")
+add_test(NAME spdx_headers_self_test
+  COMMAND Python3::Interpreter ${TESTS}/packaging/check_spdx.py --self-test
+    ${CMAKE_CURRENT_BINARY_DIR}/spdx_self_test)
+# One version in CMakeLists.txt, rcpack.h, pyproject.toml, CITATION.cff and
+# the newest release of CHANGELOG.md; the checker on files that differ.
+add_test(NAME version_consistent
+  COMMAND Python3::Interpreter ${TESTS}/packaging/check_version.py ${PROJECT_SOURCE_DIR})
+add_test(NAME version_consistent_self_test
+  COMMAND Python3::Interpreter ${TESTS}/packaging/check_version.py --self-test
+    ${CMAKE_CURRENT_BINARY_DIR}/version_self_test)
 add_test(NAME abi_check_self_test
   COMMAND Python3::Interpreter ${TESTS}/packaging/check_abi.py --self-test ${ABIDIFF_EXECUTABLE}
     ${ABIDW_EXECUTABLE} ${CMAKE_C_COMPILER} ${CMAKE_CURRENT_BINARY_DIR}/abi_self_test)

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """Generate the Fortran module `rcpack` (capi/fortran/rcpack.f90) from the C
 header include/rcpack.h, so that the two cannot drift.
 
@@ -781,6 +782,7 @@ def generate(h, header_name, module="rcpack"):
     STRUCTS.update(name for name, _, _ in h.structs)
     out = []
     w = out.append
+    w("! SPDX-License-Identifier: MIT")
     w("! %s.f90 - Fortran 2008 interfaces to lib%s (module %s)." % (module, module, module))
     w("!")
     w("! GENERATED from %s by capi/fortran/gen_fortran.py: do not edit." % header_name)

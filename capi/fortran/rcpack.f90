@@ -1,3 +1,4 @@
+! SPDX-License-Identifier: MIT
 ! rcpack.f90 - Fortran 2008 interfaces to librcpack (module rcpack).
 !
 ! GENERATED from include/rcpack.h by capi/fortran/gen_fortran.py: do not edit.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # RCPack.jl - Julia bindings to librcpack through its C ABI (include/rcpack.h).
 #
 # The library is opened by path or name with dlopen (no header, no build

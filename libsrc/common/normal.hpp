@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The standard normal distribution. Phi and Phic in double from the C
 // library's erfc (glibc: within 1.6 ulp of a 50-digit reference over the
 // range the kernels use, tests/unit/test_normal.cpp; Boost.Math's double

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "common/special.hpp"
 
 #include <boost/math/special_functions/gamma.hpp>

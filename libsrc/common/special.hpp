@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Special functions for the parametric size distributions (shape_*.cpp), each
 // evaluated as a sum or product of non-negative terms wherever a textbook
 // form would cancel. Long double where a difference of positive numbers

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Status codes of the kernels. The C API maps them 1:1 onto RCP_* (checked
 // there at compile time); the kernels never include the public header.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "design/design.hpp"
 
 #include <gsl/gsl_errno.h>

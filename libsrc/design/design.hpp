@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Inverse design: the volume shares of components with fixed sizes
 // that maximise phi_RP at n rods.
 //

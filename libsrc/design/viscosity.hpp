@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Krieger-Dougherty relative viscosity, Eq. 1 of Farr (2013):
 // eta_r = (1 - phi/phi_max)^(-[eta] phi_max). No GSL, no I/O.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A component of a size distribution: its kind (shape.hpp: lognormal,
 // monodisperse, a measured table, a sample, a power law, Rosin-Rammler, a
 // truncated Gaussian) with its occluded volume. d43 is the kind's

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "distribution/distribution.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A size distribution: an ordered list of components (Eq. 14). Adding is
 // all-or-nothing: a rejected component leaves the distribution unchanged.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The shared part of every component kind of shape.hpp: the bracket
 // searches of the smooth kinds, the surface weight from d32, the number per
 // volume from mu3, the log-width from d43 and d32. Each kind is a file of its own: shape_lognormal.cpp

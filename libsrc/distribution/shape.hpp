@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The kinds of component (rcpack.h section 2): lognormal and monodisperse
 // (its sigma = 0 limit), a measured table of size classes, an empirical
 // sample, and parametric laws (power law, Rosin-Rammler, Gaussian truncated

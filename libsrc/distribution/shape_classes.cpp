@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Component kinds with a power-law volume density per class: measured
 // tables (q = 0 in each class: uniform in ln D) and power laws (one class).
 #include "distribution/shape.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // What the component kinds of shape.hpp share inside libsrc: argument
 // checks, the exception guard of their make_* functions, the Eval of a
 // kind that gives no derivatives in ln L, and the normal interval

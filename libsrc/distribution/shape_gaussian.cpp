@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The Gaussian-by-number component kind, truncated at D = 0.
 #include "distribution/shape.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The lognormal component kind and its sigma -> 0 limit, the monodisperse
 // kind (sigma == 0 exactly; docs/algorithm.md section 1).
 #include "distribution/shape.hpp"

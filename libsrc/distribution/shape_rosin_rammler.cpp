@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The Rosin-Rammler (RRSB, Weibull) component kind, by volume.
 #include "distribution/shape.hpp"
 

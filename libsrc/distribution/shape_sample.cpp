@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The sample component kind: a set of diameters with number weights, Eq. 30.
 #include "distribution/shape.hpp"
 

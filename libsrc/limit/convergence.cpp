@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "limit/convergence.hpp"
 
 #include <algorithm>

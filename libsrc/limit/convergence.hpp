@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Error control: the N -> infinity limit of phi_RP with an error
 // bar, by extrapolation from a ladder of rod numbers; the expected rods per
 // component; the paper's fit Eq. 27. No I/O.

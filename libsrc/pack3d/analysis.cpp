@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "pack3d/analysis.hpp"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Contact analysis of a packing (positions in a periodic cube, radii), for
 // the output of pack() or any other: contacts, rattlers, the mean contact
 // number of the non-rattlers, and Steinhardt's bond-orientational order Q6.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The event-driven core: hard spheres of equal mass (m = 1) in a periodic
 // cube of side L, radii growing as r_i(t) = r0_i (1 + growth t) (Lubachevsky
 // & Stillinger; Kansal, Torquato & Stillinger 2002 for polydisperse sizes).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The event calendar: one predicted event time per sphere in an indexed
 // binary min-heap (the earliest at the top; a sphere's time can be changed
 // in O(log n)). Ties go to the lower sphere index, so the order of events

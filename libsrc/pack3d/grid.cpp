@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "pack3d/grid.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Spatial search among balls of very different sizes in a periodic cube:
 // balls sorted into levels by radius (level k holds radii in
 // (rmax / 2^(k+1), rmax / 2^k], the last level everything smaller), each

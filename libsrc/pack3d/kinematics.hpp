@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Free flight of growing spheres in a periodic cube: the time until two
 // spheres touch, and until a sphere leaves its bounding sphere (the
 // neighbour-list event). Both solve a quadratic in the elapsed time tau in

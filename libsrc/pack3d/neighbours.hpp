@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Per-sphere neighbour lists by bounding spheres (after Donev, Torquato &
 // Stillinger's event-driven codes). At a build every sphere i gets a
 // bounding sphere: centre c_i (its position then) and radius

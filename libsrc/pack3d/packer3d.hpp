@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Random close packing of polydisperse spheres in 3-D by the Lubachevsky-
 // Stillinger algorithm as generalised to polydisperse spheres by Kansal,
 // Torquato & Stillinger (J. Chem. Phys. 117, 8212 (2002), KTS): event-driven

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A fixed, portable random number generator for the 3-D packer: splitmix64
 // (to seed) and xoshiro256** (Blackman & Vigna, 2018), written out so that a
 // seed gives the same stream with every compiler and standard library, and

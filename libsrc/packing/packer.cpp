@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "packing/packer.hpp"
 
 #include <algorithm>

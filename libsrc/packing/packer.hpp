@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The rod packer of Farr & Groot (2009), docs/algorithm.md section 2: rods,
 // longest first, each into the largest gap of a periodic line, with a gap of
 // f times the shorter neighbour. Knows rods and f, nothing of distributions;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "packing/packer_positions.hpp"
 
 #include "packing/packer.hpp"     // validate_rods

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Rod positions of the RP packing (docs/algorithm.md section 2): where each rod
 // sits on the final periodic line, ties between equal gaps broken towards the
 // left-most gap.

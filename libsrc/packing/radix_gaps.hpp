@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The packer's remainders for large n: a radix heap, a max-priority queue for
 // keys that never exceed the last one taken (the packer's largest gap never
 // grows, docs/algorithm.md section 2), on the bits of the gap (a double >= 0,

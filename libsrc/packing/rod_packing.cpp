@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "packing/rod_packing.hpp"
 
 #include <cfloat>

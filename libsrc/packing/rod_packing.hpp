@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The pipeline of the RP estimate: distribution -> rod CDF -> rods -> packer
 // -> phi (docs/algorithm.md sections 1-2).
 #pragma once

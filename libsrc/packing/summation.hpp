@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Compensated (Neumaier) summation: the running sum of n terms is exact to a
 // few ulps independently of n, so line lengths stay accurate at n = 1e9.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Reading a size-distribution text (see psd_text.hpp).
 //
 // Steps: the encoding (UTF-16 with a byte-order mark decoded to UTF-8);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Reading a size-distribution text (the export of a laser-diffraction,
 // sieve or image-analysis program) from a memory buffer: which kind of
 // table it is, which columns hold what, the unit, and the classes or sample

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "rods/mono_quantile.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Closed-form rods for a mixture of monodisperse components and samples
 // (Eq. 30; a sample is a list of monodisperse points, RodCdf::points):
 // on each interval between diameters F is A + B L^2 (and Q is C - B L^2), so

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "rods/quantile.hpp"
 
 #include <cmath>

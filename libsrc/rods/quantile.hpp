@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The exact quantile of the rod CDF: the L with Q(L) = s (upper half) or
 // F(L) = s (lower half), by safeguarded Newton (Numerical Recipes' rtsafe;
 // the step taken on ln F or ln Q against ln L) inside a bracket, with

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Starting points for quantile solves along a sequence (rods, table nodes):
 // the polynomial through the last few solved points (x, y), Neville's scheme,
 // or, for points known with their slopes, the Hermite polynomial through the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "rods/quantile_table.hpp"
 
 #include <algorithm>

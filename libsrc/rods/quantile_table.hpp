@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A piecewise Chebyshev interpolant of one half of the quantile function
 // L(s), s in [s_min, 1/2] (upper: Q(L) = s; lower: F(L) = s), so that rods
 // cost a polynomial evaluation instead of a root solve.

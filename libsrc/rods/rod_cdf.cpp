@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "rods/rod_cdf.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The rod-length distribution of a mixture (Eq. 25 summed over components):
 // F(L), its upper tail Q(L) = 1 - F(L) and its density dF/dL, each evaluated
 // directly (no 1 - F), on a length scale normalised by a power of two so that

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "rods/rod_generator.hpp"
 
 #include <algorithm>

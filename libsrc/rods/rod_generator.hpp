@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Rod generation by quantile inversion (Eq. 24): L_i = F^-1((2n-2i+1)/(2n)),
 // produced in order, longest first, in batches, so that a consumer (the
 // packer) needs no array of all rods. Rod i has tail probability

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "rods/rod_plan.hpp"
 
 #include <new>

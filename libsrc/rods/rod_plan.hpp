@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // What a distribution keeps between calls: for each n asked (the last few),
 // its rod CDF and a rod generator that has produced nothing yet, with its
 // quantile tables, so that phi (or the rods) of the same distribution at the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The sphere diameters of a 3-D packing (sphere_diameters.hpp).
 //
 // Counts. The share of component i by number is s_i = w_i / sum w, w_i =

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The spheres of a 3-D packing drawn from a size distribution: n diameters
 // by deterministic quantiles of its number distribution, stratified as the
 // rods are quantiles of the rod distribution (rcp_spheres in rcpack.h,

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """rcpack: the random close packing fraction of polydisperse hard spheres.
 
 A Python interface (ctypes, numpy) to librcpack, the C library that computes

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """The manual's bad-input table (docs/c-api.md, between <!-- bad-input-table -->
 and <!-- /bad-input-table -->) must equal what the test program prints with
 --markdown. Usage: check_bad_input_table.py TEST_PROGRAM docs/c-api.md"""

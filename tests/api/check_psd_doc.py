@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """CTest psd_doc_messages: every message that the reader gives for a bad
 file of tests/data/psd (as rcpack_psd_tests prints them) appears in the
 refusals table of docs/psd-files.md, word for word.

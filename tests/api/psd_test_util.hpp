@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Helpers of the size-distribution reader's tests: the corpus path, an
 // info struct filled with a pattern, and a file or text read into a fresh
 // distribution with the phi of the component alone.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Injected allocation failure: this program replaces the global
 // operator new, which librcpack's C++ containers call, with one that fails
 // after a countdown. For every countdown, each call returns RCP_SUCCESS or

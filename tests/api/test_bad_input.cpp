@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Every public function against every class of bad input. The table below
 // is the single source: this program checks each
 // row (the status, and that nothing was lost: the distribution's phi and the

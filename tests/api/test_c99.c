@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* A C99 program using only the public header and the shared library. */
 #include <stdio.h>
 #include <math.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Error control through the C API: rcp_phi_converged,
 // rcp_component_rods, rcp_phi_lognormal_fit. The coverage test checks the
 // error bar against the limits of tests/reference/convergence_limits.csv

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // rcp_optimize_shares and rcp_kd_viscosity through the C API:
 // the optimizer's maximum against a brute-force scan of the simplex, bounds,
 // consistency with rcp_phi, determinism across threads, every status, and
@@ -287,6 +288,9 @@ TEST(Design, Statuses) {
         EXPECT_EQ(ev, -7);
     };
     EXPECT_EQ(rcp_optimize_shares(3, nullptr, s, nullptr, nullptr, 100, x, &phi, &ev, &size), RCP_ENULL);
+    // The probe of rcpack --version: with GSL an all-NULL call is RCP_ENULL.
+    EXPECT_EQ(rcp_optimize_shares(0, nullptr, nullptr, nullptr, nullptr, 0, nullptr, nullptr, nullptr, nullptr),
+              RCP_ENULL);
     EXPECT_EQ(rcp_optimize_shares(3, d, s, nullptr, nullptr, 100, nullptr, &phi, &ev, &size), RCP_ENULL);
     EXPECT_EQ(rcp_optimize_shares(3, d, s, nullptr, nullptr, 100, x, nullptr, &ev, &size), RCP_ENULL);
     EXPECT_EQ(rcp_optimize_shares(0, d, s, nullptr, nullptr, 100, x, &phi, &ev, &size), RCP_EINVAL);

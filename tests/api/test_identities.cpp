@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Identities of the definition: pack(rods) == phi, scale-freedom, splitting a
 // component, mono == lognormal with sigma 0, non-increasing rods.
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Section 7 of rcpack.h, 3-D packing, through the C API: the options'
 // defaults and versions, a quick packing checked as a packing (no overlap,
 // pressure, isostatic contacts, phi from its own radii and box), the same

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // rcp_pack on hand-made rod sets whose phi follows from docs/algorithm.md 2.
 #include <cmath>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // What a distribution keeps between calls (libsrc/rods/rod_plan.hpp): phi, rods
 // and the limit of a distribution asked again equal those of a fresh one bit
 // for bit; adding a component drops what was kept; threads sharing a const

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // rcp_pack_positions: hand-worked positions (left-most tie-breaking), the
 // geometry of the packed line, phi equal to rcp_pack's, a slow reference that
 // shifts positions explicitly, and the statuses of rcp_pack.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The component kinds beyond the lognormal through the public API: statuses of
 // bad tables, samples and parameters (and that a rejected call changes
 // nothing), the tabulated lognormal, a narrow class, a sample of 1e6

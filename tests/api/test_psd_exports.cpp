@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Exports as instruments write them, through the public API: UTF-16 with a
 // byte-order mark, horizontal tables (Mastersizer 3000), statistics blocks
 // after the table, '%' and unit suffixes, thousands separators (Excel in an

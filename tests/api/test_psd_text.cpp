@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The size-distribution reader through the public API (rcp_dist_add_psd,
 // rcp_dist_add_psd_file): the export corpus of tests/data/psd (each styled
 // file gives the classes of its plain twin, phi equal to 1e-12), the bad

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The values of docs/algorithm.md section 3-4, and small N derived by hand.
 #include <cmath>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // rcp_spheres (rcpack.h section 7): the diameters of every component kind
 // and of mixtures reproduce the distribution (d43 and sigma, against the
 // kinds' own closed forms), the counts are n times the number shares

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Every status code is produced; a rejected call changes nothing: neither the
 // distribution (its phi before and after) nor the caller's outputs.
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // No global mutable state: 8 threads making mixed calls (phi, rods, pack,
 // positions) on shared const distributions and on private ones give results
 // bit-identical to serial calls. Also built with -fsanitize=thread by .ci/run.

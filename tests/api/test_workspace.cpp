@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Caller-owned workspace: rcp_workspace_size, rcp_pack_ws and
 // rcp_phi_ws. Results bit-identical to rcp_pack and rcp_phi; every status;
 // and the memory the calls take from the system, counted by replacing

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """CTest julia_abi_via_ctypes: the Julia bindings' path - dlopen the library
 by path, no header - exercised with Python's ctypes (Julia is not installable
 on the project's machines).

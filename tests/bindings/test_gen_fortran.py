@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """Tests of capi/fortran/gen_fortran.py beyond today's rcpack.h.
 
   - a synthetic header with every declaration kind the generator supports:

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """CTest python_package: the Python package python/rcpack over the C ABI.
 
 Runs under pytest (Debian's python3-pytest) or unittest. The environment

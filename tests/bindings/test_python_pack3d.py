@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """CTest python_pack3d: 3-D packing (include/rcpack.h section 7) through the
 Python package: Distribution.spheres and Distribution.pack3d.
 

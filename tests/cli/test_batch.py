@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """CTest cli_batch_*: rcpack batch.
 
   cli_batch_values     each row is what rcpack phi --json gives for the job;

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """CTest cli_*: the rcpack command line.
 
   cli_values      real values (docs/algorithm.md), --json, --rods, --positions
@@ -115,7 +116,13 @@ class Values(unittest.TestCase):
             self.assertIn(b"usage: rcpack phi", p.stdout)
         p = run(["--version"])
         self.assertEqual(p.returncode, 0)
-        self.assertRegex(p.stdout.decode(), r"^rcpack \d+\.\d+\.\d+\n$")
+        out = p.stdout.decode()
+        self.assertRegex(out, r"^rcpack \d+\.\d+\.\d+\noptimizer: (yes|no) \(.+\)\n$")
+        # Whether this build has the optimizer, and so its terms (CMake says).
+        want = os.environ.get("RCPACK_EXPECT_OPTIMIZER")
+        if want is not None:
+            has = want.upper() in ("ON", "TRUE", "1", "YES")
+            self.assertIn("optimizer: yes (linked with GSL" if has else "optimizer: no (built without GSL: MIT)", out)
 
 
 # (arguments, a text the one-line message must contain)

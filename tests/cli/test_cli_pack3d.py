@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """CTest cli_pack3d_*: rcpack pack3d, its files, and batch pack3d jobs.
 
   cli_pack3d_values    --json (fields, types, every number "%.17g"), phi_3d

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* cli_parse() of the command line, driven directly: a table of cases (every
  * verb, rcpack batch included), then 200,000 random argument vectors built
  * from option names, numbers and garbage (a deterministic mini-fuzzer;

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """CTest cli_psd: `rcpack phi --psd FILE[,VOLUME]` on the export corpus of
 tests/data/psd through the library's reader: every styled export gives the
 phi of its plain twin, every bad variant exits 2 with one line naming the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Helpers shared by the white-box tests of the kernels (tests/unit).
 #pragma once
 

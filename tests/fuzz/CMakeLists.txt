@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # libFuzzer harnesses: a separate project, built with clang, that compiles
 # the library's sources (cmake/sources.cmake, the lists the main build uses)
 # straight into each fuzzer with -fsanitize=fuzzer,address,undefined. Run by

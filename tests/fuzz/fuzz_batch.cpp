@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // libFuzzer harness for rcpack batch's input reader and --resume check
 // (cli/batch_jobs.c, cli/batch_rows.c). The first byte picks the format
 // (even: JSON Lines, odd: CSV); the rest, up to a NUL byte, is the input;

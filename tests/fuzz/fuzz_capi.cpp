@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // libFuzzer harness: random call sequences on the C API. The input
 // is a byte program: each op byte picks a call, following bytes give its
 // arguments (doubles drawn from a table of edge values or raw bits). Any

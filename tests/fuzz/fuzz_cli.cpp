@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // libFuzzer harness for the command line's argument parser (cli/cli_args.c,
 // every verb, rcpack batch included): the input is split at NUL bytes into
 // argv. The parser must accept or give status 2 with a one-line message, and

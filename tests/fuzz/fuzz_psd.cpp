@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // libFuzzer harness for the size-distribution reader (rcp_dist_add_psd on a
 // buffer; libsrc/psd/psd_text.cpp). The first byte chooses the format and unit
 // asserted (most inputs: detect), or (0xE0-0xEF) a value column and a

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """CTest abi_compatible: compares librcpack.so with the committed ABI baseline
 abi/librcpack.so.0.abi (libabigail; Debian package abigail-tools).
 

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """CTest exported_symbols: librcpack.so exports exactly the functions of
 include/rcpack.h - every one of them, and nothing else (no C++ kernel,
 standard-library or Boost symbol that could clash inside a host program).

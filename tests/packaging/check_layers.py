@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """CTest libsrc_layers: the folders of libsrc/ are layered as libsrc/README.md
 says (its table: layer, folder(s)). A folder may include its own headers and
 those of a lower layer, never one of its own layer or above; every source

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """docs/c-api.md's table of every function, generated from include/rcpack.h.
 
 One row per function, in the header's order: its section (the header's

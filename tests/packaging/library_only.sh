@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # .ci/run's library-only stage: the library needs a C++ compiler, CMake and
 # Boost, nothing else. Configures rcpack with the command line, the
 # benchmarks and the tests off, with cJSON, GTest, MPI, GSL and the rest

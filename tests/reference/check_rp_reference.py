@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """CTest python_reference: the naive, independent Python implementation of
 docs/algorithm.md (tests/reference/rp_reference.py) and `rcpack phi -n N`
 agree to 1e-12 on single lognormals and on Table 2's mixtures at N = 2000.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The distributions on which rcp_phi_converged's error bar is checked,
 // shared by tests/reference/limits.cpp (which computes their
 // N -> infinity limits), tests/api/test_convergence.cpp and bench/error_vs_time.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Slow, simple, independent reference for the rod-packing (RP) estimate.
 //
 // Written from docs/algorithm.md and the paper

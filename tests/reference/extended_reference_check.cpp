@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Self-check of tests/reference/extended_reference.hpp (not wired into CTest).
 //
 //   g++ -O2 -std=c++17 -pthread -I tests/reference -o /tmp/extended_reference_check

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # CTest driver: runs bench/fig6 (which runs its grid through rcpack batch)
 # twice on a small grid to size ratio 100, the second time spread another
 # way (2 threads, or 2 MPI ranks under mpiexec), and requires the two CSV

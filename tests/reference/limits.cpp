@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // convergence_limits: the N -> infinity limits of phi_RP for the cases of
 // tests/reference/convergence_cases.hpp, written as the CSV that
 // tests/api/test_convergence.cpp checks rcp_phi_converged against.

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """Naive, independent reference implementation of the rod-packing (RP)
 random-close-packing estimate (Farr 2013; Farr & Groot 2009).
 

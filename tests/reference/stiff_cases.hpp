@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The stiff and extreme cases of the numerics tests, shared by the CTest test
 // (tests/reference/test_extended_reference.cpp) and the report (bench/stiff.cpp).
 #pragma once

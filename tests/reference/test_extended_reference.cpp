@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Rods and phi against the extended-precision reference:
 // tests/reference/extended_reference.hpp (quad precision, bisection) and its
 // long double packer. Cases: tests/reference/stiff_cases.hpp.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // White-box tests of libsrc/convergence: the extrapolation formulas on
 // synthetic sequences, the ladder, the resolution rule, the trace of a run.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The fast paths against the plain ones: the FIFO + heap packer against a
 // plain binary heap of gaps, and table / closed-form rods against exact
 // per-rod solves (white-box, on the kernels).

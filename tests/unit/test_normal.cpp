@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The standard normal's Phi and Phic (libsrc/common/normal.hpp) against a 50-digit
 // reference, over the arguments the rod CDF passes them: from Phi near 1 to
 // Phic at the edge of underflow.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Numerics at the extremes that need no extended reference:
 // sigma -> 0, continuity in sigma, a randomized sweep of valid and edge
 // inputs, length sums at n = 1e9, determinism.

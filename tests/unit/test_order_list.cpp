@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // White-box test of the order-maintenance list behind rcp_pack_positions
 // (libsrc/packing/packer_positions.hpp): after any sequence of insertions the labels
 // increase strictly along the list, and the list order is the order of a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // White-box tests of the 3-D packer's event-driven core (libsrc/pack3d):
 // the collision and bounding-sphere times against independent root finding,
 // the event engine's next collision against a brute-force O(n^2)

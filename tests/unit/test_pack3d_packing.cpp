@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // White-box tests of the 3-D packer's protocol (libsrc/pack3d/packer3d.hpp):
 // quick packings that jam (monodisperse, lognormal, size ratio 100), their
 // contact numbers, no overlaps; the same seed gives the same bytes, also

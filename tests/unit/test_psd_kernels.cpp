@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // White-box: every component kind's F, Q = 1 - F and dF/dL against direct
 // numerical quadrature of Eq. 25 (Boost tanh_sinh, exp_sinh, Gauss-Kronrod)
 // or Eq. 30, the long double values, the brackets of RodCdf, and rods of

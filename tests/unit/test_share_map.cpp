@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // White-box tests of the optimizer's parametrization (libsrc/design/design.hpp):
 // every parameter vector maps into the bounded simplex, the starts give the
 // weights asked for, and faces and corners are reached exactly.

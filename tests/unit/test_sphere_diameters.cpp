@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The number distribution of every component kind (Shape::number_quantile,
 // Shape::log_number_per_volume; libsrc/distribution/shape*.cpp) against an
 // independent computation: the number density g(D) / D^3 of the kind's own

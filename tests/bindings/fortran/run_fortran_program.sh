@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # CTest fortran_program_*: compiles the committed module capi/fortran/rcpack.f90
 # and one program of tests/bindings/fortran with gfortran, links librcpack,
 # runs it.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The functions of synthetic.h, for tests/bindings/test_gen_fortran.py. */
 #include "synthetic.h"
 

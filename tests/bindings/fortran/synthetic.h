@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* A header in rcpack.h's style exercising every kind of declaration the
  * Fortran generator supports (tests/bindings/test_gen_fortran.py). */
 #ifndef SYNTHETIC_H

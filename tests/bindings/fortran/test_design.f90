@@ -1,3 +1,4 @@
+! SPDX-License-Identifier: MIT
 ! CTest fortran_program_design: the optimizer and the viscosity law through the
 ! generated Fortran module: sigma, lower and upper given in full, then left
 ! out (optional arguments: NULL in C), with default-integer k and n.

@@ -1,3 +1,4 @@
+! SPDX-License-Identifier: MIT
 ! A Fortran program calling the library from an OpenMP loop: every thread its
 ! own distribution, default-kind integers through the generic interfaces;
 ! phi of each width equals the serial result bit for bit.

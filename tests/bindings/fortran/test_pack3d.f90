@@ -1,3 +1,4 @@
+! SPDX-License-Identifier: MIT
 ! A Fortran 2008 program using the generated module rcpack for 3-D packing
 ! (section 7 of rcpack.h): the struct sizes, rcp_spheres, one packing, k
 ! packings, a refused option, and a progress callback (type(c_funptr)) with

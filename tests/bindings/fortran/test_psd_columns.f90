@@ -1,3 +1,4 @@
+! SPDX-License-Identifier: MIT
 ! A Fortran 2008 program using the generated module rcpack: a file with two
 ! samples (tests/data/psd/two_samples.csv, columns 3 and 4) read through
 ! rcp_psd_options, by number and by header (column_name, a type(c_ptr) set

@@ -1,3 +1,4 @@
+! SPDX-License-Identifier: MIT
 ! A Fortran 2008 program using the generated module rcpack and librcpack.so:
 ! real values, int64 arguments, arrays, status codes and the string helper.
 program test_rcpack

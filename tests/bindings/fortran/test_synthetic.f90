@@ -1,3 +1,4 @@
+! SPDX-License-Identifier: MIT
 ! Calls every function of synthetic.h through the module generated from it.
 program test_synthetic
   use, intrinsic :: iso_c_binding

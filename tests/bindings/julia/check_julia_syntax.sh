@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # CTest julia_syntax: capi/julia/RCPack.jl parses with the tree-sitter Julia
 # grammar (Julia itself cannot be installed here). The set-up installs the
 # npm packages tree-sitter-julia (which ships the grammar as WebAssembly) and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Parses Julia files with the tree-sitter Julia grammar (web-tree-sitter,
 // WebAssembly) and exits 1, naming line and column, on any syntax error.
 // Usage: node parse_julia.cjs NODE_MODULES FILE.jl...

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """Writes the size-distribution export corpus of this folder (Python 3
 standard library only). Run from anywhere: python3 make_corpus.py
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # An external consumer of an installed librcpack: find_package(rcpack).
 cmake_minimum_required(VERSION 3.18)
 project(rcpack_consumer LANGUAGES C)

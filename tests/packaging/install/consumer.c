@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* An external program built against an installed librcpack, once through
  * pkg-config and once through find_package(rcpack) (test_install.sh), and
  * linked to the target rcpack by a project that adds rcpack as a subproject

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # CTest install_consumers: `cmake --install` into a temporary prefix, check
 # the layout (SONAME, header, Fortran source, rcpack.pc, CMake package), build
 # tests/packaging/install/consumer.c against it through pkg-config and through

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # CTest subproject_library_only: a tiny outer project that takes rcpack in
 # with add_subdirectory, as a project vendoring it would, and links its C
 # program (tests/packaging/install/consumer.c) to the target rcpack. As a

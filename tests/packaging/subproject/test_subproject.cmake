@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # CTest subproject_library_only (cmake -P): configure tests/packaging/subproject
 # (rcpack by add_subdirectory) with cJSON, GTest, MPI and GSL looked for as
 # absent (CMAKE_DISABLE_FIND_PACKAGE_*: a REQUIRED search of one fails the
