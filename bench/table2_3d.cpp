@@ -7,6 +7,7 @@
 //
 // Usage: table2_3d [--rows 123456] [--packings K (3)] [-j THREADS (1)]
 //                  [--gamma G[,G...] (the default)] [--out PREFIX (table2_3d)]
+//                  [--max-difference X]
 //
 // The distributions (rcp_dist_add_lognormal: d43 and the lognormal width
 // sigma by volume; a monodisperse component is sigma = 0): rows 3-6 mix a
@@ -19,8 +20,10 @@
 // (one row per row and Gamma)
 // and PREFIX_packings.csv (one row per packing). With several Gammas
 // (--gamma 0.005,0.01,0.02) the table is printed for each, to see how the
-// rows move with the growth rate. Exit status 1 if a call fails or a
-// packing stops without jamming.
+// rows move with the growth rate. Exit status 1 if a call fails, a
+// packing stops without jamming, or (--max-difference X) a row's phi_3D is
+// further than X from the paper's phi_KTS: CTest pack3d_table2_long runs
+// all six rows at the default with X = 0.003.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -80,6 +83,7 @@ int main(int argc, char** argv) {
     std::setvbuf(stdout, nullptr, _IOLBF, 0);
     std::string rows_wanted = "123456", prefix = "table2_3d", gammas;
     int packings = 3, threads = 1;
+    double max_difference = INFINITY;
     for (int a = 1; a < argc; ++a) {
         const bool more = a + 1 < argc;
         if (!std::strcmp(argv[a], "--rows") && more) rows_wanted = argv[++a];
@@ -87,9 +91,10 @@ int main(int argc, char** argv) {
         else if (!std::strcmp(argv[a], "-j") && more) threads = std::atoi(argv[++a]);
         else if (!std::strcmp(argv[a], "--gamma") && more) gammas = argv[++a];
         else if (!std::strcmp(argv[a], "--out") && more) prefix = argv[++a];
+        else if (!std::strcmp(argv[a], "--max-difference") && more) max_difference = std::atof(argv[++a]);
         else {
             std::printf("usage: table2_3d [--rows 123456] [--packings K] [-j THREADS] [--gamma G[,G...]] "
-                        "[--out PREFIX]\n");
+                        "[--out PREFIX] [--max-difference X]\n");
             return 2;
         }
     }
@@ -177,6 +182,11 @@ int main(int argc, char** argv) {
                          static_cast<long long>(row.n), row.phi_init, gamma, packings, m, sd, row.kts, row.kts_sd,
                          m - row.kts, phi_rp, rp_err, zm, z_min, p_min, jammed ? 1 : 0, seconds);
             if (!jammed) failed = true;
+            if (!(std::fabs(m - row.kts) <= max_difference)) {
+                std::printf("row %d: |phi_3D - phi_KTS| = %.4f above %g\n", row.number, std::fabs(m - row.kts),
+                            max_difference);
+                failed = true;
+            }
         }
     }
     std::fclose(csv);

@@ -82,6 +82,11 @@ void cli_psd_options(const struct cli_component *c, rcp_psd_options *po);
  * message naming the component in msg, in the words of opt->words. */
 int build_distribution(const struct cli_options *opt, rcp_dist **out, rcp_psd_info *infos, struct cli_text *msg);
 
+/* build_distribution with *infos allocated here, one per component (free
+ * it; set, possibly to NULL, whatever the result). */
+int build_distribution_read(const struct cli_options *opt, rcp_dist **out, rcp_psd_info **infos,
+                            struct cli_text *msg);
+
 /* The exit status for a library status: 2 for what the arguments caused. */
 int exit_status_of(int rcp_status);
 

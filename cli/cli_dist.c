@@ -3,6 +3,7 @@
  * component in messages (see cli_common.h). */
 #define _POSIX_C_SOURCE 200809L
 
+#include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
@@ -126,4 +127,14 @@ int build_distribution(const struct cli_options *opt, rcp_dist **out, rcp_psd_in
     }
     *out = d;
     return 0;
+}
+
+int build_distribution_read(const struct cli_options *opt, rcp_dist **out, rcp_psd_info **infos,
+                            struct cli_text *msg) {
+    *infos = calloc(opt->n_components ? opt->n_components : 1, sizeof **infos);
+    if (!*infos) {
+        cli_text_add(msg, "out of memory");
+        return EXIT_FAILED;
+    }
+    return build_distribution(opt, out, *infos, msg);
 }

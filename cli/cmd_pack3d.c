@@ -192,12 +192,7 @@ static int write_files(struct pack3d_run *run) {
 
 static int compute(struct pack3d_run *run) {
     const struct cli_options *opt = run->opt;
-    run->infos = calloc(opt->n_components, sizeof *run->infos);
-    if (!run->infos) {
-        cli_text_add(&run->msg, "out of memory");
-        return EXIT_FAILED;
-    }
-    int status = build_distribution(opt, &run->d, run->infos, &run->msg);
+    int status = build_distribution_read(opt, &run->d, &run->infos, &run->msg);
     if (status != 0) return status;
     run->watch = (struct watch){&run->progress, opt->pack3d.packings};
     progress_start(&run->progress);

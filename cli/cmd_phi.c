@@ -79,12 +79,7 @@ static int allocate_rods(struct phi_run *run) {
 /* The distribution, phi, and the packed line if asked. */
 static int compute(struct phi_run *run) {
     const struct cli_options *opt = run->opt;
-    run->infos = calloc(opt->n_components, sizeof *run->infos);
-    if (!run->infos) {
-        cli_text_add(&run->msg, "out of memory");
-        return EXIT_FAILED;
-    }
-    int status = build_distribution(opt, &run->d, run->infos, &run->msg);
+    int status = build_distribution_read(opt, &run->d, &run->infos, &run->msg);
     if (status != 0) return status;
     progress_start(&run->progress);
     if ((status = allocate_rods(run)) != 0) return status;

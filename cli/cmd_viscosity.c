@@ -38,13 +38,8 @@ struct viscosity_run {
 /* phi_max of the components, as rcpack phi computes it. */
 static int components_phi_max(struct viscosity_run *run) {
     const struct cli_options *opt = run->opt;
-    run->infos = calloc(opt->n_components, sizeof *run->infos);
-    if (!run->infos) {
-        cli_text_add(&run->msg, "out of memory");
-        return EXIT_FAILED;
-    }
     rcp_dist *d = NULL;
-    const int status = build_distribution(opt, &d, run->infos, &run->msg);
+    const int status = build_distribution_read(opt, &d, &run->infos, &run->msg);
     if (status != 0) return status;
     struct progress progress;
     progress_start(&progress);

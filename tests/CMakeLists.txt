@@ -328,6 +328,14 @@ if(RCPACK_LONG_TESTS)
     RCPACK_LIMITS_CSV="${TESTS}/reference/convergence_limits.csv")
   add_test(NAME convergence_coverage_long COMMAND rcpack_convergence_long_tests)
   set_tests_properties(convergence_coverage_long PROPERTIES LABELS long TIMEOUT 3600)
+  # The paper's Table 2 in 3-D: all six rows, three packings each, at the
+  # default protocol, every row within 0.003 of the paper's phi_KTS
+  # (bench/table2_3d; about 3 minutes on the 2 cores).
+  if(TARGET table2_3d)
+    add_test(NAME pack3d_table2_long
+      COMMAND table2_3d -j 2 --max-difference 0.003 --out ${CMAKE_CURRENT_BINARY_DIR}/pack3d_table2_long)
+    set_tests_properties(pack3d_table2_long PROPERTIES LABELS long TIMEOUT 3600)
+  endif()
 endif()
 # bench/fig6 (Fig. 6 sweep, through rcpack batch): the CSV does not depend
 # on how the grid points are spread, over threads or over MPI ranks (the

@@ -20,6 +20,7 @@ import unittest
 import numpy as np
 
 import rcpack
+import rcpack_header  # tests/bindings: the header's constants and structs
 
 CLI = os.environ.get("RCPACK_CLI")
 DATA = os.environ.get("RCPACK_DATA", "")
@@ -114,17 +115,6 @@ class Files(unittest.TestCase):
             rcpack.read_psd("x.csv", format="bins")
 
 
-def header_psd_structs():
-    """The #define values and the struct fields of include/rcpack.h (through
-    the Fortran generator's parser: python3 stdlib)."""
-    sys.path.insert(0, os.path.join(ROOT, "capi", "fortran"))
-    try:
-        import gen_fortran
-    finally:
-        sys.path.pop(0)
-    with open(os.path.join(ROOT, "include", "rcpack.h"), encoding="utf-8") as fh:
-        h = gen_fortran.parse_header(fh.read())
-    return {c.name: c.value for c in h.constants}, {name: [f[1] for f in fields] for name, fields, _ in h.structs}
 
 
 class ValueColumns(unittest.TestCase):
@@ -136,7 +126,7 @@ class ValueColumns(unittest.TestCase):
         self.twin_b = os.path.join(DATA, "psd", "plain_powder_q.csv")  # column 4's
 
     def test_ctypes_mirrors_are_the_header_structs(self):
-        consts, structs = header_psd_structs()
+        consts, structs = rcpack_header.constants_and_structs()
         self.assertEqual(ctypes.sizeof(rcpack.PsdInfo), consts["RCPACK_PSD_INFO_SIZE_V3"])
         self.assertEqual(ctypes.sizeof(rcpack.PsdInfo), 472)
         self.assertEqual(rcpack.PsdInfo.lines_after.offset, consts["RCPACK_PSD_INFO_SIZE_V1"])

@@ -16,22 +16,12 @@ import unittest
 import numpy as np
 
 import rcpack
+import rcpack_header  # tests/bindings: the header's constants and structs
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 N = 300
 
 
-def header():
-    """The constants and struct fields of include/rcpack.h (through the
-    Fortran generator's parser: python3 stdlib)."""
-    sys.path.insert(0, os.path.join(ROOT, "capi", "fortran"))
-    try:
-        import gen_fortran
-    finally:
-        sys.path.pop(0)
-    with open(os.path.join(ROOT, "include", "rcpack.h"), encoding="utf-8") as fh:
-        h = gen_fortran.parse_header(fh.read())
-    return {c.name: c.value for c in h.constants}, {name: [f[1] for f in fields] for name, fields, _ in h.structs}
 
 
 def mono():
@@ -40,7 +30,7 @@ def mono():
 
 class Mirrors(unittest.TestCase):
     def test_ctypes_structs_are_the_header_structs(self):
-        consts, structs = header()
+        consts, structs = rcpack_header.constants_and_structs()
         for cls, name in ((rcpack.Pack3dOptions, "rcp_pack3d_options"), (rcpack.Pack3dResult, "rcp_pack3d_result"),
                           (rcpack.Pack3dProgress, "rcp_pack3d_progress")):
             self.assertEqual([f[0] for f in cls._fields_], structs[name], name)
