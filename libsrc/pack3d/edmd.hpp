@@ -41,12 +41,14 @@
 
 namespace rcpack::pack3d {
 
+// Eight doubles in this order (Edmd::coefficients loads them in pairs).
 struct Sphere {
     double x[3];  // position at local time t (in [0, L)^3 after a move)
     double t;
     double v[3];
     double r0;    // radius at time 0 of this epoch
 };
+static_assert(sizeof(Sphere) == 8 * sizeof(double), "Sphere: eight doubles, no padding");
 
 class Edmd {
 public:
@@ -120,9 +122,11 @@ private:
         std::uint32_t partner_count;
     };
     double predict(std::int32_t i, bool moved);  // time from now; sets ev_[i] (moved: new velocity, exit_[i] again)
-    // pair_time of a (at xa now) and b, or kNever if certainly >= bound
-    double pair(const Sphere& a, const double* xa, const Sphere& b, double bound) const;
     double escape(std::int32_t i, const double* xi) const;
+    void escape_pair(std::int32_t i, std::int32_t j);  // exit_ of both (moved to now)
+    // pair_time's coefficients of a (at xa now) and each sphere of list (see edmd.cpp)
+    std::size_t coefficients(const Sphere& a, const double* xa, const std::int32_t* list, std::size_t len,
+                             double bound);
     void predict_all();
     void rebuild();
     void transfer(std::int32_t i);
@@ -144,6 +148,8 @@ private:
     std::vector<Event> ev_;
     std::vector<std::uint32_t> count_;
     std::vector<double> centre_, rho_, times_;
+    std::vector<double> coef_;  // scratch of predict: A, B, C of each neighbour (three equal parts)
+    std::vector<std::int32_t> pass_;  // scratch of predict: the neighbours (places in the list) that may come first
     std::vector<double> exit_;  // absolute time each sphere reaches its bounding sphere's edge
     EventHeap heap_;
     NeighbourLists nbl_;

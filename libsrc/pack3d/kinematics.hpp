@@ -37,10 +37,7 @@ inline double wrap(double x, double L, double inv_l) {
 // or overlapping by rounding). B >= 0: opening, and back only if the contact
 // distance outgrows the relative speed (A < 0), at the far root
 // (B + sqrt(D)) / -A (which, just after a collision, C = 0, is 2B/-A).
-inline double pair_time(double rr, double rv, double vv, double sigma, double sigma_dot) {
-    const double B = rv - sigma * sigma_dot;
-    const double A = vv - sigma_dot * sigma_dot;
-    const double C = rr - sigma * sigma;
+inline double pair_time_abc(double A, double B, double C) {
     if (B < 0.0) {
         if (C <= 0.0) return 0.0;
         const double D = B * B - A * C;
@@ -51,6 +48,12 @@ inline double pair_time(double rr, double rv, double vv, double sigma, double si
     const double D = B * B - A * C;
     if (D <= 0.0) return 0.0;  // overlapping and cannot get apart: collide now
     return (B + std::sqrt(D)) / -A;
+}
+inline double pair_time(double rr, double rv, double vv, double sigma, double sigma_dot) {
+    const double B = rv - sigma * sigma_dot;
+    const double A = vv - sigma_dot * sigma_dot;
+    const double C = rr - sigma * sigma;
+    return pair_time_abc(A, B, C);
 }
 
 // min_image for |d| < 1.5 L (two coordinates in [0, L) moved apart by less
@@ -69,13 +72,17 @@ inline double near_image(double d, double L) {
 // closing neighbours, once an early event is known); an opening pair comes
 // back only if A < 0. The test is one branch, its parts combined without
 // branches (| and & of bools): which neighbours pass is close to random, and
-// one mispredicted branch per neighbour costs less than three.
+// one mispredicted branch per neighbour costs less than three. The _abc
+// forms take the coefficients A, B, C (as computed here) instead.
+inline double pair_time_below_abc(double A, double B, double C, double bound) {
+    const bool may = (A < 0.0) | ((B < 0.0) & (C < -2.0 * B * bound));
+    return may ? pair_time_abc(A, B, C) : kNever;
+}
 inline double pair_time_below(double rr, double rv, double vv, double sigma, double sigma_dot, double bound) {
     const double B = rv - sigma * sigma_dot;
     const double A = vv - sigma_dot * sigma_dot;
     const double C = rr - sigma * sigma;
-    const bool may = (A < 0.0) | ((B < 0.0) & (C < -2.0 * B * bound));
-    return may ? pair_time(rr, rv, vv, sigma, sigma_dot) : kNever;
+    return pair_time_below_abc(A, B, C, bound);
 }
 
 // pair_time without branches (selects instead, one division and one
